@@ -1,0 +1,391 @@
+/* cli_options.c -- the option table, --help, and strict parsing. */
+#define _POSIX_C_SOURCE 200809L
+
+#include "cli_options.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <float.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef enum {
+  OPT_LAMBDA, OPT_TORQUE, OPT_SUBSTRATE, OPT_N, OPT_TOL, OPT_FORMAT,
+  OPT_PROFILE, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
+} cli_option_id;
+
+/* The one table.  A default, if any, is applied through the same code as
+ * the command line, so --help cannot disagree with what the program does. */
+typedef struct {
+  const char *name;      /* long form, without "--"                       */
+  char short_name;       /* 0: long form only                             */
+  const char *arg;       /* argument name; NULL for a flag                */
+  const char *help;
+  const char *def;       /* default value as typed; NULL: none            */
+} cli_option;
+
+static const cli_option options[OPT_COUNT] = {
+  [OPT_LAMBDA] = {"lambda", 'L', "L",
+                  "entrainment speed Lambda > 0 (required)", NULL},
+  [OPT_TORQUE] = {"torque", 'T', "T",
+                  "applied torque T = torque / (L a)", "0"},
+  [OPT_SUBSTRATE] = {"substrate", 's', "thick|thin",
+                     "thick: half-space; thin: coating", "thick"},
+  [OPT_N] = {"n", 'n', "N",
+             "grid points, 16 to 2^24; 0: automatic", "0"},
+  [OPT_TOL] = {"tol", 't', "TOL",
+               "relative error target, in (0, 0.1]", "1e-6"},
+  [OPT_FORMAT] = {"format", 'f', "text|json", "output format", "text"},
+  [OPT_PROFILE] = {"profile", 'p', "FILE",
+                   "write x,p,h,delta of the finest grid (CSV)", NULL},
+  [OPT_VERBOSE] = {"verbose", 'v', NULL,
+                   "progress on stderr; twice: each Newton step", NULL},
+  [OPT_HELP] = {"help", 'h', NULL, "print this help and exit", NULL},
+  [OPT_VERSION] = {"version", 'V', NULL, "print the version and exit", NULL},
+};
+
+/* getopt_long value of an option: its short form, or 256 + id. */
+static int option_val(int id)
+{
+  return options[id].short_name ? options[id].short_name : 256 + id;
+}
+
+static int option_of_val(int val)
+{
+  for (int id = 0; id < OPT_COUNT; id++)
+    if (option_val(id) == val)
+      return id;
+  return -1;
+}
+
+void cli_error(const char *fmt, ...)
+{
+  char line[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(line, sizeof line, fmt, ap);
+  va_end(ap);
+  /* An argument may hold a newline; the contract is one line. */
+  for (char *c = line; *c; c++)
+    if ((unsigned char)*c < 0x20 || *c == 0x7f)
+      *c = ' ';
+  fprintf(stderr, CLI_PROGRAM ": %s\n", line);
+}
+
+const char *cli_parse_double(const char *text, double *value)
+{
+  char *end;
+  double v;
+  if (text[0] == '\0')
+    return "is empty, expected a number";
+  if (isspace((unsigned char)text[0]))
+    return "is not a number (leading white space)";
+  errno = 0;
+  v = strtod(text, &end);
+  if (end == text || *end != '\0')
+    return "is not a number";
+  if (errno != ERANGE && !isfinite(v))
+    return "is not a finite number";
+  if (errno == ERANGE)
+    return fabs(v) >= 1 ? "is out of range (overflow)"
+                        : "is out of range (underflow)";
+  *value = v;
+  return NULL;
+}
+
+const char *cli_parse_size(const char *text, size_t *value)
+{
+  const char *digits = text[0] == '+' ? text + 1 : text;
+  char *end;
+  unsigned long long v;
+  if (text[0] == '\0')
+    return "is empty, expected a whole number";
+  if (text[0] == '-')
+    return "is negative";
+  /* strtoull would skip white space and accept a sign: check by hand. */
+  if (!isdigit((unsigned char)digits[0]))
+    return "is not a whole number";
+  errno = 0;
+  v = strtoull(digits, &end, 10);
+  if (*end != '\0')
+    return "is not a whole number";
+  if (errno == ERANGE || v > SIZE_MAX)
+    return "is out of range";
+  *value = (size_t)v;
+  return NULL;
+}
+
+static int bad_value(int id, const char *arg, const char *why)
+{
+  cli_error("--%s: '%s' %s", options[id].name, arg, why);
+  return -1;
+}
+
+static int set_real(int id, const char *arg, double *out)
+{
+  const char *why = cli_parse_double(arg, out);
+  return why ? bad_value(id, arg, why) : 0;
+}
+
+static int set_lambda(const char *arg, cli_args *a)
+{
+  if (set_real(OPT_LAMBDA, arg, &a->Lambda))
+    return -1;
+  if (!(a->Lambda > 0))
+    return bad_value(OPT_LAMBDA, arg, "must be > 0");
+  return 0;
+}
+
+static int set_tol(const char *arg, cli_args *a)
+{
+  if (set_real(OPT_TOL, arg, &a->tol))
+    return -1;
+  if (!(a->tol > 0 && a->tol <= 0.1))
+    return bad_value(OPT_TOL, arg, "must be in (0, 0.1]");
+  /* A relative error below round-off cannot be asked for (FINUFFT). */
+  if (a->tol < DBL_EPSILON)
+    return bad_value(OPT_TOL, arg, "is below machine epsilon 2.2e-16");
+  return 0;
+}
+
+static int set_n(const char *arg, cli_args *a)
+{
+  const char *why = cli_parse_size(arg, &a->n);
+  if (why)
+    return bad_value(OPT_N, arg, why);
+  if (a->n != 0 && (a->n < CLI_N_MIN || a->n > CLI_N_MAX))
+    return bad_value(OPT_N, arg,
+                     "must be 0 (automatic) or between 16 and 16777216");
+  return 0;
+}
+
+static int set_substrate(const char *arg, cli_args *a)
+{
+  if (strcmp(arg, "thick") == 0)
+    a->substrate = EHL_THICK;
+  else if (strcmp(arg, "thin") == 0)
+    a->substrate = EHL_THIN;
+  else
+    return bad_value(OPT_SUBSTRATE, arg, "is not one of thick, thin");
+  return 0;
+}
+
+static int set_format(const char *arg, cli_args *a)
+{
+  if (strcmp(arg, "text") == 0)
+    a->format = CLI_FORMAT_TEXT;
+  else if (strcmp(arg, "json") == 0)
+    a->format = CLI_FORMAT_JSON;
+  else
+    return bad_value(OPT_FORMAT, arg, "is not one of text, json");
+  return 0;
+}
+
+static int set_profile(const char *arg, cli_args *a)
+{
+  if (arg[0] == '\0')
+    return bad_value(OPT_PROFILE, arg, "is empty, expected a file name");
+  a->profile = arg;
+  return 0;
+}
+
+/* Apply one option with its argument (NULL for flags); 0 or -1. */
+static int set_option(int id, const char *arg, cli_args *a)
+{
+  switch ((cli_option_id)id) {
+  case OPT_LAMBDA: return set_lambda(arg, a);
+  case OPT_TORQUE:
+    if (set_real(OPT_TORQUE, arg, &a->T))
+      return -1;
+    a->T += 0.0;              /* -0 prints as 0 */
+    return 0;
+  case OPT_SUBSTRATE: return set_substrate(arg, a);
+  case OPT_N: return set_n(arg, a);
+  case OPT_TOL: return set_tol(arg, a);
+  case OPT_FORMAT: return set_format(arg, a);
+  case OPT_PROFILE: return set_profile(arg, a);
+  case OPT_VERBOSE: a->verbose++; return 0;
+  case OPT_HELP: a->help = 1; return 0;
+  case OPT_VERSION: a->version = 1; return 0;
+  case OPT_COUNT: break;
+  }
+  return -1;
+}
+
+static void set_defaults(cli_args *a)
+{
+  memset(a, 0, sizeof *a);
+  a->Lambda = NAN;            /* required: no default */
+  for (int id = 0; id < OPT_COUNT; id++)
+    if (options[id].def && set_option(id, options[id].def, a) != 0)
+      abort();                /* a bad default in the table is a bug */
+}
+
+/* getopt_long's tables, generated from options[]. */
+static void build_getopt(struct option *longopts, char *shortopts)
+{
+  char *s = shortopts;
+  *s++ = ':';                 /* report a missing argument as ':' */
+  for (int id = 0; id < OPT_COUNT; id++) {
+    longopts[id].name = options[id].name;
+    longopts[id].has_arg = options[id].arg ? required_argument : no_argument;
+    longopts[id].flag = NULL;
+    longopts[id].val = option_val(id);
+    if (options[id].short_name) {
+      *s++ = options[id].short_name;
+      if (options[id].arg)
+        *s++ = ':';
+    }
+  }
+  memset(&longopts[OPT_COUNT], 0, sizeof longopts[OPT_COUNT]);
+  *s = '\0';
+}
+
+/* getopt_long accepts unambiguous abbreviations (--lam).  Scripts that
+ * rely on them break when an option is added, so insist on the full name.
+ * The option's own word is argv[optind - 1], or argv[optind - 2] when its
+ * argument was the next word. */
+static int check_spelling(int id, char **argv)
+{
+  const char *word = argv[optind - 1];
+  size_t len;
+  if (optarg && optarg == word)
+    word = argv[optind - 2];
+  if (strncmp(word, "--", 2) != 0)
+    return 0;                 /* the short form */
+  word += 2;
+  len = strcspn(word, "=");
+  if (len == strlen(options[id].name) &&
+      strncmp(word, options[id].name, len) == 0)
+    return 0;
+  cli_error("option '--%.*s' must be spelled out as '--%s'", (int)len, word,
+            options[id].name);
+  return -1;
+}
+
+/* "--t" is a prefix of --torque and --tol: list them.  Returns 0 if the
+ * word is not ambiguous. */
+static int report_ambiguous(const char *word)
+{
+  char names[256] = "";
+  size_t len, used = 0;
+  int matches = 0;
+  if (strncmp(word, "--", 2) != 0)
+    return 0;
+  len = strcspn(word + 2, "=");
+  for (int id = 0; id < OPT_COUNT; id++)
+    if (strncmp(word + 2, options[id].name, len) == 0 && used < sizeof names) {
+      used += (size_t)snprintf(names + used, sizeof names - used, " --%s",
+                               options[id].name);
+      matches++;
+    }
+  if (matches < 2)
+    return 0;
+  cli_error("option '%.*s' is ambiguous; spell out one of%s", (int)len + 2,
+            word, names);
+  return 1;
+}
+
+/* getopt_long returned '?' or ':'; say why in one line. */
+static void report_getopt_error(int c, char **argv)
+{
+  int id = option_of_val(optopt);
+  const char *word = argv[optind - 1];
+  if (c == ':' && id >= 0)
+    cli_error("option '--%s' requires an argument %s", options[id].name,
+              options[id].arg);
+  else if (id >= 0)           /* --help=x: a flag given a value */
+    cli_error("option '--%s' does not take an argument", options[id].name);
+  else if (optopt)
+    cli_error("unrecognized option '-%c'", optopt);
+  else if (!report_ambiguous(word))
+    cli_error("unrecognized option '%s'", word);
+}
+
+/* Checks that need the whole command line. */
+static int check_combination(const cli_args *a, const int *count)
+{
+  if (count[OPT_LAMBDA] == 0) {
+    cli_error("missing required option --lambda L");
+    return -1;
+  }
+  if (count[OPT_TOL] && a->n != 0) {
+    cli_error("--tol conflicts with --n %zu: a fixed grid has no error "
+              "target (use --n 0 or drop --tol)", a->n);
+    return -1;
+  }
+  return 0;
+}
+
+cli_parse_status cli_parse(int argc, char **argv, cli_args *args)
+{
+  struct option longopts[OPT_COUNT + 1];
+  char shortopts[3 * OPT_COUNT + 2];
+  int count[OPT_COUNT] = {0};
+  int c, longindex;
+
+  set_defaults(args);
+  build_getopt(longopts, shortopts);
+  opterr = 0;                 /* our messages, not getopt's */
+  optind = 0;                 /* 0: full reset in glibc and musl (fuzzing) */
+  while (longindex = -1,
+         (c = getopt_long(argc, argv, shortopts, longopts, &longindex)) != -1) {
+    int id = option_of_val(c);
+    if (c == '?' || c == ':' || id < 0) {
+      report_getopt_error(c, argv);
+      return CLI_PARSE_ERROR;
+    }
+    if (longindex >= 0 && check_spelling(id, argv) != 0)
+      return CLI_PARSE_ERROR;
+    /* A repeated value is most likely a script bug: refuse, do not pick. */
+    if (++count[id] > 1 && options[id].arg) {
+      cli_error("option '--%s' given more than once", options[id].name);
+      return CLI_PARSE_ERROR;
+    }
+    if (set_option(id, optarg, args) != 0)
+      return CLI_PARSE_ERROR;
+    /* As in GNU tools, --help and --version act when they are read. */
+    if (args->help)
+      return CLI_PARSE_HELP;
+    if (args->version)
+      return CLI_PARSE_VERSION;
+  }
+  if (optind < argc) {
+    cli_error("unexpected argument '%s' (options take the form --name "
+              "value)", argv[optind]);
+    return CLI_PARSE_ERROR;
+  }
+  return check_combination(args, count) ? CLI_PARSE_ERROR : CLI_PARSE_RUN;
+}
+
+void cli_print_help(FILE *out)
+{
+  fputs("Usage: " CLI_PROGRAM " --lambda L [OPTION]...\n"
+        "Soft elastohydrodynamic lubrication of a rigid cylinder sliding and\n"
+        "spinning near an elastic substrate: solve at one entrainment speed\n"
+        "Lambda and print c, A, B, E, h_min, h(0), p_max, Omega, lambda and\n"
+        "D,"
+        " each with an error estimate from grid refinement.\n\nOptions:\n",
+        out);
+  for (int id = 0; id < OPT_COUNT; id++) {
+    const cli_option *o = &options[id];
+    char left[64];
+    int len = snprintf(left, sizeof left, "  %c%c%s--%s%s%s",
+                       o->short_name ? '-' : ' ',
+                       o->short_name ? o->short_name : ' ',
+                       o->short_name ? ", " : "  ", o->name,
+                       o->arg ? "=" : "", o->arg ? o->arg : "");
+    fprintf(out, "%s%*s%s", left, len < 30 ? 30 - len : 1, "", o->help);
+    if (o->def)
+      fprintf(out, " (default %s)", o->def);
+    fputc('\n', out);
+  }
+  fputs("\nExit status: 0 success, 2 bad command line or --profile path,\n"
+        "3 the solve did not converge (output still printed), 4 other "
+        "error.\nSee " CLI_PROGRAM "(1) for the output keys and the error "
+        "estimates.\n", out);
+}

@@ -1,0 +1,79 @@
+/* cli_options.h -- the command line of ehl-spectral.
+ *
+ * One table (cli_options.c) holds every option: long name, short form,
+ * argument name, help text and default.  getopt_long's tables and the
+ * --help text are both generated from it, and tests/cli-bad-input.sh checks
+ * that the man page lists every option it prints.
+ *
+ * Every usage error is one line on stderr, "ehl-spectral: <what is wrong>",
+ * naming the option, and exit status CLI_EXIT_USAGE. */
+#ifndef EHL_CLI_OPTIONS_H
+#define EHL_CLI_OPTIONS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "ehl.h"
+
+#define CLI_PROGRAM "ehl-spectral"
+
+/** Exit statuses (the contract of issues 2 and 7, and the man page). */
+enum {
+  CLI_EXIT_OK = 0,
+  CLI_EXIT_USAGE = 2,     /**< bad command line or unusable --profile path */
+  CLI_EXIT_NOCONV = 3,    /**< the solve ran but did not converge          */
+  CLI_EXIT_RUNTIME = 4    /**< other runtime failure (I/O, memory, ...)    */
+};
+
+/** Grid sizes accepted by --n (0 means automatic). */
+#define CLI_N_MIN ((size_t)16)
+#define CLI_N_MAX ((size_t)1 << 24)
+
+typedef enum { CLI_FORMAT_TEXT, CLI_FORMAT_JSON } cli_format;
+
+/** What the command line asked for. */
+typedef struct {
+  double Lambda;           /**< --lambda, required                        */
+  double T;                /**< --torque, default 0                       */
+  ehl_substrate substrate; /**< --substrate, default EHL_THICK            */
+  size_t n;                /**< --n, 0 = automatic                        */
+  double tol;              /**< --tol, default 1e-6                       */
+  int tol_given;           /**< --tol appeared on the command line        */
+  cli_format format;       /**< --format, default text                    */
+  const char *profile;     /**< --profile FILE (points into argv) or NULL */
+  int verbose;             /**< number of --verbose flags                 */
+  int help, version;       /**< --help / --version seen                   */
+} cli_args;
+
+/** Outcome of cli_parse(). */
+typedef enum {
+  CLI_PARSE_RUN,           /**< solve with *args                          */
+  CLI_PARSE_HELP,          /**< print cli_print_help() and exit 0         */
+  CLI_PARSE_VERSION,       /**< print the version and exit 0              */
+  CLI_PARSE_ERROR          /**< message printed on stderr; exit 2         */
+} cli_parse_status;
+
+/** @brief Parse argv into *args (defaults first).  On error prints one line
+ * on stderr.  Uses getopt_long, so it may permute argv. */
+cli_parse_status cli_parse(int argc, char **argv, cli_args *args);
+
+/** @brief The --help text, generated from the option table. */
+void cli_print_help(FILE *out);
+
+/** @brief Print "ehl-spectral: <fmt...>" and a newline on stderr, as one
+ * line (newlines in the arguments are replaced by spaces). */
+void cli_error(const char *fmt, ...)
+#ifdef __GNUC__
+  __attribute__((format(printf, 1, 2)))
+#endif
+  ;
+
+/** @brief Strict real number: the whole string, finite, no overflow or
+ * underflow.  Returns NULL on success, else why not ("is not a number"). */
+const char *cli_parse_double(const char *text, double *value);
+
+/** @brief Strict decimal integer in [0, SIZE_MAX]: digits only, an optional
+ * leading '+'.  Returns NULL on success, else why not. */
+const char *cli_parse_size(const char *text, size_t *value);
+
+#endif /* EHL_CLI_OPTIONS_H */

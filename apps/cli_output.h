@@ -1,0 +1,50 @@
+/* cli_output.h -- what ehl-spectral prints and writes.
+ *
+ * Text and JSON views of an ehl_result, and the --profile CSV, which is
+ * written to a temporary file beside the target and renamed into place
+ * only when complete: a reader never sees half a file. */
+#ifndef EHL_CLI_OUTPUT_H
+#define EHL_CLI_OUTPUT_H
+
+#include <stdio.h>
+
+#include "ehl.h"
+
+/** @brief Name of the first non-finite number in *r, or NULL if all are
+ * finite.  JSON prints such a number as null; the caller treats it as a
+ * failed solve. */
+const char *cli_result_nonfinite(const ehl_result *r);
+
+/** @brief The readable block: every quantity with "± error", then the grid,
+ * the iteration counts, the residual and the wall time. */
+void cli_print_text(FILE *out, const ehl_result *r, int status);
+
+/** @brief Exactly one JSON object (keys in the man page, OUTPUT). */
+void cli_print_json(FILE *out, const ehl_result *r, int status);
+
+/** @brief Write s as a JSON string literal, with quotes and escapes;
+ * invalid UTF-8 becomes U+FFFD so the output stays valid JSON. */
+void cli_json_string(FILE *out, const char *s);
+
+/** A --profile file being prepared. */
+typedef struct {
+  const char *path;        /**< the target, as given (for messages)      */
+  char *target;            /**< path, or the file a symbolic link names   */
+  char *tmp;               /**< "target.XXXXXX", NULL when none is open   */
+  FILE *file;              /**< open on tmp                               */
+} cli_profile;
+
+/** @brief Create the temporary file now, before the expensive solve, so an
+ * unusable path fails at once.  Prints one line naming --profile on error.
+ * @return 0, or -1 (nothing is left behind). */
+int cli_profile_open(cli_profile *pf, const char *path);
+
+/** @brief Write the CSV "x,p,h,delta" of solver s and rename it onto the
+ * target.  Prints one line naming --profile on error.
+ * @return 0, or -1 (the temporary file is removed, the target untouched). */
+int cli_profile_commit(cli_profile *pf, const ehl_solver *s);
+
+/** @brief Remove the temporary file, if any; safe to call twice. */
+void cli_profile_discard(cli_profile *pf);
+
+#endif /* EHL_CLI_OUTPUT_H */

@@ -1,0 +1,160 @@
+/* ehl-spectral.c -- the command-line front end of libehl.
+ *
+ * Parse (cli_options.c), solve with ehl_compute(), print (cli_output.c).
+ * Exit status: 0 success, 2 bad input, 3 no convergence (output still
+ * printed, "converged": false), 4 any other runtime failure. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "ehl.h"
+#include "cli_options.h"
+#include "cli_output.h"
+
+/* Exit status for a status code of ehl_compute(). */
+static int exit_status(int status)
+{
+  switch (status) {
+  case EHL_SUCCESS:
+    return CLI_EXIT_OK;
+  case EHL_EINVAL:            /* the library refused an argument */
+    return CLI_EXIT_USAGE;
+  case EHL_ENOCONV:
+  case EHL_ELINSOLVE:
+  case EHL_ERESIDUAL:
+  case EHL_EACCURACY:
+    return CLI_EXIT_NOCONV;
+  default:                    /* ENOMEM, EIO, EEXTERNAL, unknown */
+    return CLI_EXIT_RUNTIME;
+  }
+}
+
+static void report_failure(int status, const ehl_result *r)
+{
+  if (r->message[0])
+    cli_error("%s: %s", ehl_strerror(status), r->message);
+  else
+    cli_error("%s", ehl_strerror(status));
+}
+
+static void fill_options(const cli_args *a, ehl_options *o)
+{
+  ehl_options_default(o);
+  o->substrate = a->substrate;
+  o->n = a->n;
+  o->tol = a->tol;
+  o->verbose = a->verbose > 2 ? 2 : a->verbose;
+  if (o->n > o->max_n)        /* a grid asked for by name is allowed */
+    o->max_n = o->n;
+}
+
+/* A "success" with a NaN in it is not one: never print it with
+ * confidence.  Returns the (possibly changed) status. */
+static int vet_result(int status, ehl_result *r)
+{
+  const char *bad = cli_result_nonfinite(r);
+  if (status != EHL_SUCCESS || (r->converged && !bad))
+    return status;
+  r->converged = 0;
+  if (bad)
+    snprintf(r->message, sizeof r->message,
+             "the result holds a non-finite value (%s)", bad);
+  else
+    snprintf(r->message, sizeof r->message,
+             "the library returned success without convergence");
+  return EHL_ENOCONV;
+}
+
+/* The message goes on one stderr line and one text line. */
+static void one_line(char *s)
+{
+  for (; *s; s++)
+    if ((unsigned char)*s < 0x20 || *s == 0x7f)
+      *s = ' ';
+}
+
+static int solve(const cli_args *a, cli_profile *pf)
+{
+  ehl_options opts;
+  ehl_result res;
+  ehl_solver *finest = NULL;
+  int status, code;
+
+  fill_options(a, &opts);
+  memset(&res, 0, sizeof res);
+  status = ehl_compute(&opts, a->Lambda, a->T, &res, pf ? &finest : NULL);
+  res.message[sizeof res.message - 1] = '\0';
+  one_line(res.message);
+  if (status > 0) {           /* refused: nothing was computed */
+    report_failure(status, &res);
+    ehl_solver_free(finest);
+    return exit_status(status);
+  }
+  status = vet_result(status, &res);
+  code = exit_status(status);
+  /* The profile first: if it cannot be written, print no result either. */
+  if (code == CLI_EXIT_OK && pf) {
+    if (!finest) {
+      cli_error("--profile: the library returned no solver to read");
+      code = CLI_EXIT_RUNTIME;
+    } else if (cli_profile_commit(pf, finest) != 0) {
+      code = CLI_EXIT_RUNTIME;
+    }
+    if (code != CLI_EXIT_OK) {
+      ehl_solver_free(finest);
+      return code;
+    }
+  }
+  if (a->format == CLI_FORMAT_JSON)
+    cli_print_json(stdout, &res, status);
+  else
+    cli_print_text(stdout, &res, status);
+  if (code != CLI_EXIT_OK)
+    report_failure(status, &res);
+  ehl_solver_free(finest);
+  return code;
+}
+
+/* Flush stdout and report a failed write (a full disk, a closed pipe). */
+static int close_stdout(int code)
+{
+  errno = 0;
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    if (errno)
+      cli_error("write error on standard output: %s", strerror(errno));
+    else
+      cli_error("write error on standard output");
+    return code == CLI_EXIT_OK ? CLI_EXIT_RUNTIME : code;
+  }
+  return code;
+}
+
+int main(int argc, char **argv)
+{
+  cli_args args;
+  cli_profile pf;
+  int code;
+
+  gsl_set_error_handler_off();  /* libehl reports through status codes */
+  switch (cli_parse(argc, argv, &args)) {
+  case CLI_PARSE_HELP:
+    cli_print_help(stdout);
+    return close_stdout(CLI_EXIT_OK);
+  case CLI_PARSE_VERSION:
+    printf(CLI_PROGRAM " (libehl) %s\n", ehl_version());
+    return close_stdout(CLI_EXIT_OK);
+  case CLI_PARSE_ERROR:
+    return CLI_EXIT_USAGE;
+  case CLI_PARSE_RUN:
+    break;
+  }
+  /* Create the profile's file before the solve: a bad path fails now. */
+  if (args.profile && cli_profile_open(&pf, args.profile) != 0)
+    return CLI_EXIT_USAGE;
+  code = solve(&args, args.profile ? &pf : NULL);
+  if (args.profile)
+    cli_profile_discard(&pf);
+  return close_stdout(code);
+}

@@ -1,0 +1,154 @@
+/* continuation.c -- initial guesses and continuation in Lambda.
+ *
+ * Cold starts use the two limits of FORMULATION.md sec. 4: the dry Hertz
+ * contact with a flat film of thickness ~ Lambda^(3/5) (thick) or
+ * Lambda^(1/2) (thin) at small Lambda, and the rigid-cylinder pressure with
+ * the small-deformation indentation at large Lambda.  From a start that
+ * Newton reaches directly, the target is approached in steps of log Lambda
+ * with a secant predictor; a failed step is halved and retried. */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_interp.h>
+
+#include "solver_impl.h"
+
+/* Below this Lambda the Hertz guess is used, above it the rigid one. */
+#define GUESS_SWITCH 3.0
+/* Cold starts are made inside [START_MIN, START_MAX], where Newton
+ * converges from the guesses; targets outside are reached by steps. */
+#define START_MIN 0.1
+#define START_MAX 1e3
+
+void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
+{
+  size_t n = s->n;
+  int thick = s->opt.substrate == EHL_THICK;
+  if (Lambda <= GUESS_SWITCH) {
+    /* dry contact + flat film: h = film inside |x| < 1 (sec. 4) */
+    double film = thick ? 0.7 * pow(Lambda, 0.6) : 0.7 * sqrt(Lambda);
+    double c_dry = thick ? 0.5 + M_LN2 : 1.0;
+    for (size_t i = 0; i < n; i++) {
+      double x = s->x[i], q = 1 - x * x;
+      u[i] = q > 0 ? (thick ? sqrt(q) : q) : 0.0;
+    }
+    u[n] = c_dry - film;
+  } else {
+    /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c */
+    double h0 = thick ? pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3)
+                      : pow(M_PI / 128, 2.0 / 7) * pow(Lambda, 4.0 / 7);
+    for (size_t i = 0; i < n; i++) {
+      double x = s->x[i], d = h0 + x * x;
+      u[i] = -(Lambda / 3) * x / (d * d);
+    }
+    u[n] = -h0;
+  }
+  ehl_boundary_pressure(s, Lambda, u[n], &u[0], &u[n - 1], NULL, NULL);
+}
+
+int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src)
+{
+  const double *us = N_VGetArrayPointer(src->u);
+  double *u = N_VGetArrayPointer(s->u);
+  gsl_interp *interp;
+  gsl_interp_accel *acc;
+  if (!src->have_solution)
+    return EHL_EINVAL;
+  /* Steffen's method: monotone between nodes, so the interpolated pressure
+   * does not overshoot in the boundary layers */
+  interp = gsl_interp_alloc(gsl_interp_steffen, src->n);
+  acc = gsl_interp_accel_alloc();
+  if (!interp || !acc) {
+    gsl_interp_free(interp);
+    gsl_interp_accel_free(acc);
+    return EHL_ENOMEM;
+  }
+  gsl_interp_init(interp, src->x, us, src->n);
+  for (size_t i = 0; i < s->n; i++) {
+    double x = fmin(fmax(s->x[i], src->x_min), src->x_max), y = 0.0;
+    if (gsl_interp_eval_e(interp, src->x, us, x, acc, &y) != GSL_SUCCESS)
+      y = 0.0;
+    u[i] = y;
+  }
+  u[s->n] = us[src->n];
+  gsl_interp_free(interp);
+  gsl_interp_accel_free(acc);
+  s->have_solution = 1;
+  s->have_prev = 0;
+  s->sol_Lambda = s->Lambda = src->sol_Lambda;
+  return EHL_SUCCESS;
+}
+
+/* u = u1 + (u1 - u0) * t: the secant predictor in log Lambda. */
+static void predict(N_Vector u, N_Vector u0, double t)
+{
+  N_VLinearSum(1.0 + t, u, -t, u0, u);
+}
+
+int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
+                           ehl_result *res)
+{
+  N_Vector keep;
+  double step = M_LN2, min_step = 1e-3;
+  int rc, steps = 0;
+  long newton = 0, krylov = 0;
+  if (!s || !res || !(Lambda > 0) || !isfinite(Lambda) || !isfinite(T))
+    return EHL_EINVAL;
+  if (!s->have_solution) {
+    double start = fmin(fmax(Lambda, START_MIN), START_MAX);
+    s->have_prev = 0;
+    rc = ehl_solve(s, start, T, res);
+    newton += res->newton_iterations;
+    krylov += res->krylov_iterations;
+    steps++;
+    if (rc != EHL_SUCCESS)
+      return rc;
+  }
+  keep = N_VClone(s->u);
+  if (!keep)
+    return EHL_ENOMEM;
+  rc = EHL_SUCCESS;
+  while (s->sol_Lambda != Lambda) {
+    double L1 = s->sol_Lambda, dl = log(Lambda / L1), next;
+    if (fabs(dl) > step)
+      dl = dl > 0 ? step : -step;
+    next = fabs(log(Lambda / L1) - dl) < 1e-12 ? Lambda : L1 * exp(dl);
+    N_VScale(1.0, s->u, keep);
+    if (s->have_prev && s->prev_Lambda != L1)
+      predict(s->u, s->uprev, dl / log(L1 / s->prev_Lambda));
+    rc = ehl_solve(s, next, T, res);
+    if (rc != EHL_SUCCESS && s->have_prev) { /* retry without predictor */
+      N_VScale(1.0, keep, s->u);
+      rc = ehl_solve(s, next, T, res);
+    }
+    newton += res->newton_iterations;
+    krylov += res->krylov_iterations;
+    steps++;
+    if (rc != EHL_SUCCESS) {
+      N_VScale(1.0, keep, s->u);
+      s->Lambda = L1;
+      step *= 0.5;
+      if (step < min_step || rc > 0)
+        break;
+      continue;
+    }
+    N_VScale(1.0, keep, s->uprev);
+    s->prev_Lambda = L1;
+    s->have_prev = 1;
+    if (res->newton_iterations <= 6)
+      step = fmin(2 * step, log(10.0));
+    rc = EHL_SUCCESS;
+  }
+  N_VDestroy(keep);
+  if (rc == EHL_SUCCESS && s->sol_Lambda == Lambda && steps == 0) {
+    N_VScale(1.0, s->u, s->usave);
+    rc = ehl_solve(s, Lambda, T, res); /* already there: report it */
+    newton += res->newton_iterations;
+    krylov += res->krylov_iterations;
+  }
+  res->newton_iterations = (int)newton;
+  res->krylov_iterations = (int)krylov;
+  res->continuation_steps = steps;
+  return rc;
+}

@@ -1,0 +1,159 @@
+/* precond.c -- banded near-field preconditioner for the Newton-Krylov solve.
+ *
+ * The Jacobian of reynolds.c is J = [Fp + Fh Dh, -Fh 1; w/load, 0], with Fp
+ * (tridiagonal) and Fh (4 diagonals) the derivatives of the flux balance with
+ * respect to the nodal p and h, and Dh = dh/dp = -K (thick, eq. E) or +I
+ * (thin, eq. W).  The preconditioner keeps K's diagonals |i-j| <= band (the
+ * near field, where the log kernel is singular; the far field is smooth and
+ * left to GMRES), factorizes the banded block with LAPACKE's dgbtrf, and
+ * eliminates the bordering row and column of c and the load constraint by a
+ * Schur complement.  For the thin coating the band is exact, so GMRES
+ * converges in one iteration: Newton with a banded direct solve. */
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "solver_impl.h"
+
+int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick)
+{
+  memset(pc, 0, sizeof *pc);
+  if (!thick)
+    band = 0;
+  pc->kl = 2 + band;
+  pc->ku = 1 + band;
+  pc->ldab = 2 * pc->kl + pc->ku + 1;
+  pc->ab = calloc((size_t)pc->ldab * n, sizeof(double));
+  pc->ipiv = calloc(n, sizeof(int));
+  pc->col_c = calloc(n, sizeof(double));
+  if (!pc->ab || !pc->ipiv || !pc->col_c) {
+    ehl_precond_free(pc);
+    return EHL_ENOMEM;
+  }
+  return EHL_SUCCESS;
+}
+
+void ehl_precond_free(ehl_precond *pc)
+{
+  free(pc->ab);
+  free(pc->ipiv);
+  free(pc->col_c);
+  memset(pc, 0, sizeof *pc);
+}
+
+/* Entry (i, j) of the band (0-based, dgbtrf layout with kl extra rows). */
+static double *band_at(ehl_precond *pc, size_t i, size_t j)
+{
+  return &pc->ab[(size_t)(pc->kl + pc->ku) + i - j + j * (size_t)pc->ldab];
+}
+
+static void add_entry(ehl_precond *pc, size_t n, long i, long j, double v)
+{
+  if (j < 0 || j >= (long)n || i - j > pc->kl || j - i > pc->ku)
+    return;
+  *band_at(pc, (size_t)i, (size_t)j) += v;
+}
+
+int ehl_precond_setup(ehl_solver *s, const double *u)
+{
+  ehl_precond *pc = &s->pc;
+  size_t n = s->n;
+  const double *p = u;
+  double dx = s->dx, Lam = s->Lambda, scale = 1.0 / (Lam * dx);
+  int band = pc->ku - 1, thick = s->conv != NULL;
+  lapack_int info;
+
+  if (!s->hj_valid) {
+    ehl_film(s, p, u[n], s->deltaj, s->hj);
+    s->hj_valid = 1;
+  }
+  const double *h = s->hj;
+  memset(pc->ab, 0, sizeof(double) * (size_t)pc->ldab * n);
+  memset(pc->col_c, 0, sizeof(double) * n);
+  add_entry(pc, n, 0, 0, 1.0);
+  add_entry(pc, n, (long)n - 1, (long)n - 1, 1.0);
+  {
+    double pL, pR, dL, dR; /* the far-field boundary values depend on c */
+    ehl_boundary_pressure(s, Lam, u[n], &pL, &pR, &dL, &dR);
+    pc->col_c[0] = -dL;
+    pc->col_c[n - 1] = -dR;
+  }
+
+  for (size_t i = 1; i + 1 < n; i++) {
+    double Fh[4] = {0, 0, 0, 0}; /* d F_i / d h_{i-2 .. i+1} */
+    double a[3], b[3], gR, gL, H3R, H3L;
+    gR = (p[i + 1] - p[i]) / dx;
+    gL = (p[i] - p[i - 1]) / dx;
+    H3R = 0.5 * (pow(h[i], 3) + pow(h[i + 1], 3));
+    H3L = 0.5 * (pow(h[i - 1], 3) + pow(h[i], 3));
+    /* Poiseuille part: direct p dependence (tridiagonal) */
+    add_entry(pc, n, (long)i, (long)i + 1, H3R / dx * scale);
+    add_entry(pc, n, (long)i, (long)i - 1, H3L / dx * scale);
+    add_entry(pc, n, (long)i, (long)i, -(H3R + H3L) / dx * scale);
+    /* ... and through h^3 */
+    Fh[3] += 1.5 * h[i + 1] * h[i + 1] * gR * scale;
+    Fh[2] += 1.5 * h[i] * h[i] * (gR - gL) * scale;
+    Fh[1] -= 1.5 * h[i - 1] * h[i - 1] * gL * scale;
+    /* Couette part: -Lambda (hc_i - hc_{i-1}) scale */
+    ehl_face_weights(s->opt.scheme, i, a);
+    ehl_face_weights(s->opt.scheme, i - 1, b);
+    for (int k = 0; k < 3; k++) {
+      Fh[1 + k] -= Lam * a[k] * scale; /* face i touches nodes i-1..i+1 */
+      Fh[k] += Lam * b[k] * scale;     /* face i-1 touches i-2..i      */
+    }
+    if (i < 2)
+      Fh[0] = 0.0; /* node i-2 does not exist (its weight is zero) */
+    for (int k = 0; k < 4; k++) {
+      long m = (long)i - 2 + k;
+      if (Fh[k] == 0.0 || m < 0)
+        continue;
+      s->pc.col_c[i] -= Fh[k]; /* dh/dc = -1 */
+      if (!thick) {
+        add_entry(pc, n, (long)i, m, Fh[k]); /* dh/dp = +1 (W) */
+        continue;
+      }
+      for (long j = m - band; j <= m + band; j++) /* dh/dp = -K near field */
+        if (j >= 0 && j < (long)n)
+          add_entry(pc, n, (long)i, j, -Fh[k] * s->K[labs(m - j)]);
+    }
+  }
+  info = LAPACKE_dgbtrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n,
+                        pc->kl, pc->ku, pc->ab, pc->ldab, pc->ipiv);
+  if (info != 0) {
+    pc->factored = 0;
+    return 1; /* recoverable: KINSOL may retry with a fresh Jacobian */
+  }
+  info = LAPACKE_dgbtrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
+                        1, pc->ab, pc->ldab, pc->ipiv, pc->col_c,
+                        (lapack_int)n);
+  /* Schur pivot of the load row: w . A^{-1} b / load */
+  double sum = 0.5 * (pc->col_c[0] + pc->col_c[n - 1]);
+  for (size_t i = 1; i + 1 < n; i++)
+    sum += pc->col_c[i];
+  pc->schur = sum * dx / s->load;
+  pc->factored = info == 0 && pc->schur != 0 && isfinite(pc->schur);
+  s->pc_setups++;
+  return pc->factored ? 0 : 1;
+}
+
+int ehl_precond_solve(ehl_solver *s, double *v)
+{
+  ehl_precond *pc = &s->pc;
+  size_t n = s->n;
+  double rc = v[n], wz = 0.0, yc;
+  if (!pc->factored)
+    return 1;
+  if (LAPACKE_dgbtrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku, 1,
+                     pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
+    return -1;
+  wz = 0.5 * (v[0] + v[n - 1]);
+  for (size_t i = 1; i + 1 < n; i++)
+    wz += v[i];
+  wz *= s->dx / s->load;
+  yc = (wz - rc) / pc->schur;
+  for (size_t i = 0; i < n; i++)
+    v[i] -= pc->col_c[i] * yc;
+  v[n] = yc;
+  return 0;
+}

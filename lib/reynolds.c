@@ -1,0 +1,363 @@
+/* reynolds.c -- the discrete system: Reynolds flux balance (R), film (E) or
+ * (W), load (L); its exact Jacobian-vector product; the integrals of
+ * FORMULATION.md section 3.
+ *
+ * Unknowns u = (p_0 .. p_{n-1}, c) on a uniform grid.  The flux through
+ * face i (between nodes i and i+1) is
+ *
+ *     Q_i = H3_i (p_{i+1} - p_i) / dx - Lambda hc_i,
+ *     H3_i = (h_i^3 + h_{i+1}^3) / 2,   hc_i = Couette face value,
+ *
+ * and the residual rows are
+ *
+ *     F_0 = p_0 - p_L,  F_{n-1} = p_{n-1} - p_R          (far field)
+ *     F_i = (Q_i - Q_{i-1}) / (Lambda dx),  0 < i < n-1   (R)
+ *     F_n = (Int p dx - load) / load                      (L)
+ *
+ * Far field (opts.farfield): beyond the domain h ~ x^2, so the first
+ * integral gives p' ~ Lambda / x^4 and p ~ -+Lambda / (3 x^3) (FORMULATION.md
+ * sec. 4).  These tails set the boundary values, add their deflection to
+ * (E) and their parts of the load and of A, B, E. */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
+#include "solver_impl.h"
+
+void ehl_face_weights(ehl_scheme scheme, size_t i, double a[3])
+{
+  a[0] = 0.0;
+  a[1] = 0.5; /* central; also the first face, which has one upstream node */
+  a[2] = 0.5;
+  if (scheme == EHL_UPWIND1) {
+    a[1] = 1.0;
+    a[2] = 0.0;
+  } else if (scheme == EHL_UPWIND2 && i >= 1) {
+    /* linear extrapolation from upstream: (3 h_i - h_{i-1}) / 2 */
+    a[0] = -0.5;
+    a[1] = 1.5;
+    a[2] = 0.0;
+  }
+}
+
+static double face_couette(const ehl_solver *s, const double *h, size_t i)
+{
+  double a[3];
+  ehl_face_weights(s->opt.scheme, i, a);
+  return (i >= 1 ? a[0] * h[i - 1] : 0.0) + a[1] * h[i] + a[2] * h[i + 1];
+}
+
+/* F(x, X) = Int_X^inf ln(t - x) t^-3 dt for x <= X:
+ * [ln(X - x) + phi(x/X)] / (2 X^2), phi(y) = (-ln(1-y) - y) / y^2. */
+static double tail_log_integral(double x, double X)
+{
+  double y = x / X, phi = 0.0, yk = 1.0;
+  if (fabs(y) < 0.5) {
+    for (int k = 0; k < 60; k++) { /* 0.5^60 < eps / 1e3 */
+      phi += yk / (k + 2);
+      yk *= y;
+    }
+    return (log(X - x) + phi) / (2 * X * X);
+  }
+  if (X - x <= 0) /* limit y -> 1 of the closed form */
+    return (log(X) - 1.0) / (2 * X * X);
+  return ((1 - 1 / (y * y)) * log(X - x) + log(X) / (y * y) - 1 / y) /
+         (2 * X * X);
+}
+
+void ehl_tail_shape(size_t n, const double *x, double x_min, double x_max,
+                    double *shape)
+{
+  /* (2/pi) Int ln|x - t| p_tail(t) dt for Lambda = 1, p_tail = -+1/(3 t^3) */
+  double XL = -x_min, XR = x_max;
+  for (size_t i = 0; i < n; i++)
+    shape[i] = 2.0 / (3.0 * M_PI) *
+               (tail_log_integral(-x[i], XL) - tail_log_integral(x[i], XR));
+}
+
+/* Far-field pressure at distance X: p = -+Lambda Int_X^inf dx / h^2 with
+ * h = x^2 - c - kappa ln x (kappa = 1 thick: the deflection of the load pi/2
+ * far away; 0 thin), expanded to O(X^-7).  The h_s / h^3 part of the first
+ * integral is O(h_s X^-5) and left out: it is the smaller correction in the
+ * contact scale, and would couple the boundary to the whole flux. */
+static double farfield_magnitude(double X, double c, double kappa,
+                                 double *d_dc)
+{
+  double X2 = X * X, X3 = X2 * X, X5 = X3 * X2, X7 = X5 * X2;
+  if (d_dc)
+    *d_dc = 2 / (5 * X5) + 6 * c / (7 * X7);
+  return 1 / (3 * X3) + (2 * c + kappa * (2 * log(X) + 0.4)) / (5 * X5) +
+         3 * c * c / (7 * X7);
+}
+
+void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
+                           double *p_left, double *p_right, double *dleft_dc,
+                           double *dright_dc)
+{
+  double kappa = s->conv ? 1.0 : 0.0, dl = 0.0, dr = 0.0;
+  double XL = -s->x_min, XR = s->x_max;
+  if (!s->opt.farfield) {
+    *p_left = *p_right = 0.0;
+  } else {
+    *p_left = Lambda * farfield_magnitude(XL, c, kappa, &dl);
+    *p_right = -Lambda * farfield_magnitude(XR, c, kappa, &dr);
+    dl *= Lambda;
+    dr *= -Lambda;
+  }
+  if (dleft_dc)
+    *dleft_dc = s->opt.farfield ? dl : 0.0;
+  if (dright_dc)
+    *dright_dc = s->opt.farfield ? dr : 0.0;
+}
+
+/* Load carried by the two tails (they nearly cancel). */
+static double tail_load(const ehl_solver *s, double Lambda)
+{
+  double XL = -s->x_min, XR = s->x_max;
+  if (!s->opt.farfield)
+    return 0.0;
+  return Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
+}
+
+static double load_integral(const ehl_solver *s, const double *p)
+{
+  double sum = 0.5 * (p[0] + p[s->n - 1]);
+  for (size_t i = 1; i + 1 < s->n; i++)
+    sum += p[i];
+  return sum * s->dx;
+}
+
+void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
+              double *h)
+{
+  size_t n = s->n;
+  if (s->conv) {
+    ehl_conv_apply(s->conv, p, delta);
+    if (s->opt.farfield)
+      for (size_t i = 0; i < n; i++)
+        delta[i] += s->Lambda * s->tail_shape[i];
+  } else {
+    for (size_t i = 0; i < n; i++)
+      delta[i] = -p[i]; /* Winkler: deflection equals pressure (W) */
+  }
+  for (size_t i = 0; i < n; i++)
+    h[i] = s->x2[i] - c - delta[i];
+}
+
+static double face_flux(const ehl_solver *s, const double *p, const double *h,
+                        size_t i)
+{
+  double H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
+  return H3 * (p[i + 1] - p[i]) / s->dx - s->Lambda * face_couette(s, h, i);
+}
+
+int ehl_residual(ehl_solver *s, const double *u, double *F)
+{
+  size_t n = s->n;
+  const double *p = u;
+  double pL, pR, Qprev, scale = 1.0 / (s->Lambda * s->dx);
+  ehl_film(s, p, u[n], s->delta, s->h);
+  for (size_t i = 0; i < n; i++)
+    if (!(s->h[i] > 0))
+      return 1; /* recoverable: KINSOL shortens the step */
+  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, NULL, NULL);
+  F[0] = p[0] - pL;
+  F[n - 1] = p[n - 1] - pR;
+  Qprev = face_flux(s, p, s->h, 0);
+  for (size_t i = 1; i + 1 < n; i++) {
+    double Q = face_flux(s, p, s->h, i);
+    F[i] = (Q - Qprev) * scale - (s->source ? s->source[i] : 0.0);
+    Qprev = Q;
+  }
+  F[n] = (load_integral(s, p) + tail_load(s, s->Lambda) - s->load) / s->load;
+  s->residual_evals++;
+  return 0;
+}
+
+void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
+{
+  size_t n = s->n;
+  const double *p = u, *h = s->hj;
+  double *dh = s->dh, scale = 1.0 / (s->Lambda * s->dx), dQprev = 0.0;
+  if (!s->hj_valid) {
+    ehl_film(s, p, u[n], s->deltaj, s->hj);
+    s->hj_valid = 1;
+  }
+  /* dh = -dc - d(delta) */
+  if (s->conv) {
+    ehl_conv_apply(s->conv, v, s->dtmp);
+    for (size_t i = 0; i < n; i++)
+      dh[i] = -v[n] - s->dtmp[i];
+  } else {
+    for (size_t i = 0; i < n; i++)
+      dh[i] = -v[n] + v[i];
+  }
+  {
+    double pL, pR, dL, dR;
+    ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, &dL, &dR);
+    Jv[0] = v[0] - dL * v[n];
+    Jv[n - 1] = v[n - 1] - dR * v[n];
+  }
+  for (size_t i = 0; i + 1 < n; i++) {
+    double a[3], H3, dH3, g, dQ, dhc;
+    H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
+    dH3 = 1.5 * (h[i] * h[i] * dh[i] + h[i + 1] * h[i + 1] * dh[i + 1]);
+    g = (p[i + 1] - p[i]) / s->dx;
+    ehl_face_weights(s->opt.scheme, i, a);
+    dhc = (i >= 1 ? a[0] * dh[i - 1] : 0.0) + a[1] * dh[i] + a[2] * dh[i + 1];
+    dQ = dH3 * g + H3 * (v[i + 1] - v[i]) / s->dx - s->Lambda * dhc;
+    if (i >= 1)
+      Jv[i] = (dQ - dQprev) * scale;
+    dQprev = dQ;
+  }
+  Jv[n] = load_integral(s, v) / s->load;
+  s->jv_evals++;
+}
+
+double ehl_relative_residual(ehl_solver *s, const double *u)
+{
+  size_t n = s->n;
+  const double *p = u, *h = s->h;
+  double pL, pR, worst, pmax = 0.0, prev_Q = 0.0, prev_mag = 0.0;
+  ehl_film(s, p, u[n], s->delta, s->h);
+  for (size_t i = 0; i < n; i++) {
+    if (!(h[i] > 0) || !isfinite(p[i]))
+      return INFINITY;
+    pmax = fmax(pmax, fabs(p[i]));
+  }
+  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, NULL, NULL);
+  worst = fmax(fabs(p[0] - pL), fabs(p[n - 1] - pR)) / fmax(pmax, 1e-300);
+  /* each cell: flux imbalance relative to the size of the flux terms */
+  for (size_t i = 0; i + 1 < n; i++) {
+    double H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
+    double pois = H3 * (p[i + 1] - p[i]) / s->dx;
+    double cou = s->Lambda * face_couette(s, h, i);
+    double Q = pois - cou, mag = fabs(pois) + fabs(cou);
+    if (i >= 1) {
+      double src = s->source ? s->source[i] * s->Lambda * s->dx : 0.0;
+      worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag));
+    }
+    prev_Q = Q;
+    prev_mag = mag;
+  }
+  worst = fmax(worst, fabs(load_integral(s, p) + tail_load(s, s->Lambda) -
+                           s->load) / s->load);
+  return isfinite(worst) ? worst : INFINITY;
+}
+
+/* Vertex of the parabola through (x_{i-1..i+1}, f); returns f there. */
+static double parabola_vertex(const double *x, const double *f, size_t i,
+                              double dx, double *xv)
+{
+  double a = 0.5 * (f[i + 1] - 2 * f[i] + f[i - 1]) / (dx * dx);
+  double b = 0.5 * (f[i + 1] - f[i - 1]) / dx;
+  double t = a != 0 ? -b / (2 * a) : 0.0;
+  if (fabs(t) > dx)
+    t = 0.0;
+  *xv = x[i] + t;
+  return f[i] + b * t + a * t * t;
+}
+
+/* Quadratic interpolation of f at x0 from the nearest three nodes. */
+static double interp_at(const ehl_solver *s, const double *f, double x0)
+{
+  double t = (x0 - s->x_min) / s->dx;
+  size_t i = (size_t)floor(t + 0.5);
+  if (i < 1)
+    i = 1;
+  if (i > s->n - 2)
+    i = s->n - 2;
+  t -= (double)i;
+  return f[i] + 0.5 * t * (f[i + 1] - f[i - 1]) +
+         0.5 * t * t * (f[i + 1] - 2 * f[i] + f[i - 1]);
+}
+
+/* The tails of A, B and E beyond distance X (FORMULATION.md sec. 4): in
+ * the far field h = x^2 - c - kappa ln x and p' = Lambda (h - h_s) / h^3.
+ * Integrated by GSL's QAGIU; E by parts from the boundary value p_X. */
+typedef struct {
+  double c, kappa, hs;
+  int what; /* 0: (h - h_s)/h^2 (A), 1: 1/h (B), 2: x^2/2 (h - h_s)/h^3 */
+} tail_params;
+
+static double tail_integrand(double x, void *data)
+{
+  const tail_params *t = data;
+  double h = x * x - t->c - t->kappa * log(x);
+  if (t->what == 0)
+    return (h - t->hs) / (h * h);
+  if (t->what == 1)
+    return 1 / h;
+  return 0.5 * x * x * (h - t->hs) / (h * h * h);
+}
+
+static void far_tails(const ehl_solver *s, double c, double hs, double X,
+                      double p_X, int right, double *A, double *B, double *E,
+                      gsl_integration_workspace *w)
+{
+  tail_params t = {c, s->conv ? 1.0 : 0.0, hs, 0};
+  gsl_function f = {tail_integrand, &t};
+  double val[3], err, Lam = s->Lambda;
+  for (t.what = 0; t.what < 3; t.what++)
+    if (gsl_integration_qagiu(&f, X, 0.0, 1e-12, w->limit, w, &val[t.what],
+                              &err) != GSL_SUCCESS)
+      val[t.what] = NAN; /* reported as a failure upstream */
+  *A += Lam * val[0];
+  *B += Lam * val[1];
+  /* right: Int x p = -X^2/2 p_X - Lambda Int x^2/2 g; left: +X^2/2 p_X - ... */
+  *E += (right ? -0.5 : 0.5) * X * X * p_X - Lam * val[2];
+}
+
+void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
+{
+  size_t n = s->n, imin = 1, imax = 1;
+  const double *p = u, *x = s->x;
+  double *h = s->h, A = 0, B = 0, E = 0, Lam = s->Lambda, dx = s->dx;
+  double XL = -s->x_min, XR = s->x_max, Qmin = INFINITY, Qmax = -INFINITY;
+  ehl_film(s, p, u[n], s->delta, h);
+  for (size_t i = 0; i + 1 < n; i++) {
+    double Q = face_flux(s, p, h, i);
+    A += 0.5 * (h[i] + h[i + 1]) * (p[i + 1] - p[i]);
+    B += 0.5 * dx * Lam * (1 / h[i] + 1 / h[i + 1]);
+    E += dx * (x[i] * (2 * p[i] + p[i + 1]) + x[i + 1] * (p[i] + 2 * p[i + 1])) /
+         6;
+    Qmin = fmin(Qmin, Q);
+    Qmax = fmax(Qmax, Q);
+  }
+  if (s->opt.farfield) {
+    double pL, pR, hs = -face_flux(s, p, h, n - 2) / Lam;
+    gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+    ehl_boundary_pressure(s, Lam, u[n], &pL, &pR, NULL, NULL);
+    if (w) {
+      far_tails(s, u[n], hs, XL, pL, 0, &A, &B, &E, w);
+      far_tails(s, u[n], hs, XR, pR, 1, &A, &B, &E, w);
+      gsl_integration_workspace_free(w);
+    } else {
+      A = B = E = NAN;
+    }
+  }
+  for (size_t i = 1; i + 1 < n; i++) {
+    if (h[i] < h[imin])
+      imin = i;
+    if (p[i] > p[imax])
+      imax = i;
+  }
+  memset(res, 0, sizeof *res);
+  res->substrate = s->opt.substrate;
+  res->Lambda = Lam;
+  res->c.value = u[n];
+  res->A.value = A;
+  res->B.value = B;
+  res->E.value = E;
+  res->h_min.value = parabola_vertex(x, h, imin, dx, &res->x_h_min.value);
+  res->p_max.value = parabola_vertex(x, p, imax, dx, &res->x_p_max.value);
+  res->h0.value = interp_at(s, h, 0.0);
+  res->load_error =
+      fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;
+  res->flux_error = (Qmax - Qmin) / fmax(fabs(Qmax), fabs(Qmin));
+  res->x_min = s->x_min;
+  res->x_max = s->x_max;
+  res->n = n;
+}

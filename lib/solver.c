@@ -1,0 +1,411 @@
+/* solver.c -- the solver object: create / solve / free, and the KINSOL glue.
+ *
+ * Jacobian-free Newton-Krylov: KINSOL with SPGMR, right-preconditioned by the
+ * banded near-field Jacobian of precond.c, with the exact J*v of reynolds.c
+ * (one FFT convolution per product) and a line search that backs off when a
+ * trial step makes the film negative (the residual returns > 0 then). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <kinsol/kinsol.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include "solver_impl.h"
+
+#define CHECK(cond, status, ...)                                             \
+  do {                                                                       \
+    if (!(cond)) {                                                           \
+      rc = ehl_fail(s, (status), __VA_ARGS__);                               \
+      goto fail;                                                             \
+    }                                                                        \
+  } while (0)
+
+static double now_s(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* ---- KINSOL callbacks ---------------------------------------------------- */
+
+static int kin_func(N_Vector u, N_Vector F, void *data)
+{
+  return ehl_residual(data, N_VGetArrayPointer(u), N_VGetArrayPointer(F));
+}
+
+static int kin_jtimes(N_Vector v, N_Vector Jv, N_Vector u, booleantype *new_u,
+                      void *data)
+{
+  ehl_solver *s = data;
+  if (*new_u) {
+    s->hj_valid = 0;
+    *new_u = SUNFALSE;
+  }
+  ehl_jtimes(s, N_VGetArrayPointer(u), N_VGetArrayPointer(v),
+             N_VGetArrayPointer(Jv));
+  return 0;
+}
+
+static int kin_psetup(N_Vector u, N_Vector uscale, N_Vector fval,
+                      N_Vector fscale, void *data)
+{
+  ehl_solver *s = data;
+  (void)uscale;
+  (void)fval;
+  (void)fscale;
+  s->hj_valid = 0;
+  return ehl_precond_setup(s, N_VGetArrayPointer(u));
+}
+
+static int kin_psolve(N_Vector u, N_Vector uscale, N_Vector fval,
+                      N_Vector fscale, N_Vector v, void *data)
+{
+  (void)u;
+  (void)uscale;
+  (void)fval;
+  (void)fscale;
+  return ehl_precond_solve(data, N_VGetArrayPointer(v));
+}
+
+static void kin_errhandler(int error_code, const char *module,
+                           const char *function, char *msg, void *data)
+{
+  ehl_solver *s = data;
+  (void)module;
+  if (error_code < 0)
+    snprintf(s->errmsg, sizeof s->errmsg, "KINSOL %s: %s", function, msg);
+}
+
+/* ---- domain ------------------------------------------------------------- */
+
+/* The horizontal length max(1, sqrt|c|), with c estimated from the
+ * large-Lambda laws of FORMULATION.md sec. 4 (they overestimate |c| below
+ * Lambda ~ 10, where the length is 1 anyway). */
+static double horizontal_length(ehl_substrate sub, double Lambda)
+{
+  double c = sub == EHL_THICK ? pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3)
+                              : pow(M_PI / 128, 2.0 / 7) * pow(Lambda, 4.0 / 7);
+  return fmax(1.0, sqrt(c));
+}
+
+static int options_valid(const ehl_options *o)
+{
+  return (o->substrate == EHL_THICK || o->substrate == EHL_THIN) &&
+         o->n >= 8 && o->n <= ((size_t)1 << 26) && isfinite(o->x_min) &&
+         isfinite(o->x_max) && o->domain_factor >= 2 &&
+         o->domain_factor <= 1e3 && o->rtol > 0 && o->rtol < 1 &&
+         o->max_newton > 0 && o->krylov_dim > 0 && o->precond_band >= -1 &&
+         (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
+          o->scheme == EHL_UPWIND1);
+}
+
+/* ---- create / free ------------------------------------------------------ */
+
+int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
+                      ehl_solver **out)
+{
+  ehl_options o;
+  ehl_solver *s = NULL;
+  int rc = EHL_SUCCESS, thick, retval;
+  size_t n;
+
+  if (!out)
+    return EHL_EINVAL;
+  *out = NULL;
+  if (opts)
+    o = *opts;
+  else
+    ehl_options_default(&o);
+  if (o.n == 0)
+    o.n = 4096;
+  if (!options_valid(&o) || !(Lambda_hint > 0) || !isfinite(Lambda_hint))
+    return EHL_EINVAL;
+  if ((o.x_min != 0 || o.x_max != 0) && !(o.x_min < -1 && o.x_max > 1))
+    return EHL_EINVAL; /* the domain must contain the contact */
+
+  s = calloc(1, sizeof *s);
+  if (!s)
+    return EHL_ENOMEM;
+  s->opt = o;
+  n = s->n = o.n;
+  thick = o.substrate == EHL_THICK;
+  s->load = thick ? M_PI / 2 : 4.0 / 3;
+  if (o.x_min == 0 && o.x_max == 0) {
+    double X = o.domain_factor * horizontal_length(o.substrate, Lambda_hint);
+    s->x_min = -X;
+    s->x_max = X;
+  } else {
+    s->x_min = o.x_min;
+    s->x_max = o.x_max;
+  }
+  s->dx = (s->x_max - s->x_min) / (double)(n - 1);
+  s->Lambda = Lambda_hint;
+
+  s->x = malloc(n * sizeof(double));
+  s->x2 = malloc(n * sizeof(double));
+  s->tail_shape = malloc(n * sizeof(double));
+  s->delta = malloc(n * sizeof(double));
+  s->h = malloc(n * sizeof(double));
+  s->deltaj = malloc(n * sizeof(double));
+  s->hj = malloc(n * sizeof(double));
+  s->dh = malloc(n * sizeof(double));
+  s->dtmp = malloc(n * sizeof(double));
+  CHECK(s->x && s->x2 && s->tail_shape && s->delta && s->h && s->deltaj &&
+            s->hj && s->dh && s->dtmp,
+        EHL_ENOMEM, "cannot allocate %zu-point grid", n);
+  for (size_t i = 0; i < n; i++) {
+    s->x[i] = s->x_min + (double)i * s->dx;
+    s->x2[i] = s->x[i] * s->x[i];
+  }
+  s->x[n - 1] = s->x_max;
+  ehl_tail_shape(n, s->x, s->x_min, s->x_max, s->tail_shape);
+
+  if (thick) {
+    rc = ehl_conv_create(n, s->dx, o.fftw_flags, &s->conv);
+    CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", n);
+    s->K = ehl_conv_coefficients(s->conv);
+  }
+  rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
+                         thick);
+  CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the preconditioner");
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+  retval = SUNContext_Create(SUN_COMM_NULL, &s->ctx);
+#else
+  retval = SUNContext_Create(NULL, &s->ctx);
+#endif
+  CHECK(retval == 0, EHL_EEXTERNAL, "SUNContext_Create failed");
+  s->u = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
+  s->uscale = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
+  s->fscale = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
+  s->usave = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
+  s->uprev = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
+  CHECK(s->u && s->uscale && s->fscale && s->usave && s->uprev, EHL_ENOMEM,
+        "cannot allocate KINSOL vectors");
+  N_VConst(0.0, s->u);
+  s->kmem = KINCreate(s->ctx);
+  CHECK(s->kmem, EHL_EEXTERNAL, "KINCreate failed");
+  retval = KINInit(s->kmem, kin_func, s->u);
+  retval |= KINSetUserData(s->kmem, s);
+  retval |= KINSetErrHandlerFn(s->kmem, kin_errhandler, s);
+  s->ls = SUNLinSol_SPGMR(s->u, o.precond_band >= 0 || !thick ? SUN_PREC_RIGHT
+                                                             : SUN_PREC_NONE,
+                          o.krylov_dim, s->ctx);
+  CHECK(s->ls, EHL_EEXTERNAL, "SUNLinSol_SPGMR failed");
+  retval |= KINSetLinearSolver(s->kmem, s->ls, NULL);
+  if (o.exact_jv)
+    retval |= KINSetJacTimesVecFn(s->kmem, kin_jtimes);
+  if (o.precond_band >= 0 || !thick)
+    retval |= KINSetPreconditioner(s->kmem, kin_psetup, kin_psolve);
+  retval |= KINSetMaxSetupCalls(s->kmem, 1);
+  retval |= KINSetNumMaxIters(s->kmem, o.max_newton);
+  retval |= KINSetScaledStepTol(s->kmem, 1e-15);
+  retval |= KINSetMaxNewtonStep(s->kmem, 1e6 * (double)n);
+  CHECK(retval == 0, EHL_EEXTERNAL, "KINSOL configuration failed");
+  *out = s;
+  return EHL_SUCCESS;
+fail:
+  ehl_solver_free(s);
+  return rc;
+}
+
+void ehl_solver_free(ehl_solver *s)
+{
+  if (!s)
+    return;
+  if (s->kmem)
+    KINFree(&s->kmem);
+  if (s->ls)
+    SUNLinSolFree(s->ls);
+  if (s->u)
+    N_VDestroy(s->u);
+  if (s->uscale)
+    N_VDestroy(s->uscale);
+  if (s->fscale)
+    N_VDestroy(s->fscale);
+  if (s->usave)
+    N_VDestroy(s->usave);
+  if (s->uprev)
+    N_VDestroy(s->uprev);
+  if (s->ctx)
+    SUNContext_Free(&s->ctx);
+  ehl_conv_free(s->conv);
+  ehl_precond_free(&s->pc);
+  free(s->x);
+  free(s->x2);
+  free(s->tail_shape);
+  free(s->delta);
+  free(s->h);
+  free(s->deltaj);
+  free(s->hj);
+  free(s->dh);
+  free(s->dtmp);
+  free(s->source);
+  free(s);
+}
+
+/* ---- solve -------------------------------------------------------------- */
+
+/* KINSOL's scaling: each flux row by the size of its flux terms at the
+ * starting point, so that ||fscale F||_inf is a relative flux imbalance. */
+static int set_scaling(ehl_solver *s)
+{
+  size_t n = s->n;
+  double *u = N_VGetArrayPointer(s->u), *fs = N_VGetArrayPointer(s->fscale);
+  double *us = N_VGetArrayPointer(s->uscale), pmax = 1e-3, prev = 0.0;
+  const double *h = s->h;
+  ehl_film(s, u, u[n], s->delta, s->h);
+  for (size_t i = 0; i < n; i++) {
+    if (!(h[i] > 0))
+      return 1;
+    pmax = fmax(pmax, fabs(u[i]));
+  }
+  for (size_t i = 0; i + 1 < n; i++) {
+    double a[3], H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
+    double mag, hc;
+    ehl_face_weights(s->opt.scheme, i, a);
+    hc = (i >= 1 ? a[0] * h[i - 1] : 0.0) + a[1] * h[i] + a[2] * h[i + 1];
+    mag = fabs(H3 * (u[i + 1] - u[i]) / s->dx) + s->Lambda * fabs(hc);
+    if (i >= 1)
+      fs[i] = s->Lambda * s->dx / (mag + prev);
+    prev = mag;
+  }
+  fs[0] = fs[n - 1] = 1.0 / pmax;
+  fs[n] = 1.0;
+  for (size_t i = 0; i < n; i++)
+    us[i] = 1.0 / pmax;
+  us[n] = 1.0 / fmax(1.0, fabs(u[n]));
+  return 0;
+}
+
+int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
+{
+  double t0 = now_s(), resid = INFINITY;
+  long nni = 0, nli = 0;
+  int flag = 0, rc;
+  if (!s || !res || !(Lambda > 0) || !isfinite(Lambda) || !isfinite(T))
+    return EHL_EINVAL;
+  s->errmsg[0] = '\0';
+  N_VScale(1.0, s->u, s->usave);
+  s->Lambda = Lambda;
+  if (!s->have_solution)
+    ehl_initial_guess(s, Lambda, N_VGetArrayPointer(s->u));
+
+  for (int attempt = 0; attempt < 3; attempt++) {
+    long it = 0, li = 0;
+    if (set_scaling(s)) {
+      flag = KIN_FIRST_SYSFUNC_ERR;
+      break;
+    }
+    KINSetFuncNormTol(s->kmem, 0.1 * s->opt.rtol);
+    flag = KINSol(s->kmem, s->u, KIN_LINESEARCH, s->uscale, s->fscale);
+    KINGetNumNonlinSolvIters(s->kmem, &it);
+    KINGetNumLinIters(s->kmem, &li);
+    nni += it;
+    nli += li;
+    resid = ehl_relative_residual(s, N_VGetArrayPointer(s->u));
+    if (resid <= s->opt.rtol || flag < 0)
+      break;
+  }
+  s->newton_iters = nni;
+  s->krylov_iters = nli;
+  s->kinsol_flag = flag;
+  if (!(resid <= s->opt.rtol)) {
+    char kin[sizeof s->errmsg];
+    memcpy(kin, s->errmsg, sizeof kin);
+    N_VScale(1.0, s->usave, s->u); /* restore the previous state */
+    if (s->have_solution)
+      s->Lambda = s->sol_Lambda;
+    rc = flag == KIN_FIRST_SYSFUNC_ERR ? EHL_ERESIDUAL
+         : flag == KIN_LINSOLV_NO_RECOVERY || flag == KIN_LSETUP_FAIL ||
+                 flag == KIN_LSOLVE_FAIL
+             ? EHL_ELINSOLVE
+             : EHL_ENOCONV;
+    memset(res, 0, sizeof *res);
+    res->Lambda = Lambda;
+    res->T = T;
+    res->residual = resid;
+    res->newton_iterations = (int)nni;
+    res->krylov_iterations = (int)nli;
+    res->n = s->n;
+    res->wall_s = now_s() - t0;
+    ehl_fail(s, rc,
+             "no convergence at Lambda = %g on n = %zu: residual %.2e > %.1e "
+             "after %ld Newton steps (KINSOL flag %d%s%.120s)",
+             Lambda, s->n, resid, s->opt.rtol, nni, flag, kin[0] ? "; " : "",
+             kin);
+    snprintf(res->message, sizeof res->message, "%s", s->errmsg);
+    if (s->opt.verbose)
+      fprintf(stderr, "ehl: %s\n", s->errmsg);
+    return rc;
+  }
+  ehl_quantities(s, N_VGetArrayPointer(s->u), res);
+  ehl_apply_torque(res, T);
+  res->converged = 1;
+  res->residual = resid;
+  res->newton_iterations = (int)nni;
+  res->krylov_iterations = (int)nli;
+  res->wall_s = now_s() - t0;
+  s->have_solution = 1;
+  s->sol_Lambda = Lambda;
+  if (s->opt.verbose)
+    fprintf(stderr,
+            "ehl: Lambda %-10.4g n %-7zu c %-14.10g Newton %3ld Krylov %4ld "
+            "residual %.1e\n",
+            Lambda, s->n, res->c.value, nni, nli, resid);
+  return EHL_SUCCESS;
+}
+
+int ehl_solver_profile(const ehl_solver *s, double *x, double *p, double *h,
+                       double *delta)
+{
+  ehl_solver *w = (ehl_solver *)s; /* the film is recomputed in work arrays */
+  const double *u;
+  if (!s)
+    return EHL_EINVAL;
+  u = N_VGetArrayPointer(s->u);
+  ehl_film(w, u, u[s->n], w->delta, w->h);
+  for (size_t i = 0; i < s->n; i++) {
+    if (x)
+      x[i] = s->x[i];
+    if (p)
+      p[i] = u[i];
+    if (h)
+      h[i] = s->h[i];
+    if (delta)
+      delta[i] = s->delta[i];
+  }
+  return EHL_SUCCESS;
+}
+
+size_t ehl_solver_size(const ehl_solver *s) { return s ? s->n : 0; }
+
+const char *ehl_solver_last_error(const ehl_solver *s)
+{
+  return s ? s->errmsg : "";
+}
+
+int ehl_solver_set_source(ehl_solver *s, const double *source)
+{
+  free(s->source);
+  s->source = NULL;
+  if (!source)
+    return EHL_SUCCESS;
+  s->source = malloc(s->n * sizeof(double));
+  if (!s->source)
+    return EHL_ENOMEM;
+  memcpy(s->source, source, s->n * sizeof(double));
+  return EHL_SUCCESS;
+}
+
+double *ehl_solver_state(ehl_solver *s)
+{
+  s->have_solution = 1; /* the caller writes a starting state */
+  s->have_prev = 0;
+  s->sol_Lambda = s->Lambda;
+  return N_VGetArrayPointer(s->u);
+}

@@ -1,0 +1,110 @@
+/* solver_impl.h -- the solver object and the internal interfaces between
+ * reynolds.c (residual, J*v, integrals), precond.c (banded preconditioner),
+ * solver.c (KINSOL glue), continuation.c and estimate.c. */
+#ifndef EHL_SOLVER_IMPL_H
+#define EHL_SOLVER_IMPL_H
+
+#include <stddef.h>
+
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_linearsolver.h>
+
+#include "ehl.h"
+#include "kernel.h"
+
+/* The banded preconditioner of precond.c. */
+typedef struct {
+  int kl, ku, ldab;   /* LAPACK band storage (dgbtrf layout)         */
+  double *ab;         /* ldab x n, column major                      */
+  int *ipiv;
+  double *col_c;      /* A^{-1} (dF/dc) for the bordered solve       */
+  double schur;       /* w . A^{-1} (dF/dc): the bordered pivot      */
+  int factored;
+} ehl_precond;
+
+struct ehl_solver {
+  ehl_options opt;
+  size_t n;            /* grid points; unknowns are p[0..n-1] and c   */
+  double x_min, x_max, dx;
+  double load;         /* pi/2 (thick) or 4/3 (thin), eq. L           */
+  double *x;           /* nodes                                        */
+  double *x2;          /* x^2                                          */
+  double *tail_shape;  /* deflection of the unit far-field tails       */
+
+  /* Work arrays of the residual (state of the last evaluation). */
+  double *delta, *h;   /* at the last residual evaluation            */
+  double *deltaj, *hj; /* at the point J*v and the preconditioner use */
+  double *dh, *dtmp;   /* J*v work                                     */
+  int hj_valid;
+  double *source;      /* manufactured source of (R), NULL normally   */
+
+  ehl_conv *conv;      /* NULL for the thin coating                    */
+  const double *K;     /* influence coefficients (thick)               */
+
+  double Lambda;       /* Lambda of the current residual               */
+  int have_solution;   /* state holds a converged solution             */
+  double sol_Lambda;   /* its Lambda                                   */
+
+  /* KINSOL */
+  SUNContext ctx;
+  void *kmem;
+  N_Vector u, uscale, fscale, usave;
+  N_Vector uprev;      /* the solution before the current one          */
+  double prev_Lambda;  /* its Lambda                                   */
+  int have_prev;
+  SUNLinearSolver ls;
+  int kinsol_flag;
+
+  ehl_precond pc;
+
+  /* statistics of the last solve */
+  long newton_iters, krylov_iters, residual_evals, jv_evals, pc_setups;
+  char errmsg[256];
+};
+
+/* status.c */
+int ehl_fail(ehl_solver *s, int status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* reynolds.c: eq. (R), (E)/(W), (L) on the grid. */
+int ehl_residual(ehl_solver *s, const double *u, double *F);
+void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv);
+void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
+                           double *p_left, double *p_right, double *dleft_dc,
+                           double *dright_dc);
+void ehl_tail_shape(size_t n, const double *x, double x_min, double x_max,
+                    double *shape);
+/* Film h = x^2 - c - delta(p) (eq. E or W); fills delta and h. */
+void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
+              double *h);
+/* Couette face weights: face i (between nodes i and i+1) carries
+ * Lambda * (a[0] h[i-1] + a[1] h[i] + a[2] h[i+1]). */
+void ehl_face_weights(ehl_scheme scheme, size_t i, double a[3]);
+/* Relative residual per cell and load, max norm (the convergence test). */
+double ehl_relative_residual(ehl_solver *s, const double *u);
+/* Fill the quantities of res from the state u (no error bars). */
+void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res);
+
+/* Tests only: F_i -= source[i] in the flux rows (manufactured solutions:
+ * source[i] = Q'(x_i) / Lambda of the exact solution).  NULL removes it;
+ * the array is copied. */
+int ehl_solver_set_source(ehl_solver *s, const double *source);
+/* Tests only: the state vector (n + 1 values: p, c), to read or to write a
+ * starting state (the next ehl_solve starts from it). */
+double *ehl_solver_state(ehl_solver *s);
+
+/* precond.c */
+int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick);
+void ehl_precond_free(ehl_precond *pc);
+int ehl_precond_setup(ehl_solver *s, const double *u);
+int ehl_precond_solve(ehl_solver *s, double *v);
+
+/* continuation.c: initial guesses and the state of another grid. */
+void ehl_initial_guess(ehl_solver *s, double Lambda, double *u);
+int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src);
+
+#endif /* EHL_SOLVER_IMPL_H */

@@ -1,0 +1,67 @@
+/* status.c -- status texts, the failure hook, version and default options. */
+#include <fftw3.h>
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "ehl_version.h"
+#include "solver_impl.h"
+
+/* One table keeps codes and texts in step (the SUNDIALS X-macro idea). */
+#define EHL_STATUS_TABLE(ENTRY)                                              \
+  ENTRY(EHL_SUCCESS, "success")                                              \
+  ENTRY(EHL_EINVAL, "invalid argument (out of range, NaN or inf)")           \
+  ENTRY(EHL_ENOMEM, "out of memory")                                         \
+  ENTRY(EHL_EIO, "file cannot be written")                                   \
+  ENTRY(EHL_ENOCONV, "Newton iteration did not converge")                    \
+  ENTRY(EHL_ELINSOLVE, "linear solver or preconditioner failed")             \
+  ENTRY(EHL_ERESIDUAL, "residual undefined (film thickness h <= 0)")         \
+  ENTRY(EHL_EEXTERNAL, "FFTW, KINSOL or LAPACKE error")                      \
+  ENTRY(EHL_EACCURACY, "requested accuracy not reached within the grid limit")
+
+const char *ehl_strerror(int status)
+{
+#define EHL_STATUS_CASE(code, text)                                          \
+  case code:                                                                 \
+    return text;
+  switch (status) {
+    EHL_STATUS_TABLE(EHL_STATUS_CASE)
+  default:
+    return "unknown status code";
+  }
+#undef EHL_STATUS_CASE
+}
+
+const char *ehl_version(void) { return EHL_VERSION_STRING; }
+
+/* Every failure with a detail passes here: one breakpoint catches them all
+ * (the idea of gsl_error). */
+int ehl_fail(ehl_solver *s, int status, const char *fmt, ...)
+{
+  if (s) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->errmsg, sizeof s->errmsg, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+void ehl_options_default(ehl_options *opts)
+{
+  opts->substrate = EHL_THICK;
+  opts->n = 0;
+  opts->x_min = 0.0;
+  opts->x_max = 0.0;
+  opts->domain_factor = 16.0;
+  opts->tol = 1e-6;
+  opts->scheme = EHL_UPWIND2;
+  opts->farfield = 1;
+  opts->rtol = 1e-10;
+  opts->max_newton = 50;
+  opts->krylov_dim = 40;
+  opts->precond_band = 8;
+  opts->exact_jv = 1;
+  opts->max_n = (size_t)1 << 20;
+  opts->fftw_flags = FFTW_ESTIMATE;
+  opts->verbose = 0;
+}

@@ -1,0 +1,200 @@
+/* t-reynolds.c -- the discrete system against manufactured solutions, the
+ * exact J*v against finite differences (Taylor test), the preconditioner
+ * against the exact Jacobian where its band covers everything. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "solver_impl.h"
+#include "tap.h"
+
+#define LAMBDA_MMS 0.5
+#define C_MMS 0.3
+
+/* Manufactured thin-coating solution: p = P exp(-x^2) with load 4/3,
+ * h = x^2 - c + p (W); the source is Q'(x) / Lambda with Q = h^3 p' - L h. */
+static double mms_p(double x) { return 4.0 / 3 / sqrt(M_PI) * exp(-x * x); }
+
+static double mms_source(double x)
+{
+  double p = mms_p(x), dp = -2 * x * p, d2p = (4 * x * x - 2) * p;
+  double h = x * x - C_MMS + p, dh = 2 * x + dp;
+  return (3 * h * h * dh * dp + h * h * h * d2p - LAMBDA_MMS * dh) / LAMBDA_MMS;
+}
+
+static ehl_solver *mms_solver(size_t n)
+{
+  ehl_options o;
+  ehl_solver *s = NULL;
+  double *src = malloc(n * sizeof(double));
+  ehl_options_default(&o);
+  o.substrate = EHL_THIN;
+  o.farfield = 0; /* the Gaussian is 1e-16 at the ends */
+  o.n = n;
+  o.x_min = -6;
+  o.x_max = 6;
+  if (ehl_solver_create(&o, LAMBDA_MMS, &s) != EHL_SUCCESS)
+    return NULL;
+  for (size_t i = 0; i < n; i++)
+    src[i] = mms_source(s->x[i]);
+  ehl_solver_set_source(s, src);
+  s->Lambda = LAMBDA_MMS;
+  free(src);
+  return s;
+}
+
+static void test_mms_residual_and_solve(void)
+{
+  size_t sizes[] = {401, 801, 1601, 3201};
+  double res_err[4], c_err[4], p_err[4];
+  for (int k = 0; k < 4; k++) {
+    size_t n = sizes[k];
+    ehl_solver *s = mms_solver(n);
+    double *u, *F = malloc((n + 1) * sizeof(double)), worst = 0.0;
+    ehl_result r;
+    u = ehl_solver_state(s);
+    for (size_t i = 0; i < n; i++)
+      u[i] = mms_p(s->x[i]);
+    u[n] = C_MMS;
+    ehl_residual(s, u, F);
+    /* rows i >= 3: node 1 sees the switch from the central first face to
+     * the upwind faces, a one-node O(dx) truncation that does not reduce
+     * the global order (the solve below shows order 2) */
+    for (size_t i = 3; i + 1 < n; i++)
+      worst = fmax(worst, fabs(F[i]));
+    res_err[k] = worst;
+    /* solve from a perturbed start */
+    for (size_t i = 0; i < n; i++)
+      u[i] *= 1 + 0.1 * exp(-u[i]);
+    u[n] = C_MMS + 0.05;
+    ok(ehl_solve(s, LAMBDA_MMS, 0.0, &r) == EHL_SUCCESS,
+       "thin MMS n=%zu: Newton converges (residual %.1e, %d Newton steps)", n,
+       r.residual, r.newton_iterations);
+    c_err[k] = fabs(u[n] - C_MMS);
+    p_err[k] = 0.0;
+    for (size_t i = 0; i < n; i++)
+      p_err[k] = fmax(p_err[k], fabs(u[i] - mms_p(s->x[i])));
+    diag("n=%zu truncation %.3e  |c-c*| %.3e  max|p-p*| %.3e", n, res_err[k],
+         c_err[k], p_err[k]);
+    free(F);
+    ehl_solver_free(s);
+  }
+  for (int k = 1; k < 4; k++) {
+    double oc = log2(c_err[k - 1] / c_err[k]), op = log2(p_err[k - 1] / p_err[k]);
+    double ot = log2(res_err[k - 1] / res_err[k]);
+    ok(ot > 1.8 && ot < 2.3,
+       "thin MMS residual at the exact solution: order %.3f in [1.8, 2.3] "
+       "(second-order flux form, n=%zu)", ot, sizes[k]);
+    ok(oc > 1.8 && oc < 2.3,
+       "thin MMS solve: order of c %.3f in [1.8, 2.3] (n=%zu)", oc, sizes[k]);
+    ok(op > 1.8 && op < 2.3,
+       "thin MMS solve: order of max|p - p*| %.3f in [1.8, 2.3] (n=%zu)", op,
+       sizes[k]);
+  }
+}
+
+static double randu(unsigned *state)
+{
+  *state = *state * 1103515245u + 12345u;
+  return ((*state >> 8) & 0xffffff) / (double)0x1000000 - 0.5;
+}
+
+/* ||F(u + e v) - F(u) - e J v|| must fall like e^2: ratio 4 per halving. */
+static void taylor_test(ehl_substrate sub, double Lambda)
+{
+  ehl_options o;
+  ehl_solver *s;
+  ehl_result r;
+  size_t n = 512;
+  unsigned seed = 2385;
+  ehl_options_default(&o);
+  o.substrate = sub;
+  o.n = n;
+  ehl_solver_create(&o, Lambda, &s);
+  ehl_solve_continuation(s, Lambda, 0.0, &r);
+  double *u = malloc((n + 1) * sizeof(double)), *v = malloc((n + 1) * sizeof(double));
+  double *F0 = malloc((n + 1) * sizeof(double)), *F1 = malloc((n + 1) * sizeof(double));
+  double *Jv = malloc((n + 1) * sizeof(double)), rem[8], best = 0.0;
+  memcpy(u, ehl_solver_state(s), (n + 1) * sizeof(double));
+  for (size_t i = 0; i <= n; i++)
+    v[i] = randu(&seed) * (i == n ? 1.0 : fabs(u[i]) + 1e-3);
+  v[0] = v[n - 1] = 0.0;
+  s->hj_valid = 0;
+  ehl_jtimes(s, u, v, Jv);
+  ehl_residual(s, u, F0);
+  for (int k = 0; k < 8; k++) {
+    double e = 1e-2 / (1 << k), *ue = malloc((n + 1) * sizeof(double));
+    for (size_t i = 0; i <= n; i++)
+      ue[i] = u[i] + e * v[i];
+    ehl_residual(s, ue, F1);
+    rem[k] = 0.0;
+    for (size_t i = 0; i <= n; i++)
+      rem[k] = fmax(rem[k], fabs(F1[i] - F0[i] - e * Jv[i]));
+    free(ue);
+    if (k > 0)
+      best = fmax(best, rem[k - 1] / rem[k]);
+  }
+  diag("%s Lambda=%g Taylor remainders: %.2e %.2e %.2e %.2e %.2e",
+       sub == EHL_THICK ? "thick" : "thin", Lambda, rem[0], rem[1], rem[2],
+       rem[3], rem[4]);
+  ok(best > 3.6 && best < 4.4 && rem[4] < rem[0] / 200,
+     "%s Lambda=%g: J*v Taylor remainder falls as e^2 (best ratio %.3f in "
+     "[3.6, 4.4]; 4 halvings cut it by %.1e < 1/200)",
+     sub == EHL_THICK ? "thick" : "thin", Lambda, best, rem[4] / rem[0]);
+  free(u);
+  free(v);
+  free(F0);
+  free(F1);
+  free(Jv);
+  ehl_solver_free(s);
+}
+
+/* With a band that covers the whole kernel (thick) or with the local kernel
+ * (thin) the preconditioner is the exact Jacobian: P^{-1} J v = v. */
+static void precond_exact(ehl_substrate sub)
+{
+  ehl_options o;
+  ehl_solver *s;
+  ehl_result r;
+  size_t n = 128;
+  unsigned seed = 77;
+  int rc;
+  ehl_options_default(&o);
+  o.substrate = sub;
+  o.n = n;
+  o.x_min = -3;
+  o.x_max = 3;
+  o.precond_band = (int)n;
+  ehl_solver_create(&o, 0.7, &s);
+  rc = ehl_solve_continuation(s, 0.7, 0.0, &r);
+  ok(rc == EHL_SUCCESS, "%s n=%zu: solve for the preconditioner test",
+     sub == EHL_THICK ? "thick" : "thin", n);
+  double *u = ehl_solver_state(s), v[129], Jv[129], err = 0.0, vmax = 0.0;
+  for (size_t i = 0; i <= n; i++)
+    v[i] = randu(&seed);
+  s->hj_valid = 0;
+  ehl_jtimes(s, u, v, Jv);
+  ehl_precond_setup(s, u);
+  ehl_precond_solve(s, Jv);
+  for (size_t i = 0; i <= n; i++) {
+    err = fmax(err, fabs(Jv[i] - v[i]));
+    vmax = fmax(vmax, fabs(v[i]));
+  }
+  ok(err <= 1e-9 * vmax,
+     "%s: full-band preconditioner inverts the exact J: |P^-1 J v - v| = "
+     "%.2e <= 1e-9 (condition number x eps)",
+     sub == EHL_THICK ? "thick" : "thin", err / vmax);
+  ehl_solver_free(s);
+}
+
+int main(void)
+{
+  test_mms_residual_and_solve();
+  taylor_test(EHL_THICK, 1.0);
+  taylor_test(EHL_THICK, 0.01);
+  taylor_test(EHL_THIN, 1.0);
+  taylor_test(EHL_THIN, 100.0);
+  precond_exact(EHL_THIN);
+  precond_exact(EHL_THICK);
+  return tap_done();
+}

@@ -1,0 +1,93 @@
+/* tap.h -- a minimal Test Anything Protocol emitter for the test programs.
+ *
+ * Each assertion prints one line naming the quantity, the reference and the
+ * tolerance with its reason, e.g.
+ *   ok 7 - FFT vs direct n=4096: rel 3.1e-16 <= 1e-13 (50 eps log n)
+ * Call tap_done() last: it prints the plan and returns the exit status. */
+#ifndef EHL_TAP_H
+#define EHL_TAP_H
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+
+static int tap_count = 0;
+static int tap_failed = 0;
+
+static int tap_vok(int cond, const char *fmt, va_list ap)
+{
+  tap_count++;
+  if (!cond)
+    tap_failed++;
+  printf("%s %d - ", cond ? "ok" : "not ok", tap_count);
+  vprintf(fmt, ap);
+  printf("\n");
+  fflush(stdout);
+  return cond;
+}
+
+/* ok(cond, description...) */
+__attribute__((unused)) static int ok(int cond, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  tap_vok(cond, fmt, ap);
+  va_end(ap);
+  return cond;
+}
+
+/* diag(...) : a comment line, not a test. */
+__attribute__((unused)) static void diag(const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  printf("# ");
+  vprintf(fmt, ap);
+  printf("\n");
+  va_end(ap);
+  fflush(stdout);
+}
+
+/* is_rel(got, want, tol, what...) : |got - want| <= tol |want|, printed. */
+__attribute__((unused)) static int is_rel(double got, double want, double tol, const char *fmt, ...)
+{
+  double rel = fabs(got - want) / (want != 0 ? fabs(want) : 1.0);
+  int cond = isfinite(got) && rel <= tol;
+  va_list ap;
+  tap_count++;
+  if (!cond)
+    tap_failed++;
+  printf("%s %d - ", cond ? "ok" : "not ok", tap_count);
+  va_start(ap, fmt);
+  vprintf(fmt, ap);
+  va_end(ap);
+  printf(": got %.12g want %.12g rel %.2e <= %.2e\n", got, want, rel, tol);
+  fflush(stdout);
+  return cond;
+}
+
+/* is_abs(got, want, tol, what...) : |got - want| <= tol, printed. */
+__attribute__((unused)) static int is_abs(double got, double want, double tol, const char *fmt, ...)
+{
+  double err = fabs(got - want);
+  int cond = isfinite(got) && err <= tol;
+  va_list ap;
+  tap_count++;
+  if (!cond)
+    tap_failed++;
+  printf("%s %d - ", cond ? "ok" : "not ok", tap_count);
+  va_start(ap, fmt);
+  vprintf(fmt, ap);
+  va_end(ap);
+  printf(": got %.12g want %.12g abs %.2e <= %.2e\n", got, want, err, tol);
+  fflush(stdout);
+  return cond;
+}
+
+static int tap_done(void)
+{
+  printf("1..%d\n", tap_count);
+  return tap_failed ? 1 : 0;
+}
+
+#endif /* EHL_TAP_H */
