@@ -22,7 +22,7 @@ EHL_DEPS_LIBS = $(SUNDIALS_LIBS) $(LAPACKE_LIBS) $(BLAS_LIBS) $(GSL_LIBS) \
 LDADD = lib/libehl.la $(EHL_DEPS_LIBS)
 
 CLEANFILES =
-EXTRA_DIST = README.md bootstrap .ci/run
+EXTRA_DIST = README.md bootstrap .ci/run .ci/deps
 
 # ---------------------------------------------------------------- library
 

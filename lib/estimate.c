@@ -93,6 +93,19 @@ static double worst_relative_error(const ehl_result *r)
   return isfinite(e) ? e : INFINITY;
 }
 
+/* The first grid of the automatic refinement: its coarsest level (n/4)
+ * must resolve the edge boundary layers, of width ~ Lambda^(2/5) (thick) or
+ * Lambda^(1/2) (thin) (FORMULATION.md sec. 4), with about eight points. */
+static size_t starting_size(const ehl_options *o, double Lambda)
+{
+  double width = fmin(1.0, pow(Lambda, o->substrate == EHL_THICK ? 0.4 : 0.5));
+  double coarse = 2 * ehl_domain_halfwidth(o, Lambda) / (width / 8);
+  size_t n = o->substrate == EHL_THICK ? 2048 : 1024;
+  while (n < 4 * coarse && n < o->max_n)
+    n *= 2;
+  return n < o->max_n ? n : o->max_n;
+}
+
 /* Solve on s: from the next coarser grid's state if given, else (or if that
  * fails) by continuation from a cold start. */
 static int solve_level(ehl_solver *s, const ehl_solver *coarse, double Lambda,
@@ -130,9 +143,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
     return EHL_EINVAL;
   }
   automatic = o.n == 0;
-  n = automatic ? (o.substrate == EHL_THICK ? 2048 : 1024) : o.n;
-  if (automatic && n > o.max_n)
-    n = o.max_n;
+  n = automatic ? starting_size(&o, Lambda) : o.n;
   levels = n / 4 >= 8 ? 3 : 2;
 
   /* coarsest first: each finer grid starts from the coarser solution */

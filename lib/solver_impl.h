@@ -63,6 +63,9 @@ struct ehl_solver {
   char errmsg[256];
 };
 
+/* solver.c: half-width of the automatic domain, f max(1, sqrt|c|). */
+double ehl_domain_halfwidth(const ehl_options *o, double Lambda);
+
 /* status.c */
 int ehl_fail(ehl_solver *s, int status, const char *fmt, ...)
 #if defined(__GNUC__)

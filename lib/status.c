@@ -52,7 +52,7 @@ void ehl_options_default(ehl_options *opts)
   opts->n = 0;
   opts->x_min = 0.0;
   opts->x_max = 0.0;
-  opts->domain_factor = 16.0;
+  opts->domain_factor = 0.0;
   opts->tol = 1e-6;
   opts->scheme = EHL_UPWIND2;
   opts->farfield = 1;

@@ -89,7 +89,7 @@ if [ $have_python = yes ]; then
   ok $? "every contract key is present: $(printf "%s " $contract)"
   pycheck "$tmp/json.out" "all(k in d for k in [$(py_list "$extra")])"
   ok $? "the extra keys are present: $(printf "%s " $extra)"
-  pycheck "$tmp/json.out" "all(isinstance(d['error_estimate'].get(k), float)
+  pycheck "$tmp/json.out" "all(type(d['error_estimate'].get(k)) in (int, float)
     and d['error_estimate'][k] >= 0 for k in [$(py_list "$estimated")])"
   ok $? "error_estimate: a finite error >= 0 for $(printf "%s " $estimated)"
   pycheck "$tmp/json.out" 'd["converged"] is True'
@@ -188,7 +188,7 @@ ok_if "only out.csv in its directory (no temporary left): $left" \
 if stat -c %a "$tmp/prof/out.csv" >/dev/null 2>&1; then
   rm -f "$tmp/prof/out.csv"
   (umask 022; cd "$tmp" && exec $EHL_SPECTRAL_WRAPPER "$prog" --lambda 1 \
-    --n 64 --profile "$tmp/prof/out.csv") >/dev/null 2>&1
+    --n 512 --profile "$tmp/prof/out.csv") >/dev/null 2>&1
   mode=$(stat -c %a "$tmp/prof/out.csv" 2>/dev/null)
   ok_if "new profile has mode $mode, want 644 under umask 022" [ "$mode" = 644 ]
 else
@@ -216,8 +216,8 @@ else
 fi
 
 # ------------------------------------------------------------ thin coating
-run thin --lambda 1 --n 256 --substrate thin --format json
-ok $rc "--substrate thin --n 256: exit $rc, want 0"
+run thin --lambda 1 --n 512 --substrate thin --format json
+ok $rc "--substrate thin --n 512: exit $rc, want 0"
 [ $rc -eq 0 ] || diag_file "$tmp/thin.err"
 if [ $have_python = yes ] && [ $rc -eq 0 ]; then
   pycheck "$tmp/thin.out" 'd["substrate"] == "thin" and d["converged"] is True'

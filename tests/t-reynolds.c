@@ -67,7 +67,8 @@ static void test_mms_residual_and_solve(void)
     for (size_t i = 0; i < n; i++)
       u[i] *= 1 + 0.1 * exp(-u[i]);
     u[n] = C_MMS + 0.05;
-    ok(ehl_solve(s, LAMBDA_MMS, 0.0, &r) == EHL_SUCCESS,
+    int rc = ehl_solve(s, LAMBDA_MMS, 0.0, &r);
+    ok(rc == EHL_SUCCESS,
        "thin MMS n=%zu: Newton converges (residual %.1e, %d Newton steps)", n,
        r.residual, r.newton_iterations);
     c_err[k] = fabs(u[n] - C_MMS);
