@@ -78,8 +78,9 @@ typedef struct {
                                 max(1, sqrt|c|) for the target Lambda     */
   double domain_factor;    /**< automatic domain is [-f L, f L] with
                                 L = max(1, sqrt|c_estimate|); 0 (default):
-                                f = 16, or 8 for Lambda < 0.05 (the
-                                tails' corrections scale with Lambda)     */
+                                f = 8 for Lambda < 0.05, 16 below 0.5,
+                                32 above (the tails' corrections grow
+                                with Lambda)                              */
   double tol;              /**< ehl_compute(): requested relative error of
                                 c, A and B; default 1e-6                  */
   ehl_scheme scheme;       /**< Couette flux scheme; default EHL_UPWIND2  */

@@ -95,9 +95,13 @@ static double horizontal_length(ehl_substrate sub, double Lambda)
 double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
 {
   /* The far-field tails carry O(Lambda) corrections, so a small Lambda
-   * needs a smaller domain: 8 L was measured to change c, A, B by < 3e-7
-   * (relative) against 16 L at Lambda = 0.01. */
-  double f = o->domain_factor > 0 ? o->domain_factor : Lambda < 0.05 ? 8 : 16;
+   * needs a smaller domain.  Measured (c, relative change on doubling the
+   * domain at equal spacing): 4e-9 from 8 L at Lambda = 0.01; 1.1e-6 from
+   * 16 L at Lambda = 1 and 7e-6 at Lambda = 100, falling like X^-4.6. */
+  double f = o->domain_factor > 0 ? o->domain_factor
+             : Lambda < 0.05      ? 8
+             : Lambda < 0.5       ? 16
+                                  : 32;
   return f * horizontal_length(o->substrate, Lambda);
 }
 

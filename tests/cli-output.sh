@@ -216,8 +216,8 @@ else
 fi
 
 # ------------------------------------------------------------ thin coating
-run thin --lambda 1 --n 512 --substrate thin --format json
-ok $rc "--substrate thin --n 512: exit $rc, want 0"
+run thin --lambda 1 --n 2048 --substrate thin --format json
+ok $rc "--substrate thin --n 2048: exit $rc, want 0"
 [ $rc -eq 0 ] || diag_file "$tmp/thin.err"
 if [ $have_python = yes ] && [ $rc -eq 0 ]; then
   pycheck "$tmp/thin.out" 'd["substrate"] == "thin" and d["converged"] is True'
