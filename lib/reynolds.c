@@ -146,11 +146,20 @@ void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
     h[i] = s->x2[i] - c - delta[i];
 }
 
+void ehl_face_terms(const ehl_solver *s, const double *p, const double *h,
+                    size_t i, double *poiseuille, double *couette)
+{
+  double H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
+  *poiseuille = H3 * (p[i + 1] - p[i]) / s->dx;
+  *couette = s->Lambda * face_couette(s, h, i);
+}
+
 static double face_flux(const ehl_solver *s, const double *p, const double *h,
                         size_t i)
 {
-  double H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
-  return H3 * (p[i + 1] - p[i]) / s->dx - s->Lambda * face_couette(s, h, i);
+  double pois, cou;
+  ehl_face_terms(s, p, h, i, &pois, &cou);
+  return pois - cou;
 }
 
 int ehl_residual(ehl_solver *s, const double *u, double *F)
@@ -231,10 +240,10 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
   worst = fmax(fabs(p[0] - pL), fabs(p[n - 1] - pR)) / fmax(pmax, 1e-300);
   /* each cell: flux imbalance relative to the size of the flux terms */
   for (size_t i = 0; i + 1 < n; i++) {
-    double H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
-    double pois = H3 * (p[i + 1] - p[i]) / s->dx;
-    double cou = s->Lambda * face_couette(s, h, i);
-    double Q = pois - cou, mag = fabs(pois) + fabs(cou);
+    double pois, cou, Q, mag;
+    ehl_face_terms(s, p, h, i, &pois, &cou);
+    Q = pois - cou;
+    mag = fabs(pois) + fabs(cou);
     if (i >= 1) {
       double src = s->source ? s->source[i] * s->Lambda * s->dx : 0.0;
       worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag));

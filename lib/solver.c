@@ -279,11 +279,9 @@ static int set_scaling(ehl_solver *s)
     pmax = fmax(pmax, fabs(u[i]));
   }
   for (size_t i = 0; i + 1 < n; i++) {
-    double a[3], H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
-    double mag, hc;
-    ehl_face_weights(s->opt.scheme, i, a);
-    hc = (i >= 1 ? a[0] * h[i - 1] : 0.0) + a[1] * h[i] + a[2] * h[i + 1];
-    mag = fabs(H3 * (u[i + 1] - u[i]) / s->dx) + s->Lambda * fabs(hc);
+    double pois, cou, mag;
+    ehl_face_terms(s, u, h, i, &pois, &cou);
+    mag = fabs(pois) + fabs(cou);
     if (i >= 1)
       fs[i] = s->Lambda * s->dx / (mag + prev);
     prev = mag;

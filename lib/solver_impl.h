@@ -87,6 +87,9 @@ void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
 /* Couette face weights: face i (between nodes i and i+1) carries
  * Lambda * (a[0] h[i-1] + a[1] h[i] + a[2] h[i+1]). */
 void ehl_face_weights(ehl_scheme scheme, size_t i, double a[3]);
+/* The two parts of the flux through face i: h^3 p' and Lambda hc. */
+void ehl_face_terms(const ehl_solver *s, const double *p, const double *h,
+                    size_t i, double *poiseuille, double *couette);
 /* Relative residual per cell and load, max norm (the convergence test). */
 double ehl_relative_residual(ehl_solver *s, const double *u);
 /* Fill the quantities of res from the state u (no error bars). */

@@ -48,39 +48,45 @@ __attribute__((unused)) static void diag(const char *fmt, ...)
   fflush(stdout);
 }
 
-/* is_rel(got, want, tol, what...) : |got - want| <= tol |want|, printed. */
-__attribute__((unused)) static int is_rel(double got, double want, double tol, const char *fmt, ...)
+/* One comparison line: "ok N - what: got G want W <kind> E <= TOL". */
+static int tap_compare(int cond, double got, double want, const char *kind,
+                       double err, double tol, const char *fmt, va_list ap)
 {
-  double rel = fabs(got - want) / (want != 0 ? fabs(want) : 1.0);
-  int cond = isfinite(got) && rel <= tol;
-  va_list ap;
   tap_count++;
   if (!cond)
     tap_failed++;
   printf("%s %d - ", cond ? "ok" : "not ok", tap_count);
-  va_start(ap, fmt);
   vprintf(fmt, ap);
-  va_end(ap);
-  printf(": got %.12g want %.12g rel %.2e <= %.2e\n", got, want, rel, tol);
+  printf(": got %.12g want %.12g %s %.2e <= %.2e\n", got, want, kind, err, tol);
   fflush(stdout);
   return cond;
 }
 
+/* is_rel(got, want, tol, what...) : |got - want| <= tol |want|, printed. */
+__attribute__((unused)) static int is_rel(double got, double want, double tol,
+                                          const char *fmt, ...)
+{
+  double rel = fabs(got - want) / (want != 0 ? fabs(want) : 1.0);
+  va_list ap;
+  int cond;
+  va_start(ap, fmt);
+  cond = tap_compare(isfinite(got) && rel <= tol, got, want, "rel", rel, tol,
+                     fmt, ap);
+  va_end(ap);
+  return cond;
+}
+
 /* is_abs(got, want, tol, what...) : |got - want| <= tol, printed. */
-__attribute__((unused)) static int is_abs(double got, double want, double tol, const char *fmt, ...)
+__attribute__((unused)) static int is_abs(double got, double want, double tol,
+                                          const char *fmt, ...)
 {
   double err = fabs(got - want);
-  int cond = isfinite(got) && err <= tol;
   va_list ap;
-  tap_count++;
-  if (!cond)
-    tap_failed++;
-  printf("%s %d - ", cond ? "ok" : "not ok", tap_count);
+  int cond;
   va_start(ap, fmt);
-  vprintf(fmt, ap);
+  cond = tap_compare(isfinite(got) && err <= tol, got, want, "abs", err, tol,
+                     fmt, ap);
   va_end(ap);
-  printf(": got %.12g want %.12g abs %.2e <= %.2e\n", got, want, err, tol);
-  fflush(stdout);
   return cond;
 }
 
