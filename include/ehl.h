@@ -134,6 +134,9 @@ typedef struct {
   int newton_iterations;   /**< total over the finest grid's solves      */
   int krylov_iterations;   /**< total over the finest grid's solves      */
   int continuation_steps;  /**< Lambda steps taken on the finest grid     */
+  long convolutions;       /**< residual evaluations plus J*v products of
+                                the finest grid's last solve (each one FFT
+                                convolution on the thick substrate)       */
   double residual;         /**< final scaled residual norm (max norm)     */
   double observed_order;   /**< grid-refinement order of c (0: unknown)   */
   double wall_s;           /**< wall time of the whole call, seconds      */

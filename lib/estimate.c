@@ -137,10 +137,17 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
     o = *opts;
   else
     ehl_options_default(&o);
-  if (!(Lambda > 0) || !isfinite(Lambda) || !isfinite(T) || !(o.tol > 0) ||
-      !(o.tol < 1) || (o.n != 0 && o.n < 16) || o.max_n < 64) {
-    snprintf(res->message, sizeof res->message, "invalid argument");
-    return EHL_EINVAL;
+  {
+    const char *bad = !(Lambda > 0) || !isfinite(Lambda) ? "Lambda must be > 0 and finite"
+                      : !isfinite(T)                      ? "T must be finite"
+                      : !(o.tol > 0) || !(o.tol < 1)      ? "tol must be in (0, 1)"
+                      : o.n != 0 && o.n < 16              ? "n must be 0 or >= 16"
+                      : o.max_n < 64                      ? "max_n must be >= 64"
+                                                          : NULL;
+    if (bad) {
+      snprintf(res->message, sizeof res->message, "%s", bad);
+      return EHL_EINVAL;
+    }
   }
   automatic = o.n == 0;
   n = automatic ? starting_size(&o, Lambda) : o.n;

@@ -297,7 +297,7 @@ static int set_scaling(ehl_solver *s)
 int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
   double t0 = now_s(), resid = INFINITY;
-  long nni = 0, nli = 0;
+  long nni = 0, nli = 0, evals0 = s ? s->residual_evals + s->jv_evals : 0;
   int flag = 0, rc;
   if (!s || !res || !(Lambda > 0) || !isfinite(Lambda) || !isfinite(T))
     return EHL_EINVAL;
@@ -323,9 +323,6 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
     if (resid <= s->opt.rtol || flag < 0)
       break;
   }
-  s->newton_iters = nni;
-  s->krylov_iters = nli;
-  s->kinsol_flag = flag;
   if (!(resid <= s->opt.rtol)) {
     char kin[sizeof s->errmsg];
     memcpy(kin, s->errmsg, sizeof kin);
@@ -361,6 +358,7 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
   res->residual = resid;
   res->newton_iterations = (int)nni;
   res->krylov_iterations = (int)nli;
+  res->convolutions = s->residual_evals + s->jv_evals - evals0;
   res->wall_s = now_s() - t0;
   s->have_solution = 1;
   s->sol_Lambda = Lambda;

@@ -54,12 +54,11 @@ struct ehl_solver {
   double prev_Lambda;  /* its Lambda                                   */
   int have_prev;
   SUNLinearSolver ls;
-  int kinsol_flag;
 
   ehl_precond pc;
 
-  /* statistics of the last solve */
-  long newton_iters, krylov_iters, residual_evals, jv_evals, pc_setups;
+  /* counts since creation; a solve reports its share in ehl_result */
+  long residual_evals, jv_evals, pc_setups;
   char errmsg[256];
 };
 

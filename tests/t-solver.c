@@ -192,8 +192,7 @@ static void error_paths(void)
   ok(rc == EHL_SUCCESS && fabs(r.c.value - c1) < 1e-9,
      "after the failure the solver solves Lambda=1 again (c %.12g)", r.c.value);
   ehl_solver_free(s);
-  ehl_solver_free(NULL);
-  ok(1, "ehl_solver_free(NULL) is a no-op");
+  ehl_solver_free(NULL); /* a no-op, like free(NULL): a crash fails the test */
   ok(strcmp(ehl_strerror(EHL_ENOCONV), "unknown status code") != 0 &&
          strcmp(ehl_strerror(12345), "unknown status code") == 0,
      "ehl_strerror knows the codes and says so for others");
