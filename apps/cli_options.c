@@ -14,7 +14,7 @@
 #include <string.h>
 
 typedef enum {
-  OPT_LAMBDA, OPT_TORQUE, OPT_SUBSTRATE, OPT_N, OPT_TOL, OPT_FORMAT,
+  OPT_LAMBDA, OPT_TORQUE, OPT_SUBSTRATE, OPT_METHOD, OPT_N, OPT_TOL, OPT_FORMAT,
   OPT_PROFILE, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
 } cli_option_id;
 
@@ -35,6 +35,8 @@ static const cli_option options[OPT_COUNT] = {
                   "applied torque T = torque / (L a)", "0"},
   [OPT_SUBSTRATE] = {"substrate", 's', "thick|thin",
                      "thick: half-space; thin: coating", "thick"},
+  [OPT_METHOD] = {"method", 0, "nk|dense",
+                  "nk: Newton-Krylov; dense: dense-Jacobian baseline", "nk"},
   [OPT_N] = {"n", 'n', "N",
              "grid points, 16 to 2^24; 0: automatic", "0"},
   [OPT_TOL] = {"tol", 't', "TOL",
@@ -174,6 +176,17 @@ static int set_substrate(const char *arg, cli_args *a)
   return 0;
 }
 
+static int set_method(const char *arg, cli_args *a)
+{
+  if (strcmp(arg, "nk") == 0)
+    a->method = EHL_NEWTON_KRYLOV;
+  else if (strcmp(arg, "dense") == 0)
+    a->method = EHL_DENSE;
+  else
+    return bad_value(OPT_METHOD, arg, "is not one of nk, dense");
+  return 0;
+}
+
 static int set_format(const char *arg, cli_args *a)
 {
   if (strcmp(arg, "text") == 0)
@@ -204,6 +217,7 @@ static int set_option(int id, const char *arg, cli_args *a)
     a->T += 0.0;              /* -0 prints as 0 */
     return 0;
   case OPT_SUBSTRATE: return set_substrate(arg, a);
+  case OPT_METHOD: return set_method(arg, a);
   case OPT_N: return set_n(arg, a);
   case OPT_TOL: return set_tol(arg, a);
   case OPT_FORMAT: return set_format(arg, a);

@@ -36,6 +36,7 @@ typedef struct {
   double Lambda;           /**< --lambda, required                        */
   double T;                /**< --torque, default 0                       */
   ehl_substrate substrate; /**< --substrate, default EHL_THICK            */
+  ehl_method method;       /**< --method, default EHL_NEWTON_KRYLOV       */
   size_t n;                /**< --n, 0 = automatic                        */
   double tol;              /**< --tol, default 1e-6                       */
   int tol_given;           /**< --tol appeared on the command line        */

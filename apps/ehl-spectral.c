@@ -43,6 +43,7 @@ static void fill_options(const cli_args *a, ehl_options *o)
 {
   ehl_options_default(o);
   o->substrate = a->substrate;
+  o->method = a->method;
   o->n = a->n;
   o->tol = a->tol;
   o->verbose = a->verbose > 2 ? 2 : a->verbose;

@@ -69,6 +69,15 @@ typedef enum {
   EHL_UPWIND1 = 2  /**< first-order upwind: stable, O(dx) biased       */
 } ehl_scheme;
 
+/** Nonlinear solver. */
+typedef enum {
+  EHL_NEWTON_KRYLOV = 0, /**< KINSOL GMRES, FFT J*v, banded preconditioner
+                              (default)                                  */
+  EHL_DENSE = 1          /**< baseline: Newton with the full dense Jacobian
+                              (exact influence coefficients) and LAPACKE
+                              dgetrf/dgetrs; O(n^3) per step              */
+} ehl_method;
+
 /** Plain-data options: fill with ehl_options_default(), then change fields. */
 typedef struct {
   ehl_substrate substrate; /**< EHL_THICK (default) or EHL_THIN            */
@@ -83,6 +92,7 @@ typedef struct {
                                 with Lambda)                              */
   double tol;              /**< ehl_compute(): requested relative error of
                                 c, A and B; default 1e-6                  */
+  ehl_method method;       /**< default EHL_NEWTON_KRYLOV                  */
   ehl_scheme scheme;       /**< Couette flux scheme; default EHL_UPWIND2  */
   int farfield;            /**< 1 (default): the pressure tails beyond the
                                 domain, p ~ -+Lambda/(3 x^3), enter the

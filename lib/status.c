@@ -54,6 +54,7 @@ void ehl_options_default(ehl_options *opts)
   opts->x_max = 0.0;
   opts->domain_factor = 0.0;
   opts->tol = 1e-6;
+  opts->method = EHL_NEWTON_KRYLOV;
   opts->scheme = EHL_UPWIND2;
   opts->farfield = 1;
   opts->rtol = 1e-10;
