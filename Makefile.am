@@ -35,7 +35,8 @@ lib_libehl_la_SOURCES = \
 	lib/precond.c \
 	lib/solver.c \
 	lib/continuation.c \
-	lib/estimate.c
+	lib/estimate.c \
+	lib/study.c
 noinst_HEADERS = lib/kernel.h lib/solver_impl.h tests/tap.h
 lib_libehl_la_LIBADD = $(EHL_DEPS_LIBS)
 # -version-info: see the table and the update rule in configure.ac.
@@ -52,7 +53,8 @@ bin_PROGRAMS = apps/ehl-spectral
 apps_ehl_spectral_SOURCES = \
 	apps/ehl-spectral.c \
 	apps/cli_options.c apps/cli_options.h \
-	apps/cli_output.c apps/cli_output.h
+	apps/cli_output.c apps/cli_output.h \
+	apps/cli_study.c apps/cli_study.h
 dist_man_MANS = apps/ehl-spectral.1
 
 # Benchmarks: not built by "make" or "make check"; "make bench" builds and
@@ -75,9 +77,11 @@ check_PROGRAMS = \
 	tests/t-convolution \
 	tests/t-reynolds \
 	tests/t-solver \
-	tests/t-limits
+	tests/t-limits \
+	tests/t-study
 tests_t_convolution_SOURCES = tests/t-convolution.c
 tests_t_reynolds_SOURCES = tests/t-reynolds.c
+tests_t_study_SOURCES = tests/t-study.c
 tests_t_solver_SOURCES = tests/t-solver.c
 tests_t_limits_SOURCES = tests/t-limits.c
 

@@ -15,7 +15,8 @@
 
 typedef enum {
   OPT_LAMBDA, OPT_TORQUE, OPT_SUBSTRATE, OPT_METHOD, OPT_N, OPT_TOL, OPT_FORMAT,
-  OPT_PROFILE, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
+  OPT_PROFILE, OPT_CONVERGENCE, OPT_BOUNDARY_LAYER, OPT_LAMBDA_RANGE,
+  OPT_LEVELS, OPT_OUTPUT, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
 } cli_option_id;
 
 /* The one table.  A default, if any, is applied through the same code as
@@ -44,6 +45,15 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_FORMAT] = {"format", 'f', "text|json", "output format", "text"},
   [OPT_PROFILE] = {"profile", 'p', "FILE",
                    "write x,p,h,delta of the finest grid (CSV)", NULL},
+  [OPT_CONVERGENCE] = {"convergence", 0, NULL,
+                       "grid-refinement table at --lambda", NULL},
+  [OPT_BOUNDARY_LAYER] = {"boundary-layer", 0, NULL,
+                          "boundary-layer study over --lambda-range", NULL},
+  [OPT_LAMBDA_RANGE] = {"lambda-range", 0, "LO:HI[:N]",
+                        "N log-spaced Lambda from LO to HI", NULL},
+  [OPT_LEVELS] = {"levels", 0, "K",
+                  "--convergence: number of grids, 3 to 12", "5"},
+  [OPT_OUTPUT] = {"output", 'o', "FILE", "write a study's table (CSV)", NULL},
   [OPT_VERBOSE] = {"verbose", 'v', NULL,
                    "progress on stderr; twice: each Newton step", NULL},
   [OPT_HELP] = {"help", 'h', NULL, "print this help and exit", NULL},
@@ -206,6 +216,50 @@ static int set_profile(const char *arg, cli_args *a)
   return 0;
 }
 
+/* "LO:HI" or "LO:HI:N": 0 < LO < HI finite, 3 <= N <= 200 (default 8). */
+static int set_lambda_range(const char *arg, cli_args *a)
+{
+  char buf[256], *colon, *second;
+  size_t len = strlen(arg);
+  if (len == 0 || len >= sizeof buf)
+    return bad_value(OPT_LAMBDA_RANGE, arg, "is not of the form LO:HI[:N]");
+  memcpy(buf, arg, len + 1);
+  colon = strchr(buf, ':');
+  if (!colon)
+    return bad_value(OPT_LAMBDA_RANGE, arg, "is not of the form LO:HI[:N]");
+  *colon = '\0';
+  second = strchr(colon + 1, ':');
+  if (second)
+    *second = '\0';
+  if (cli_parse_double(buf, &a->lambda_lo) ||
+      cli_parse_double(colon + 1, &a->lambda_hi))
+    return bad_value(OPT_LAMBDA_RANGE, arg, "does not hold two numbers LO:HI");
+  if (!(a->lambda_lo > 0) || !(a->lambda_hi > a->lambda_lo))
+    return bad_value(OPT_LAMBDA_RANGE, arg, "must have 0 < LO < HI");
+  a->lambda_points = 8;
+  if (second && (cli_parse_size(second + 1, &a->lambda_points) ||
+                 a->lambda_points < 3 || a->lambda_points > 200))
+    return bad_value(OPT_LAMBDA_RANGE, arg, "needs N from 3 to 200");
+  return 0;
+}
+
+static int set_levels(const char *arg, cli_args *a)
+{
+  size_t k;
+  if (cli_parse_size(arg, &k) || k < 3 || k > 12)
+    return bad_value(OPT_LEVELS, arg, "must be a whole number from 3 to 12");
+  a->levels = (int)k;
+  return 0;
+}
+
+static int set_output(const char *arg, cli_args *a)
+{
+  if (arg[0] == '\0')
+    return bad_value(OPT_OUTPUT, arg, "is empty, expected a file name");
+  a->output = arg;
+  return 0;
+}
+
 /* Apply one option with its argument (NULL for flags); 0 or -1. */
 static int set_option(int id, const char *arg, cli_args *a)
 {
@@ -222,6 +276,11 @@ static int set_option(int id, const char *arg, cli_args *a)
   case OPT_TOL: return set_tol(arg, a);
   case OPT_FORMAT: return set_format(arg, a);
   case OPT_PROFILE: return set_profile(arg, a);
+  case OPT_CONVERGENCE: a->mode = CLI_MODE_CONVERGENCE; return 0;
+  case OPT_BOUNDARY_LAYER: a->mode = CLI_MODE_BOUNDARY_LAYER; return 0;
+  case OPT_LAMBDA_RANGE: return set_lambda_range(arg, a);
+  case OPT_LEVELS: return set_levels(arg, a);
+  case OPT_OUTPUT: return set_output(arg, a);
   case OPT_VERBOSE: a->verbose++; return 0;
   case OPT_HELP: a->help = 1; return 0;
   case OPT_VERSION: a->version = 1; return 0;
@@ -323,8 +382,45 @@ static void report_getopt_error(int c, char **argv)
 /* Checks that need the whole command line. */
 static int check_combination(const cli_args *a, const int *count)
 {
-  if (count[OPT_LAMBDA] == 0) {
+  if (count[OPT_CONVERGENCE] && count[OPT_BOUNDARY_LAYER]) {
+    cli_error("--convergence conflicts with --boundary-layer: one study at "
+              "a time");
+    return -1;
+  }
+  if (a->mode == CLI_MODE_BOUNDARY_LAYER) {
+    if (count[OPT_LAMBDA_RANGE] == 0) {
+      cli_error("--boundary-layer needs --lambda-range LO:HI[:N]");
+      return -1;
+    }
+    if (count[OPT_LAMBDA]) {
+      cli_error("--lambda conflicts with --boundary-layer (use "
+                "--lambda-range)");
+      return -1;
+    }
+  } else if (count[OPT_LAMBDA] == 0) {
     cli_error("missing required option --lambda L");
+    return -1;
+  }
+  if (count[OPT_LAMBDA_RANGE] && a->mode != CLI_MODE_BOUNDARY_LAYER) {
+    cli_error("--lambda-range goes with --boundary-layer");
+    return -1;
+  }
+  if (count[OPT_LEVELS] && a->mode != CLI_MODE_CONVERGENCE) {
+    cli_error("--levels goes with --convergence");
+    return -1;
+  }
+  if (count[OPT_OUTPUT] && a->mode == CLI_MODE_SOLVE) {
+    cli_error("--output goes with --convergence or --boundary-layer (a "
+              "single solve writes --profile)");
+    return -1;
+  }
+  if (count[OPT_PROFILE] && a->mode != CLI_MODE_SOLVE) {
+    cli_error("--profile goes with a single solve, not with a study");
+    return -1;
+  }
+  if (count[OPT_N] && a->n != 0 && a->mode == CLI_MODE_BOUNDARY_LAYER) {
+    cli_error("--n conflicts with --boundary-layer: each Lambda chooses its "
+              "grid from --tol");
     return -1;
   }
   if (count[OPT_TOL] && a->n != 0) {
@@ -379,6 +475,8 @@ cli_parse_status cli_parse(int argc, char **argv, cli_args *args)
 void cli_print_help(FILE *out)
 {
   fputs("Usage: " CLI_PROGRAM " --lambda L [OPTION]...\n"
+        "       " CLI_PROGRAM " --convergence --lambda L [--levels K]\n"
+        "       " CLI_PROGRAM " --boundary-layer --lambda-range LO:HI[:N]\n"
         "Soft elastohydrodynamic lubrication of a rigid cylinder sliding and\n"
         "spinning near an elastic substrate: solve at one entrainment speed\n"
         "Lambda and print c, A, B, E, h_min, h(0), p_max, Omega, lambda and\n"

@@ -31,6 +31,13 @@ enum {
 
 typedef enum { CLI_FORMAT_TEXT, CLI_FORMAT_JSON } cli_format;
 
+/** What to run. */
+typedef enum {
+  CLI_MODE_SOLVE,          /**< one Lambda (default)                      */
+  CLI_MODE_CONVERGENCE,    /**< --convergence: grid-refinement table      */
+  CLI_MODE_BOUNDARY_LAYER  /**< --boundary-layer: scaling study and fits  */
+} cli_mode;
+
 /** What the command line asked for. */
 typedef struct {
   double Lambda;           /**< --lambda, required                        */
@@ -42,6 +49,11 @@ typedef struct {
   int tol_given;           /**< --tol appeared on the command line        */
   cli_format format;       /**< --format, default text                    */
   const char *profile;     /**< --profile FILE (points into argv) or NULL */
+  cli_mode mode;           /**< --convergence / --boundary-layer          */
+  double lambda_lo, lambda_hi; /**< --lambda-range LO:HI                  */
+  size_t lambda_points;    /**< --lambda-range :N, default 8              */
+  int levels;              /**< --levels, default 5                       */
+  const char *output;      /**< --output FILE (a study's CSV) or NULL     */
   int verbose;             /**< number of --verbose flags                 */
   int help, version;       /**< --help / --version seen                   */
 } cli_args;

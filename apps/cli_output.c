@@ -21,19 +21,22 @@
 static const struct {
   const char *key;
   size_t offset;
+  int may_be_undefined; /* a layer measure without a layer: null, no fault */
 } estimates[] = {
-  {"c", offsetof(ehl_result, c)},
-  {"A", offsetof(ehl_result, A)},
-  {"B", offsetof(ehl_result, B)},
-  {"E", offsetof(ehl_result, E)},
-  {"h_min", offsetof(ehl_result, h_min)},
-  {"x_h_min", offsetof(ehl_result, x_h_min)},
-  {"h0", offsetof(ehl_result, h0)},
-  {"p_max", offsetof(ehl_result, p_max)},
-  {"x_p_max", offsetof(ehl_result, x_p_max)},
-  {"Omega", offsetof(ehl_result, Omega)},
-  {"lambda", offsetof(ehl_result, lambda)},
-  {"D", offsetof(ehl_result, D)},
+  {"c", offsetof(ehl_result, c), 0},
+  {"A", offsetof(ehl_result, A), 0},
+  {"B", offsetof(ehl_result, B), 0},
+  {"E", offsetof(ehl_result, E), 0},
+  {"h_min", offsetof(ehl_result, h_min), 0},
+  {"x_h_min", offsetof(ehl_result, x_h_min), 0},
+  {"h0", offsetof(ehl_result, h0), 0},
+  {"p_max", offsetof(ehl_result, p_max), 0},
+  {"x_p_max", offsetof(ehl_result, x_p_max), 0},
+  {"outlet_offset", offsetof(ehl_result, outlet_offset), 1},
+  {"inlet_width", offsetof(ehl_result, inlet_width), 1},
+  {"Omega", offsetof(ehl_result, Omega), 0},
+  {"lambda", offsetof(ehl_result, lambda), 0},
+  {"D", offsetof(ehl_result, D), 0},
 };
 #define N_ESTIMATES (sizeof estimates / sizeof estimates[0])
 
@@ -67,6 +70,8 @@ static double scalar(const ehl_result *r, size_t i)
 const char *cli_result_nonfinite(const ehl_result *r)
 {
   for (size_t i = 0; i < N_ESTIMATES; i++) {
+    if (estimates[i].may_be_undefined)
+      continue;
     if (!isfinite(estimate(r, i)->value))
       return estimates[i].key;
     if (!isfinite(estimate(r, i)->error))
@@ -165,6 +170,8 @@ void cli_print_text(FILE *out, const ehl_result *r, int status)
   text_located(out, "h_min", &r->h_min, &r->x_h_min);
   text_line(out, "h(0)", &r->h0, "film thickness at x = 0");
   text_located(out, "p_max", &r->p_max, &r->x_p_max);
+  text_line(out, "outlet", &r->outlet_offset, "offset x_hmin - 1 of the constriction");
+  text_line(out, "inlet", &r->inlet_width, "inlet width -1 - x where p(x) = p(-1)/2");
   text_line(out, "Omega", &r->Omega, "rotation rate at torque T");
   text_line(out, "lambda", &r->lambda, "sliding speed Lambda - Omega");
   text_line(out, "D", &r->D, "horizontal force D R / (L a)");
@@ -365,17 +372,17 @@ static mode_t target_mode(const char *path)
 }
 
 /* Refuse targets that rename() would wrongly replace (as root, /dev/null). */
-static int check_target(const char *path)
+static int check_target(const char *path, const char *option)
 {
   struct stat st;
   if (stat(path, &st) != 0)
     return 0;                 /* does not exist yet: fine */
   if (S_ISDIR(st.st_mode)) {
-    cli_error("--profile: '%s' is a directory", path);
+    cli_error("%s: '%s' is a directory", option, path);
     return -1;
   }
   if (!S_ISREG(st.st_mode)) {
-    cli_error("--profile: '%s' exists and is not a regular file", path);
+    cli_error("%s: '%s' exists and is not a regular file", option, path);
     return -1;
   }
   return 0;
@@ -396,19 +403,25 @@ static char *resolve_target(const char *path)
 
 int cli_profile_open(cli_profile *pf, const char *path)
 {
+  return cli_file_open(pf, path, "--profile");
+}
+
+int cli_file_open(cli_profile *pf, const char *path, const char *option)
+{
   size_t len;
   int fd;
   pf->path = path;
+  pf->option = option;
   pf->file = NULL;
   pf->tmp = NULL;
   pf->target = NULL;
-  if (check_target(path) != 0)
+  if (check_target(path, option) != 0)
     return -1;
   pf->target = resolve_target(path);
   len = pf->target ? strlen(pf->target) : 0;
   pf->tmp = pf->target ? malloc(len + sizeof ".XXXXXX") : NULL;
   if (!pf->tmp) {
-    cli_error("--profile: out of memory");
+    cli_error("%s: out of memory", option);
     cli_profile_discard(pf);
     return -1;
   }
@@ -417,7 +430,7 @@ int cli_profile_open(cli_profile *pf, const char *path)
   catch_signals();
   fd = mkstemp(pf->tmp);
   if (fd < 0) {
-    cli_error("--profile: cannot create '%s': %s", path, strerror(errno));
+    cli_error("%s: cannot create '%s': %s", option, path, strerror(errno));
     free(pf->tmp);
     pf->tmp = NULL;
     cli_profile_discard(pf);
@@ -426,7 +439,7 @@ int cli_profile_open(cli_profile *pf, const char *path)
   pending_tmp = pf->tmp;
   if (fchmod(fd, target_mode(pf->target)) != 0 ||
       !(pf->file = fdopen(fd, "w"))) {
-    cli_error("--profile: cannot prepare '%s': %s", path, strerror(errno));
+    cli_error("%s: cannot prepare '%s': %s", option, path, strerror(errno));
     close(fd);
     cli_profile_discard(pf);
     return -1;
@@ -452,9 +465,9 @@ void cli_profile_discard(cli_profile *pf)
 static int profile_fail(cli_profile *pf, const char *what, int err)
 {
   if (err)
-    cli_error("--profile: %s '%s': %s", what, pf->path, strerror(err));
+    cli_error("%s: %s '%s': %s", pf->option, what, pf->path, strerror(err));
   else
-    cli_error("--profile: %s '%s'", what, pf->path);
+    cli_error("%s: %s '%s'", pf->option, what, pf->path);
   cli_profile_discard(pf);
   return -1;
 }
@@ -501,6 +514,15 @@ int cli_profile_commit(cli_profile *pf, const ehl_solver *s)
   free(x);
   if (status != 0)
     return profile_fail(pf, "cannot write", err ? err : EIO);
+  return cli_file_commit(pf);
+}
+
+int cli_file_commit(cli_profile *pf)
+{
+  int status;
+  if (fflush(pf->file) != 0 || fsync(fileno(pf->file)) != 0 ||
+      ferror(pf->file))
+    return profile_fail(pf, "cannot write", errno ? errno : EIO);
   status = fclose(pf->file);
   pf->file = NULL;
   if (status != 0)

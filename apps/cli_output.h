@@ -29,6 +29,7 @@ void cli_json_string(FILE *out, const char *s);
 /** A --profile file being prepared. */
 typedef struct {
   const char *path;        /**< the target, as given (for messages)      */
+  const char *option;      /**< "--profile" or "--output" (for messages)  */
   char *target;            /**< path, or the file a symbolic link names   */
   char *tmp;               /**< "target.XXXXXX", NULL when none is open   */
   FILE *file;              /**< open on tmp                               */
@@ -43,6 +44,14 @@ int cli_profile_open(cli_profile *pf, const char *path);
  * target.  Prints one line naming --profile on error.
  * @return 0, or -1 (the temporary file is removed, the target untouched). */
 int cli_profile_commit(cli_profile *pf, const ehl_solver *s);
+
+/** @brief The same for any output file (--output): messages name option.
+ * Write to pf->file, then cli_file_commit(). */
+int cli_file_open(cli_profile *pf, const char *path, const char *option);
+
+/** @brief Flush, close and rename the temporary file onto the target.
+ * @return 0, or -1 with one line on stderr (nothing left behind). */
+int cli_file_commit(cli_profile *pf);
 
 /** @brief Remove the temporary file, if any; safe to call twice. */
 void cli_profile_discard(cli_profile *pf);

@@ -12,6 +12,7 @@
 #include "ehl.h"
 #include "cli_options.h"
 #include "cli_output.h"
+#include "cli_study.h"
 
 /* Exit status for a status code of ehl_compute(). */
 static int exit_status(int status)
@@ -118,6 +119,23 @@ static int solve(const cli_args *a, cli_profile *pf)
   return code;
 }
 
+/* --convergence or --boundary-layer, with --output created up front. */
+static int study(const cli_args *a)
+{
+  ehl_options opts;
+  cli_profile csv;
+  int code;
+  fill_options(a, &opts);
+  if (a->output && cli_file_open(&csv, a->output, "--output") != 0)
+    return CLI_EXIT_USAGE;
+  code = a->mode == CLI_MODE_CONVERGENCE
+             ? cli_run_convergence(a, &opts, a->output ? &csv : NULL)
+             : cli_run_boundary_layer(a, &opts, a->output ? &csv : NULL);
+  if (a->output)
+    cli_profile_discard(&csv);
+  return code;
+}
+
 /* Flush stdout and report a failed write (a full disk, a closed pipe). */
 static int close_stdout(int code)
 {
@@ -151,6 +169,8 @@ int main(int argc, char **argv)
   case CLI_PARSE_RUN:
     break;
   }
+  if (args.mode != CLI_MODE_SOLVE)
+    return close_stdout(study(&args));
   /* Create the profile's file before the solve: a bad path fails now. */
   if (args.profile && cli_profile_open(&pf, args.profile) != 0)
     return CLI_EXIT_USAGE;

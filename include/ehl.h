@@ -134,6 +134,12 @@ typedef struct {
   ehl_estimate c;          /**< indentation                              */
   ehl_estimate A, B, E;    /**< torque integrals and pressure moment     */
   ehl_estimate h_min, x_h_min, h0, p_max, x_p_max;
+  ehl_estimate outlet_offset; /**< x_h_min - 1: the outlet constriction's
+                                   distance from the dry contact edge     */
+  ehl_estimate inlet_width;   /**< -1 - x_half, x_half < -1 the inlet
+                                   point with p(x_half) = p(-1) / 2: the
+                                   width of the inlet pressure rise; NAN
+                                   where p has no such point             */
   ehl_estimate Omega;      /**< rotation rate for torque T               */
   ehl_estimate lambda;     /**< sliding speed Lambda - Omega             */
   ehl_estimate D;          /**< drag D R / (L a) = k_E E + T             */
@@ -203,9 +209,69 @@ void ehl_solver_free(ehl_solver *s);
 int ehl_compute(const ehl_options *opts, double Lambda, double T,
                 ehl_result *res, ehl_solver **finest);
 
+/** @brief A sweep over a list of Lambda by continuation, on `threads`
+ * threads.
+ *
+ * The list is split into `threads` contiguous segments of near-equal length
+ * (at most `count`, at most 64); each segment has its own solver on the
+ * fixed grid opts->n, reaches its first Lambda by continuation from the cold
+ * start and each next Lambda from the previous solution.  All segments use
+ * one domain: opts' x_min, x_max, or, if both are 0, the automatic domain
+ * of the largest Lambda in the list.  Every point is converged to
+ * opts->rtol on that grid, so the results equal the serial sweep's
+ * (threads = 1) to solver tolerance, whatever the thread count.  The values
+ * carry no error bars (error = 0; use ehl_compute() per point for them);
+ * results[i].wall_s is the time spent on point i.
+ *
+ * A point that fails gets results[i].converged = 0 and a message; its
+ * segment goes on from the last point that converged.
+ * @param[in] opts     options (n > 0 required), copied
+ * @param[in] Lambda   count values > 0, any order (sorted is cheapest)
+ * @param[in] T        applied torque for Omega, lambda and D
+ * @param[in] threads  >= 1
+ * @param[out] results count entries, all filled
+ * @return EHL_SUCCESS if every point converged; EHL_EINVAL (a bad
+ *         argument), EHL_ENOMEM or EHL_EEXTERNAL (a solver could not be
+ *         made): nothing solved, results untouched; otherwise the (negative)
+ *         status of the lowest-index point that failed. */
+int ehl_sweep(const ehl_options *opts, const double *Lambda, size_t count,
+              double T, int threads, ehl_result *results);
+
+/** @brief The coarsest grid (points) that resolves the edge boundary layers
+ * at Lambda with the domain of opts: ehl_compute's automatic refinement
+ * starts with n = 4 times this.  Useful to choose n for studies. */
+size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda);
+
 /** @brief Post-processing of FORMULATION.md section 3: fill Omega, lambda
  * and D of res for torque T from its A, B, E (with propagated errors). */
 void ehl_apply_torque(ehl_result *res, double T);
+
+
+/* ---- studies (ehl_spectral --convergence, --boundary-layer) ------------ */
+
+/** @brief Grid-refinement study: solve at Lambda on `levels` grids of
+ * n0, 2 n0, 4 n0, ... points over one domain, each finer grid starting from
+ * the coarser solution; rows[k] gets grid k's quantities (values only: the
+ * differences between rows are the study).
+ * @return EHL_SUCCESS, or the status of the first grid that failed (its row
+ * has converged = 0 and a message; later rows are left zero). */
+int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,
+                          size_t n0, int levels, ehl_result *rows);
+
+/** A power law y = prefactor x^exponent fitted by least squares in log-log
+ * (GSL gsl_fit_linear); the _ci fields are half-widths of 95% confidence
+ * intervals from the fit's covariance and Student's t with points - 2
+ * degrees of freedom (the prefactor's by the delta method). */
+typedef struct {
+  double exponent, exponent_ci;
+  double prefactor, prefactor_ci;
+  double rms_log_residual;  /**< scatter of ln y about the fitted line     */
+  size_t points;
+} ehl_fit;
+
+/** @brief Fit y = C x^k to m points with x > 0, y > 0 (m >= 3).
+ * @return EHL_SUCCESS or EHL_EINVAL. */
+int ehl_fit_power(size_t m, const double *x, const double *y, ehl_fit *fit);
 
 #ifdef __cplusplus
 }

@@ -79,6 +79,8 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
   COMBINE(h0);
   COMBINE(p_max);
   COMBINE(x_p_max);
+  COMBINE(outlet_offset);
+  COMBINE(inlet_width);
 #undef COMBINE
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
@@ -98,12 +100,27 @@ static double worst_relative_error(const ehl_result *r)
  * Lambda^(1/2) (thin) (FORMULATION.md sec. 4), with about eight points. */
 static size_t starting_size(const ehl_options *o, double Lambda)
 {
-  double width = fmin(1.0, pow(Lambda, o->substrate == EHL_THICK ? 0.4 : 0.5));
-  double coarse = 2 * ehl_domain_halfwidth(o, Lambda) / (width / 8);
-  size_t n = o->substrate == EHL_THICK ? 2048 : 1024;
-  while (n < 4 * coarse && n < o->max_n)
-    n *= 2;
+  size_t n = 4 * ehl_grid_size_hint(o, Lambda);
   return n < o->max_n ? n : o->max_n;
+}
+
+size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
+{
+  ehl_options o;
+  double width, coarse;
+  size_t n;
+  if (opts)
+    o = *opts;
+  else
+    ehl_options_default(&o);
+  if (!(Lambda > 0) || !isfinite(Lambda))
+    return 0;
+  width = fmin(1.0, pow(Lambda, o.substrate == EHL_THICK ? 0.4 : 0.5));
+  coarse = 2 * ehl_domain_halfwidth(&o, Lambda) / (width / 8);
+  n = o.substrate == EHL_THICK ? 512 : 256;
+  while (n < coarse && n < ((size_t)1 << 24))
+    n *= 2;
+  return n;
 }
 
 /* Solve on s: from the next coarser grid's state if given, else (or if that

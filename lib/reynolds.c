@@ -319,6 +319,29 @@ static void far_tails(const ehl_solver *s, double c, double hs, double X,
   *E += (right ? -0.5 : 0.5) * X * X * p_X - Lam * val[2];
 }
 
+/* The inlet layer's width: -1 - x_half, where x_half < -1 is the nearest
+ * point left of the dry edge with p(x_half) = p(-1) / 2.  Inside the layer
+ * p ~ Lambda^(1/5) f((x + 1) / Lambda^(2/5)), so this distance scales with
+ * the layer, whatever f is.  NAN if p does not fall to half on the inlet
+ * side (no contact layer, e.g. large Lambda). */
+static double inlet_width(const ehl_solver *s, const double *p)
+{
+  double t = (-1.0 - s->x_min) / s->dx, half;
+  size_t i = (size_t)floor(t);
+  if (s->x_min >= -1.0 || i + 1 >= s->n)
+    return NAN;
+  t -= (double)i;
+  half = 0.5 * ((1 - t) * p[i] + t * p[i + 1]);
+  if (!(half > 0))
+    return NAN;
+  for (; i > 0; i--)
+    if (p[i - 1] <= half && p[i] > half) {
+      double w = (p[i] - half) / (p[i] - p[i - 1]);
+      return -1.0 - (s->x[i] - w * s->dx);
+    }
+  return NAN;
+}
+
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
 {
   size_t n = s->n, imin = 1, imax = 1;
@@ -363,6 +386,8 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->h_min.value = parabola_vertex(x, h, imin, dx, &res->x_h_min.value);
   res->p_max.value = parabola_vertex(x, p, imax, dx, &res->x_p_max.value);
   res->h0.value = interp_at(s, h, 0.0);
+  res->outlet_offset.value = res->x_h_min.value - 1.0;
+  res->inlet_width.value = inlet_width(s, p);
   res->load_error =
       fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;
   res->flux_error = (Qmax - Qmin) / fmax(fabs(Qmax), fabs(Qmin));

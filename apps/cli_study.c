@@ -1,0 +1,458 @@
+/* cli_study.c -- ehl-spectral --convergence and --boundary-layer.
+ *
+ * --convergence: one Lambda on grids n0, 2 n0, ... (one domain); the table
+ * of c, A, B, h_min, their differences and observed orders.
+ *
+ * --boundary-layer: log-spaced Lambda, each solved by ehl_compute with its
+ * error bars; the boundary-layer measures (defined in ehl.h: h(0), h_min,
+ * the outlet offset x_hmin - 1, the inlet width -1 - x(h = 2 h(0))) are
+ * fitted to power laws with 95% intervals, next to the asymptotic theory
+ * (FORMULATION.md sec. 4); and the paper's prefactors A / Lambda^(4/5) and
+ * (B - 2 Lambda / h(0)) / Lambda^(4/5) are computed locally, with error
+ * bars, to test whether they are constant. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_multifit.h>
+
+#include "cli_options.h"
+#include "cli_output.h"
+#include "cli_study.h"
+
+/* ---------------------------------------------------------- helpers */
+
+static void json_num(FILE *out, const char *key, double v, int comma)
+{
+  if (isfinite(v))
+    fprintf(out, "\"%s\": %.17g%s", key, v, comma ? ", " : "");
+  else
+    fprintf(out, "\"%s\": null%s", key, comma ? ", " : "");
+}
+
+static double order_of(double d_prev, double d)
+{
+  if (d_prev == 0 || d == 0 || !isfinite(d_prev) || !isfinite(d))
+    return NAN;
+  return log2(fabs(d_prev / d));
+}
+
+static void progress(const cli_args *a, const char *fmt, double v)
+{
+  if (a->verbose || isatty(STDERR_FILENO)) {
+    fprintf(stderr, CLI_PROGRAM ": ");
+    fprintf(stderr, fmt, v);
+    fputc('\n', stderr);
+  }
+}
+
+/* ------------------------------------------------------ convergence */
+
+#define CONV_QUANTITIES 4
+static const char *conv_names[CONV_QUANTITIES] = {"c", "A", "B", "h_min"};
+
+static double conv_value(const ehl_result *r, int q)
+{
+  switch (q) {
+  case 0: return r->c.value;
+  case 1: return r->A.value;
+  case 2: return r->B.value;
+  default: return r->h_min.value;
+  }
+}
+
+int cli_run_convergence(const cli_args *a, const ehl_options *o,
+                        cli_profile *csv)
+{
+  int levels = a->levels, rc, ok_rows = 0;
+  size_t n0 = a->n ? a->n >> (levels - 1) : ehl_grid_size_hint(o, a->Lambda);
+  ehl_result *rows = calloc((size_t)levels, sizeof *rows);
+  double diff[12][CONV_QUANTITIES], ord[12][CONV_QUANTITIES];
+  FILE *out = stdout;
+  if (!rows) {
+    cli_error("out of memory");
+    return CLI_EXIT_RUNTIME;
+  }
+  if (n0 < 16) {
+    cli_error("--n %zu is too small for %d levels (the coarsest needs >= 16 "
+              "points)", a->n, levels);
+    free(rows);
+    return CLI_EXIT_USAGE;
+  }
+  rc = ehl_convergence_study(o, a->Lambda, a->T, n0, levels, rows);
+  for (int k = 0; k < levels; k++) {
+    if (rows[k].converged)
+      ok_rows = k + 1;
+    for (int q = 0; q < CONV_QUANTITIES; q++) {
+      diff[k][q] = k ? conv_value(&rows[k], q) - conv_value(&rows[k - 1], q)
+                     : NAN;
+      ord[k][q] = k >= 2 ? order_of(diff[k - 1][q], diff[k][q]) : NAN;
+    }
+  }
+  if (a->format == CLI_FORMAT_JSON) {
+    fprintf(out, "{\"study\": \"convergence\", \"substrate\": \"%s\", ",
+            o->substrate == EHL_THICK ? "thick" : "thin");
+    json_num(out, "Lambda", a->Lambda, 1);
+    json_num(out, "T", a->T, 1);
+    fprintf(out, "\"rows\": [");
+    for (int k = 0; k < ok_rows; k++) {
+      const ehl_result *r = &rows[k];
+      fprintf(out, "%s\n  {\"n\": %zu, ", k ? "," : "", r->n);
+      json_num(out, "dx", (r->x_max - r->x_min) / (double)(r->n - 1), 1);
+      for (int q = 0; q < CONV_QUANTITIES; q++)
+        json_num(out, conv_names[q], conv_value(r, q), 1);
+      json_num(out, "h0", r->h0.value, 1);
+      json_num(out, "x_h_min", r->x_h_min.value, 1);
+      json_num(out, "E", r->E.value, 1);
+      fprintf(out, "\"newton_iterations\": %d, \"krylov_iterations\": %d, ",
+              r->newton_iterations, r->krylov_iterations);
+      json_num(out, "wall_s", r->wall_s, 0);
+      fputc('}', out);
+    }
+    fprintf(out, "\n], ");
+    /* the observed order from the finest three converged grids */
+    for (int q = 0; q < CONV_QUANTITIES; q++) {
+      char key[32];
+      snprintf(key, sizeof key, q ? "order_%s" : "order", conv_names[q]);
+      json_num(out, key, ok_rows >= 3 ? ord[ok_rows - 1][q] : NAN, 1);
+    }
+    fprintf(out, "\"converged\": %s, \"message\": ", rc ? "false" : "true");
+    cli_json_string(out, rc ? rows[ok_rows < levels ? ok_rows : 0].message : "");
+    fprintf(out, "}\n");
+  } else {
+    fprintf(out, "# grid refinement at Lambda = %.6g (%s substrate), domain "
+                 "[%.6g, %.6g]\n", a->Lambda,
+            o->substrate == EHL_THICK ? "thick" : "thin", rows[0].x_min,
+            rows[0].x_max);
+    fprintf(out, "%9s %10s %18s %18s %18s %14s %10s %10s %10s %7s %7s %7s %7s "
+                 "%8s\n", "n", "dx", "c", "A", "B", "h_min", "d_c", "d_A",
+            "d_B", "p_c", "p_A", "p_B", "p_hmin", "wall_s");
+    for (int k = 0; k < ok_rows; k++) {
+      const ehl_result *r = &rows[k];
+      fprintf(out, "%9zu %10.3e %18.12g %18.12g %18.12g %14.8g %10.2e %10.2e "
+                   "%10.2e %7.3f %7.3f %7.3f %7.3f %8.3f\n", r->n,
+              (r->x_max - r->x_min) / (double)(r->n - 1), r->c.value,
+              r->A.value, r->B.value, r->h_min.value, diff[k][0], diff[k][1],
+              diff[k][2], ord[k][0], ord[k][1], ord[k][2], ord[k][3],
+              r->wall_s);
+    }
+    fprintf(out, "# d_q: change from the previous grid; p_q: observed order "
+                 "log2(d_prev / d) (second-order scheme: 2)\n");
+  }
+  if (csv) {
+    fprintf(csv->file, "n,dx,c,A,B,h_min,h0,d_c,d_A,d_B,d_h_min,order_c,"
+                       "order_A,order_B,order_h_min,newton,krylov,wall_s\n");
+    for (int k = 0; k < ok_rows; k++) {
+      const ehl_result *r = &rows[k];
+      fprintf(csv->file, "%zu,%.17g", r->n,
+              (r->x_max - r->x_min) / (double)(r->n - 1));
+      for (int q = 0; q < CONV_QUANTITIES; q++)
+        fprintf(csv->file, ",%.17g", conv_value(r, q));
+      fprintf(csv->file, ",%.17g", r->h0.value);
+      for (int q = 0; q < CONV_QUANTITIES; q++)
+        fprintf(csv->file, ",%.17g", diff[k][q]);
+      for (int q = 0; q < CONV_QUANTITIES; q++)
+        fprintf(csv->file, ",%.17g", ord[k][q]);
+      fprintf(csv->file, ",%d,%d,%.6g\n", r->newton_iterations,
+              r->krylov_iterations, r->wall_s);
+    }
+  }
+  if (rc) {
+    const ehl_result *bad = &rows[ok_rows < levels ? ok_rows : 0];
+    cli_error("%s: %s", ehl_strerror(rc), bad->message);
+  }
+  free(rows);
+  if (csv && cli_file_commit(csv) != 0)
+    return CLI_EXIT_RUNTIME;
+  return rc == EHL_SUCCESS ? CLI_EXIT_OK
+         : rc > 0          ? CLI_EXIT_USAGE
+                           : CLI_EXIT_NOCONV;
+}
+
+/* --------------------------------------------------- boundary layer */
+
+typedef struct {
+  const char *name;
+  double theory;     /* asymptotic exponent (FORMULATION.md sec. 4) */
+} bl_quantity;
+
+static const bl_quantity bl_quantities[] = {
+  {"h0", 0.6},            /* flat film h ~ Lambda^(3/5)              */
+  {"h_min", 0.6},
+  {"outlet_offset", 0.4}, /* layer width ~ Lambda^(2/5)              */
+  {"inlet_width", 0.4},
+  {"A", 0.8},
+  {"B", 0.4},
+};
+#define BL_N (sizeof bl_quantities / sizeof bl_quantities[0])
+
+static const ehl_estimate *bl_value(const ehl_result *r, size_t q)
+{
+  switch (q) {
+  case 0: return &r->h0;
+  case 1: return &r->h_min;
+  case 2: return &r->outlet_offset;
+  case 3: return &r->inlet_width;
+  case 4: return &r->A;
+  default: return &r->B;
+  }
+}
+
+/* The thin coating's theory: widths and A, B ~ Lambda^(1/2), film too. */
+static double bl_theory(const ehl_options *o, size_t q)
+{
+  return o->substrate == EHL_THICK ? bl_quantities[q].theory : 0.5;
+}
+
+/* Local prefactors of the paper's fits, with errors propagated from the
+ * error bars: C = A / L^(4/5), K = (B - 2 L / h0) / L^(4/5) (2 L^(2/5) / H
+ * with H = h0 / L^(3/5) is 2 L / h0). */
+static void paper_prefactors(const ehl_result *r, ehl_estimate *C,
+                             ehl_estimate *K)
+{
+  double L = r->Lambda, s = pow(L, 0.8), h0 = r->h0.value;
+  C->value = r->A.value / s;
+  C->error = r->A.error / s;
+  K->value = (r->B.value - 2 * L / h0) / s;
+  K->error = (r->B.error + 2 * L / (h0 * h0) * r->h0.error) / s;
+}
+
+/* The small-Lambda limit of a local prefactor q(Lambda): the boundary-layer
+ * pressure is O(Lambda^(1/5)) against the O(1) Hertz pressure, so the
+ * corrections to the leading term come in powers of s = Lambda^(1/5):
+ * q = q0 + q1 s + q2 s^2, least squares (GSL multifit), q0 with its 95%
+ * interval from the residual scatter.  Returns 0 if it could be fitted. */
+typedef struct {
+  double q0, q0_ci, q1, q2, max_residual;
+  size_t points;
+} limit_fit;
+
+static int fit_limit(size_t m, const double *L, const double *q, limit_fit *f)
+{
+  gsl_matrix *X, *cov;
+  gsl_vector *y, *c;
+  gsl_multifit_linear_workspace *w;
+  double chisq;
+  int ok;
+  if (m < 5)
+    return -1;
+  X = gsl_matrix_alloc(m, 3);
+  cov = gsl_matrix_alloc(3, 3);
+  y = gsl_vector_alloc(m);
+  c = gsl_vector_alloc(3);
+  w = gsl_multifit_linear_alloc(m, 3);
+  ok = X && cov && y && c && w;
+  if (ok) {
+    for (size_t i = 0; i < m; i++) {
+      double s = pow(L[i], 0.2);
+      gsl_matrix_set(X, i, 0, 1.0);
+      gsl_matrix_set(X, i, 1, s);
+      gsl_matrix_set(X, i, 2, s * s);
+      gsl_vector_set(y, i, q[i]);
+    }
+    ok = gsl_multifit_linear(X, y, c, cov, &chisq, w) == 0;
+  }
+  if (ok) {
+    /* cov is sigma^2 (X^T X)^-1 with sigma^2 = chisq / (m - 3) */
+    f->q0 = gsl_vector_get(c, 0);
+    f->q1 = gsl_vector_get(c, 1);
+    f->q2 = gsl_vector_get(c, 2);
+    f->q0_ci = gsl_cdf_tdist_Pinv(0.975, (double)(m - 3)) *
+               sqrt(gsl_matrix_get(cov, 0, 0));
+    f->max_residual = 0.0;
+    for (size_t i = 0; i < m; i++) {
+      double s = pow(L[i], 0.2);
+      f->max_residual = fmax(f->max_residual,
+                             fabs(q[i] - f->q0 - f->q1 * s - f->q2 * s * s));
+    }
+    f->points = m;
+  }
+  gsl_matrix_free(X);
+  gsl_matrix_free(cov);
+  gsl_vector_free(y);
+  gsl_vector_free(c);
+  gsl_multifit_linear_free(w);
+  return ok ? 0 : -1;
+}
+
+int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
+                           cli_profile *csv)
+{
+  size_t m = a->lambda_points;
+  ehl_result *res = calloc(m, sizeof *res);
+  int *status = calloc(m, sizeof *status), failed = 0;
+  double *x = calloc(m, sizeof *x), *y = calloc(m, sizeof *y);
+  ehl_fit fits[BL_N];
+  int fit_ok[BL_N];
+  FILE *out = stdout;
+  if (!res || !status || !x || !y) {
+    cli_error("out of memory");
+    free(res); free(status); free(x); free(y);
+    return CLI_EXIT_RUNTIME;
+  }
+  for (size_t j = 0; j < m; j++) {
+    double L = a->lambda_lo *
+               pow(a->lambda_hi / a->lambda_lo, (double)j / (double)(m - 1));
+    progress(a, "boundary layer: Lambda = %g", L);
+    status[j] = ehl_compute(o, L, a->T, &res[j], NULL);
+    res[j].Lambda = L;
+    if (status[j] != EHL_SUCCESS || !res[j].converged) {
+      failed++;
+      cli_error("Lambda = %g: %s: %s", L, ehl_strerror(status[j]),
+                res[j].message);
+    }
+  }
+  for (size_t q = 0; q < BL_N; q++) {
+    size_t k = 0;
+    for (size_t j = 0; j < m; j++)
+      if (status[j] == EHL_SUCCESS && bl_value(&res[j], q)->value > 0) {
+        x[k] = res[j].Lambda;
+        y[k++] = bl_value(&res[j], q)->value;
+      }
+    fit_ok[q] = k >= 3 && ehl_fit_power(k, x, y, &fits[q]) == EHL_SUCCESS;
+  }
+  /* the paper's prefactors and their Lambda -> 0 limits (thick only) */
+  limit_fit lim[2];
+  int lim_ok[2] = {0, 0};
+  for (int which = 0; which < 2 && o->substrate == EHL_THICK; which++) {
+    size_t k = 0;
+    for (size_t j = 0; j < m; j++)
+      if (status[j] == EHL_SUCCESS) {
+        ehl_estimate C, K;
+        paper_prefactors(&res[j], &C, &K);
+        x[k] = res[j].Lambda;
+        y[k++] = which ? K.value : C.value;
+      }
+    lim_ok[which] = fit_limit(k, x, y, &lim[which]) == 0;
+  }
+  if (a->format == CLI_FORMAT_JSON) {
+    fprintf(out, "{\"study\": \"boundary-layer\", \"substrate\": \"%s\", ",
+            o->substrate == EHL_THICK ? "thick" : "thin");
+    json_num(out, "T", a->T, 1);
+    fprintf(out, "\"rows\": [");
+    for (size_t j = 0; j < m; j++) {
+      const ehl_result *r = &res[j];
+      ehl_estimate C, K;
+      paper_prefactors(r, &C, &K);
+      fprintf(out, "%s\n  {", j ? "," : "");
+      json_num(out, "Lambda", r->Lambda, 1);
+      fprintf(out, "\"converged\": %s, \"n\": %zu, ",
+              status[j] == EHL_SUCCESS ? "true" : "false", r->n);
+      for (size_t q = 0; q < BL_N; q++) {
+        char key[48];
+        json_num(out, bl_quantities[q].name, bl_value(r, q)->value, 1);
+        snprintf(key, sizeof key, "%s_error", bl_quantities[q].name);
+        json_num(out, key, bl_value(r, q)->error, 1);
+      }
+      json_num(out, "C_A", C.value, 1);
+      json_num(out, "C_A_error", C.error, 1);
+      json_num(out, "K_B", K.value, 1);
+      json_num(out, "K_B_error", K.error, 1);
+      json_num(out, "wall_s", r->wall_s, 0);
+      fputc('}', out);
+    }
+    fprintf(out, "\n], \"fits\": [");
+    for (size_t q = 0; q < BL_N; q++) {
+      fprintf(out, "%s\n  {\"quantity\": \"%s\", ", q ? "," : "",
+              bl_quantities[q].name);
+      json_num(out, "exponent", fit_ok[q] ? fits[q].exponent : NAN, 1);
+      json_num(out, "exponent_ci", fit_ok[q] ? fits[q].exponent_ci : NAN, 1);
+      json_num(out, "prefactor", fit_ok[q] ? fits[q].prefactor : NAN, 1);
+      json_num(out, "prefactor_ci", fit_ok[q] ? fits[q].prefactor_ci : NAN, 1);
+      json_num(out, "theory_exponent", bl_theory(o, q), 1);
+      fprintf(out, "\"points\": %zu}", fit_ok[q] ? fits[q].points : 0);
+    }
+    fprintf(out, "\n], \"prefactor_limits\": [");
+    for (int which = 0; which < 2; which++) {
+      fprintf(out, "%s\n  {\"quantity\": \"%s\", \"form\": \"q0 + q1 "
+                   "Lambda^(1/5) + q2 Lambda^(2/5)\", ", which ? "," : "",
+              which ? "K_B" : "C_A");
+      json_num(out, "limit", lim_ok[which] ? lim[which].q0 : NAN, 1);
+      json_num(out, "limit_ci", lim_ok[which] ? lim[which].q0_ci : NAN, 1);
+      json_num(out, "q1", lim_ok[which] ? lim[which].q1 : NAN, 1);
+      json_num(out, "q2", lim_ok[which] ? lim[which].q2 : NAN, 1);
+      json_num(out, "max_residual",
+               lim_ok[which] ? lim[which].max_residual : NAN, 0);
+      fputc('}', out);
+    }
+    fprintf(out, "\n], \"converged\": %s}\n", failed ? "false" : "true");
+  } else {
+    fprintf(out, "# boundary layers, %s substrate: %zu Lambda from %g to %g\n",
+            o->substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
+            a->lambda_hi);
+    fprintf(out, "# outlet_offset = x_hmin - 1; inlet_width = -1 - x where "
+                 "h(x) = 2 h(0) on the inlet side\n");
+    fprintf(out, "%11s %8s %16s %16s %16s %16s %16s %16s %11s %11s\n",
+            "Lambda", "n", "h0", "h_min", "outlet_offset", "inlet_width",
+            "A", "B", "C_A", "K_B");
+    for (size_t j = 0; j < m; j++) {
+      const ehl_result *r = &res[j];
+      ehl_estimate C, K;
+      if (status[j] != EHL_SUCCESS) {
+        fprintf(out, "%11.4e   (not converged: %s)\n", r->Lambda,
+                ehl_strerror(status[j]));
+        continue;
+      }
+      paper_prefactors(r, &C, &K);
+      fprintf(out, "%11.4e %8zu", r->Lambda, r->n);
+      for (size_t q = 0; q < BL_N; q++)
+        fprintf(out, " %9.6g±%-6.1e", bl_value(r, q)->value,
+                bl_value(r, q)->error);
+      fprintf(out, " %11.6g %11.6g\n", C.value, K.value);
+    }
+    fprintf(out, "\n# power-law fits q = prefactor Lambda^exponent (95%% "
+                 "intervals), over the converged points\n");
+    fprintf(out, "%-14s %22s %24s %8s %7s\n", "quantity", "exponent",
+            "prefactor", "theory", "points");
+    for (size_t q = 0; q < BL_N; q++) {
+      if (!fit_ok[q]) {
+        fprintf(out, "%-14s   (not enough positive points to fit)\n",
+                bl_quantities[q].name);
+        continue;
+      }
+      fprintf(out, "%-14s %10.5f ± %-9.2e %11.5g ± %-10.3g %8.3f %7zu\n",
+              bl_quantities[q].name, fits[q].exponent, fits[q].exponent_ci,
+              fits[q].prefactor, fits[q].prefactor_ci, bl_theory(o, q),
+              fits[q].points);
+    }
+    fprintf(out, "# C_A = A / Lambda^(4/5), K_B = (B - 2 Lambda / h0) / "
+                 "Lambda^(4/5): the source paper takes both constant\n");
+    for (int which = 0; which < 2; which++)
+      if (lim_ok[which])
+        fprintf(out, "# %s -> %.6g ± %.2g as Lambda -> 0, fitting q0 + q1 "
+                     "Lambda^(1/5) + q2 Lambda^(2/5) (q1 = %.4g, q2 = %.4g, "
+                     "max residual %.2g, %zu points)\n",
+                which ? "K_B" : "C_A", lim[which].q0, lim[which].q0_ci,
+                lim[which].q1, lim[which].q2, lim[which].max_residual,
+                lim[which].points);
+  }
+  if (csv) {
+    fprintf(csv->file, "Lambda,converged,n");
+    for (size_t q = 0; q < BL_N; q++)
+      fprintf(csv->file, ",%s,%s_error", bl_quantities[q].name,
+              bl_quantities[q].name);
+    fprintf(csv->file, ",C_A,C_A_error,K_B,K_B_error,wall_s\n");
+    for (size_t j = 0; j < m; j++) {
+      const ehl_result *r = &res[j];
+      ehl_estimate C, K;
+      paper_prefactors(r, &C, &K);
+      fprintf(csv->file, "%.17g,%d,%zu", r->Lambda, status[j] == EHL_SUCCESS,
+              r->n);
+      for (size_t q = 0; q < BL_N; q++)
+        fprintf(csv->file, ",%.17g,%.17g", bl_value(r, q)->value,
+                bl_value(r, q)->error);
+      fprintf(csv->file, ",%.17g,%.17g,%.17g,%.17g,%.6g\n", C.value, C.error,
+              K.value, K.error, r->wall_s);
+    }
+  }
+  free(res);
+  free(status);
+  free(x);
+  free(y);
+  if (csv && cli_file_commit(csv) != 0)
+    return CLI_EXIT_RUNTIME;
+  return failed ? CLI_EXIT_NOCONV : CLI_EXIT_OK;
+}
