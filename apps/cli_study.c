@@ -220,22 +220,42 @@ static void paper_prefactors(const ehl_result *r, ehl_estimate *C,
   K->error = (r->B.error + 2 * L / (h0 * h0) * r->h0.error) / s;
 }
 
-/* The small-Lambda limit of a local prefactor q(Lambda): the boundary-layer
- * pressure is O(Lambda^(1/5)) against the O(1) Hertz pressure, so the
- * corrections to the leading term come in powers of s = Lambda^(1/5):
- * q = q0 + q1 s + q2 s^2, least squares (GSL multifit), q0 with its 95%
- * interval from the residual scatter.  Returns 0 if it could be fitted. */
+/* The small-Lambda form of a local prefactor q(Lambda).  Two models:
+ *  power: q = q0 + q1 s + q2 s^2, s = Lambda^(1/5) -- corrections in powers
+ *         of the boundary-layer pressure scale Lambda^(1/5);
+ *  log:   q = q0 + qL ln(1/Lambda) + q1 s -- in the contact the first
+ *         integral gives h - h_s = h^3 p' / Lambda with the Hertz slope
+ *         p' = -x / sqrt(1 - x^2), so Int h p' dx picks up
+ *         (h0^3 / Lambda) Int x^2 / (1 - x^2) dx, whose log divergence at the
+ *         edges is cut at the layer width Lambda^(2/5): a term
+ *         (2/5) H^3 Lambda^(4/5) ln(1/Lambda) in A, H = h0 / Lambda^(3/5).
+ * Least squares (GSL multifit); qL and q0 with 95% intervals from the
+ * residual scatter. */
+typedef enum { LIMIT_POWER, LIMIT_LOG } limit_model;
+
 typedef struct {
-  double q0, q0_ci, q1, q2, max_residual;
+  limit_model model;
+  double coef[3], ci[3], max_residual;
   size_t points;
 } limit_fit;
 
-static int fit_limit(size_t m, const double *L, const double *q, limit_fit *f)
+static double limit_basis(limit_model model, int k, double L)
+{
+  double s = pow(L, 0.2);
+  if (k == 0)
+    return 1.0;
+  if (model == LIMIT_POWER)
+    return k == 1 ? s : s * s;
+  return k == 1 ? log(1 / L) : s;
+}
+
+static int fit_limit(limit_model model, size_t m, const double *L,
+                     const double *q, limit_fit *f)
 {
   gsl_matrix *X, *cov;
   gsl_vector *y, *c;
   gsl_multifit_linear_workspace *w;
-  double chisq;
+  double chisq, t;
   int ok;
   if (m < 5)
     return -1;
@@ -247,26 +267,26 @@ static int fit_limit(size_t m, const double *L, const double *q, limit_fit *f)
   ok = X && cov && y && c && w;
   if (ok) {
     for (size_t i = 0; i < m; i++) {
-      double s = pow(L[i], 0.2);
-      gsl_matrix_set(X, i, 0, 1.0);
-      gsl_matrix_set(X, i, 1, s);
-      gsl_matrix_set(X, i, 2, s * s);
+      for (int k = 0; k < 3; k++)
+        gsl_matrix_set(X, i, (size_t)k, limit_basis(model, k, L[i]));
       gsl_vector_set(y, i, q[i]);
     }
     ok = gsl_multifit_linear(X, y, c, cov, &chisq, w) == 0;
   }
   if (ok) {
     /* cov is sigma^2 (X^T X)^-1 with sigma^2 = chisq / (m - 3) */
-    f->q0 = gsl_vector_get(c, 0);
-    f->q1 = gsl_vector_get(c, 1);
-    f->q2 = gsl_vector_get(c, 2);
-    f->q0_ci = gsl_cdf_tdist_Pinv(0.975, (double)(m - 3)) *
-               sqrt(gsl_matrix_get(cov, 0, 0));
+    t = gsl_cdf_tdist_Pinv(0.975, (double)(m - 3));
+    f->model = model;
+    for (int k = 0; k < 3; k++) {
+      f->coef[k] = gsl_vector_get(c, (size_t)k);
+      f->ci[k] = t * sqrt(gsl_matrix_get(cov, (size_t)k, (size_t)k));
+    }
     f->max_residual = 0.0;
     for (size_t i = 0; i < m; i++) {
-      double s = pow(L[i], 0.2);
-      f->max_residual = fmax(f->max_residual,
-                             fabs(q[i] - f->q0 - f->q1 * s - f->q2 * s * s));
+      double model_q = 0.0;
+      for (int k = 0; k < 3; k++)
+        model_q += f->coef[k] * limit_basis(model, k, L[i]);
+      f->max_residual = fmax(f->max_residual, fabs(q[i] - model_q));
     }
     f->points = m;
   }
@@ -276,6 +296,21 @@ static int fit_limit(size_t m, const double *L, const double *q, limit_fit *f)
   gsl_vector_free(c);
   gsl_multifit_linear_free(w);
   return ok ? 0 : -1;
+}
+
+static const char *limit_form(limit_model model)
+{
+  return model == LIMIT_POWER ? "q0 + q1 Lambda^(1/5) + q2 Lambda^(2/5)"
+                              : "q0 + qL ln(1/Lambda) + q1 Lambda^(1/5)";
+}
+
+/* h0 / Lambda^(3/5) at the smallest converged Lambda. */
+static double h0_scaled(const ehl_result *res, const int *status, size_t m)
+{
+  for (size_t j = 0; j < m; j++)
+    if (status[j] == EHL_SUCCESS)
+      return res[j].h0.value / pow(res[j].Lambda, 0.6);
+  return NAN;
 }
 
 int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
@@ -314,9 +349,10 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
       }
     fit_ok[q] = k >= 3 && ehl_fit_power(k, x, y, &fits[q]) == EHL_SUCCESS;
   }
-  /* the paper's prefactors and their Lambda -> 0 limits (thick only) */
-  limit_fit lim[2];
-  int lim_ok[2] = {0, 0};
+  /* the paper's prefactors, fitted by both small-Lambda models (thick);
+   * lim[2 which + model] */
+  limit_fit lim[4];
+  int lim_ok[4] = {0, 0, 0, 0};
   for (int which = 0; which < 2 && o->substrate == EHL_THICK; which++) {
     size_t k = 0;
     for (size_t j = 0; j < m; j++)
@@ -326,7 +362,9 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
         x[k] = res[j].Lambda;
         y[k++] = which ? K.value : C.value;
       }
-    lim_ok[which] = fit_limit(k, x, y, &lim[which]) == 0;
+    for (int model = 0; model < 2; model++)
+      lim_ok[2 * which + model] =
+          fit_limit((limit_model)model, k, x, y, &lim[2 * which + model]) == 0;
   }
   if (a->format == CLI_FORMAT_JSON) {
     fprintf(out, "{\"study\": \"boundary-layer\", \"substrate\": \"%s\", ",
@@ -366,16 +404,17 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
       fprintf(out, "\"points\": %zu}", fit_ok[q] ? fits[q].points : 0);
     }
     fprintf(out, "\n], \"prefactor_limits\": [");
-    for (int which = 0; which < 2; which++) {
-      fprintf(out, "%s\n  {\"quantity\": \"%s\", \"form\": \"q0 + q1 "
-                   "Lambda^(1/5) + q2 Lambda^(2/5)\", ", which ? "," : "",
-              which ? "K_B" : "C_A");
-      json_num(out, "limit", lim_ok[which] ? lim[which].q0 : NAN, 1);
-      json_num(out, "limit_ci", lim_ok[which] ? lim[which].q0_ci : NAN, 1);
-      json_num(out, "q1", lim_ok[which] ? lim[which].q1 : NAN, 1);
-      json_num(out, "q2", lim_ok[which] ? lim[which].q2 : NAN, 1);
-      json_num(out, "max_residual",
-               lim_ok[which] ? lim[which].max_residual : NAN, 0);
+    for (int i = 0; i < 4; i++) {
+      const limit_fit *f = &lim[i];
+      fprintf(out, "%s\n  {\"quantity\": \"%s\", \"form\": \"%s\", ",
+              i ? "," : "", i >= 2 ? "K_B" : "C_A",
+              limit_form((limit_model)(i % 2)));
+      json_num(out, "limit", lim_ok[i] ? f->coef[0] : NAN, 1);
+      json_num(out, "limit_ci", lim_ok[i] ? f->ci[0] : NAN, 1);
+      json_num(out, i % 2 ? "qL" : "q1", lim_ok[i] ? f->coef[1] : NAN, 1);
+      json_num(out, i % 2 ? "qL_ci" : "q1_ci", lim_ok[i] ? f->ci[1] : NAN, 1);
+      json_num(out, i % 2 ? "q1" : "q2", lim_ok[i] ? f->coef[2] : NAN, 1);
+      json_num(out, "max_residual", lim_ok[i] ? f->max_residual : NAN, 0);
       fputc('}', out);
     }
     fprintf(out, "\n], \"converged\": %s}\n", failed ? "false" : "true");
@@ -420,14 +459,19 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
     }
     fprintf(out, "# C_A = A / Lambda^(4/5), K_B = (B - 2 Lambda / h0) / "
                  "Lambda^(4/5): the source paper takes both constant\n");
-    for (int which = 0; which < 2; which++)
-      if (lim_ok[which])
-        fprintf(out, "# %s -> %.6g ± %.2g as Lambda -> 0, fitting q0 + q1 "
-                     "Lambda^(1/5) + q2 Lambda^(2/5) (q1 = %.4g, q2 = %.4g, "
-                     "max residual %.2g, %zu points)\n",
-                which ? "K_B" : "C_A", lim[which].q0, lim[which].q0_ci,
-                lim[which].q1, lim[which].q2, lim[which].max_residual,
-                lim[which].points);
+    for (int i = 0; i < 4; i++)
+      if (lim_ok[i])
+        fprintf(out, "# %s = %s: q0 = %.5g ± %.2g, %s = %.5g ± %.2g, "
+                     "%s = %.4g; max residual %.2g (%zu points)\n",
+                i >= 2 ? "K_B" : "C_A", limit_form((limit_model)(i % 2)),
+                lim[i].coef[0], lim[i].ci[0], i % 2 ? "qL" : "q1",
+                lim[i].coef[1], lim[i].ci[1], i % 2 ? "q1" : "q2",
+                lim[i].coef[2], lim[i].max_residual, lim[i].points);
+    if (lim_ok[1] && fit_ok[0])
+      fprintf(out, "# log model of C_A: qL = %.4g against (2/5) H^3 = %.4g "
+                   "with H = %.5g, the h0 prefactor at the smallest Lambda\n",
+              lim[1].coef[1], 0.4 * pow(h0_scaled(res, status, m), 3),
+              h0_scaled(res, status, m));
   }
   if (csv) {
     fprintf(csv->file, "Lambda,converged,n");
