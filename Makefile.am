@@ -59,9 +59,10 @@ dist_man_MANS = apps/ehl-spectral.1
 
 # Benchmarks: not built by "make" or "make check"; "make bench" builds and
 # runs them.  Pass arguments with BENCH_FLAGS="...".
-EXTRA_PROGRAMS = apps/bench-conv apps/bench-solver
+EXTRA_PROGRAMS = apps/bench-conv apps/bench-solver apps/bench-thin
 apps_bench_conv_SOURCES = apps/bench-conv.c
 apps_bench_solver_SOURCES = apps/bench-solver.c
+apps_bench_thin_SOURCES = apps/bench-thin.c
 CLEANFILES += $(EXTRA_PROGRAMS)
 BENCH_FLAGS =
 
@@ -78,12 +79,14 @@ check_PROGRAMS = \
 	tests/t-reynolds \
 	tests/t-solver \
 	tests/t-limits \
+	tests/t-thin \
 	tests/t-study
 tests_t_convolution_SOURCES = tests/t-convolution.c
 tests_t_reynolds_SOURCES = tests/t-reynolds.c
 tests_t_study_SOURCES = tests/t-study.c
 tests_t_solver_SOURCES = tests/t-solver.c
 tests_t_limits_SOURCES = tests/t-limits.c
+tests_t_thin_SOURCES = tests/t-thin.c
 
 dist_check_SCRIPTS = \
 	tests/cli-bad-input.sh \

@@ -135,7 +135,8 @@ typedef struct {
   ehl_estimate A, B, E;    /**< torque integrals and pressure moment     */
   ehl_estimate h_min, x_h_min, h0, p_max, x_p_max;
   ehl_estimate outlet_offset; /**< x_h_min - 1: the outlet constriction's
-                                   distance from the dry contact edge     */
+                                   distance from the dry contact edge
+                                   (thick; NAN thin: no constriction)     */
   ehl_estimate inlet_width;   /**< -1 - x_half, x_half < -1 the inlet
                                    point with p(x_half) = p(-1) / 2: the
                                    width of the inlet pressure rise; NAN

@@ -386,7 +386,9 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->h_min.value = parabola_vertex(x, h, imin, dx, &res->x_h_min.value);
   res->p_max.value = parabola_vertex(x, p, imax, dx, &res->x_p_max.value);
   res->h0.value = interp_at(s, h, 0.0);
-  res->outlet_offset.value = res->x_h_min.value - 1.0;
+  /* the thin film falls monotonically across the contact: no outlet
+   * constriction, and its minimum does not converge with n */
+  res->outlet_offset.value = s->conv ? res->x_h_min.value - 1.0 : NAN;
   res->inlet_width.value = inlet_width(s, p);
   res->load_error =
       fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;

@@ -97,11 +97,17 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
   /* The far-field tails carry O(Lambda) corrections, so a small Lambda
    * needs a smaller domain.  Measured (c, relative change on doubling the
    * domain at equal spacing): 4e-9 from 8 L at Lambda = 0.01; 1.1e-6 from
-   * 16 L at Lambda = 1 and 7e-6 at Lambda = 100, falling like X^-4.6. */
-  double f = o->domain_factor > 0 ? o->domain_factor
-             : Lambda < 0.05      ? 8
-             : Lambda < 0.5       ? 16
-                                  : 32;
+   * 16 L at Lambda = 1 and 7e-6 at Lambda = 100, falling like X^-4.6.  A at
+   * Lambda = 1e-4 changes by 3.8e-6 from 4 L to 8 L (thick), so 8 L stays.
+   * The thin coating tolerates smaller domains at small Lambda: A changes by
+   * at most 6.7e-8 from 2 L below 1e-5 and 5.1e-8 from 4 L below 0.01. */
+  int thin = o->substrate == EHL_THIN;
+  double f = o->domain_factor > 0  ? o->domain_factor
+             : thin && Lambda < 1e-5 ? 2
+             : thin && Lambda < 0.01 ? 4
+             : Lambda < 0.05         ? 8
+             : Lambda < 0.5          ? 16
+                                     : 32;
   return f * horizontal_length(o->substrate, Lambda);
 }
 
