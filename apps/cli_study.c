@@ -423,7 +423,7 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
             o->substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
             a->lambda_hi);
     fprintf(out, "# outlet_offset = x_hmin - 1; inlet_width = -1 - x where "
-                 "h(x) = 2 h(0) on the inlet side\n");
+                 "p(x) = p(-1)/2 on the inlet side\n");
     fprintf(out, "%11s %8s %16s %16s %16s %16s %16s %16s %11s %11s\n",
             "Lambda", "n", "h0", "h_min", "outlet_offset", "inlet_width",
             "A", "B", "C_A", "K_B");
