@@ -33,11 +33,15 @@ lib_libehl_la_SOURCES = \
 	lib/convolution.c \
 	lib/reynolds.c \
 	lib/precond.c \
+	lib/dense.c \
+	lib/sweep.c \
 	lib/solver.c \
 	lib/continuation.c \
 	lib/estimate.c \
-	lib/study.c
-noinst_HEADERS = lib/kernel.h lib/solver_impl.h tests/tap.h
+	lib/study.c \
+	lib/units.c \
+	lib/coupling.c
+noinst_HEADERS = lib/kernel.h lib/solver_impl.h lib/jacobian.h tests/tap.h
 lib_libehl_la_LIBADD = $(EHL_DEPS_LIBS)
 # -version-info: see the table and the update rule in configure.ac.
 lib_libehl_la_LDFLAGS = -version-info $(EHL_LT_VERSION) -no-undefined $(EHL_LIB_LDFLAGS)
@@ -54,7 +58,8 @@ apps_ehl_spectral_SOURCES = \
 	apps/ehl-spectral.c \
 	apps/cli_options.c apps/cli_options.h \
 	apps/cli_output.c apps/cli_output.h \
-	apps/cli_study.c apps/cli_study.h
+	apps/cli_study.c apps/cli_study.h \
+	apps/cli_coupling.c apps/cli_coupling.h
 dist_man_MANS = apps/ehl-spectral.1
 
 # Benchmarks: not built by "make" or "make check"; "make bench" builds and
@@ -66,11 +71,30 @@ apps_bench_thin_SOURCES = apps/bench-thin.c
 CLEANFILES += $(EXTRA_PROGRAMS)
 BENCH_FLAGS =
 
+# ehl-bench: work-precision against the dense baseline, scaling, sweeps;
+# it writes the report doc/performance.md (with the work-precision plot if
+# configure found gnuplot) and its tables as CSV in $(BENCH_OUT).
+EXTRA_PROGRAMS += apps/ehl-bench
+apps_ehl_bench_SOURCES = apps/ehl-bench.c \
+	apps/bench_util.c apps/bench_util.h \
+	apps/bench_table.c apps/bench_table.h
+BENCH_OUT = bench-out
+BENCH_PLOT =
+if HAVE_GNUPLOT
+BENCH_PLOT += --plot $(srcdir)/doc/work-precision.png --gnuplot '$(GNUPLOT)'
+endif
+EXTRA_DIST += doc/performance.md doc/work-precision.png
+
 bench: $(EXTRA_PROGRAMS)
 	@for b in $(EXTRA_PROGRAMS); do \
+	  test $$b = apps/ehl-bench && continue; \
 	  echo "# ---- $$b $(BENCH_FLAGS)"; \
 	  ./$$b $(BENCH_FLAGS) || exit 1; \
 	done
+	@echo "# ---- apps/ehl-bench $(BENCH_FLAGS)"
+	@mkdir -p $(BENCH_OUT) $(srcdir)/doc
+	./apps/ehl-bench $(BENCH_FLAGS) --csv $(BENCH_OUT) \
+	  --markdown $(srcdir)/doc/performance.md $(BENCH_PLOT)
 
 # ---------------------------------------------------------------- tests
 
@@ -80,17 +104,39 @@ check_PROGRAMS = \
 	tests/t-solver \
 	tests/t-limits \
 	tests/t-thin \
-	tests/t-study
+	tests/t-study \
+	tests/t-dense \
+	tests/t-sweep \
+	tests/t-api \
+	tests/t-threads \
+	tests/t-stress \
+	tests/t-coupling \
+	tests/fuzz/replay-cli
 tests_t_convolution_SOURCES = tests/t-convolution.c
 tests_t_reynolds_SOURCES = tests/t-reynolds.c
 tests_t_study_SOURCES = tests/t-study.c
 tests_t_solver_SOURCES = tests/t-solver.c
 tests_t_limits_SOURCES = tests/t-limits.c
 tests_t_thin_SOURCES = tests/t-thin.c
+tests_t_dense_SOURCES = tests/t-dense.c
+tests_t_sweep_SOURCES = tests/t-sweep.c
+# Issue 5 (coupling): units, the sliding-speed form, table interpolation.
+tests_t_coupling_SOURCES = tests/t-coupling.c
+# Issue 7 (reliability): bad API input, threads, random stress, and the
+# replay of the CLI parser's fuzzing corpus (no libFuzzer needed).
+tests_t_api_SOURCES = tests/t-api.c
+tests_t_threads_SOURCES = tests/t-threads.c
+tests_t_stress_SOURCES = tests/t-stress.c
+tests_fuzz_replay_cli_SOURCES = tests/fuzz/replay-cli.c tests/fuzz/fuzz-cli.c \
+	apps/cli_options.c apps/cli_options.h
+tests_fuzz_replay_cli_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/apps
+tests_fuzz_replay_cli_LDADD = $(LIBM)
 
 dist_check_SCRIPTS = \
 	tests/cli-bad-input.sh \
 	tests/cli-output.sh \
+	tests/cli-coupling.sh \
+	tests/cli-repro.sh \
 	tests/pkgconfig.test
 
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
@@ -138,6 +184,10 @@ check-valgrind: $(check_PROGRAMS)
 if HAVE_VALGRIND
 	@fail=0; \
 	OPENBLAS_NUM_THREADS=1; export OPENBLAS_NUM_THREADS; \
+	top_srcdir='$(top_srcdir)'; export top_srcdir; \
+	EHL_STRESS_CASES=$${EHL_STRESS_CASES-12}; export EHL_STRESS_CASES; \
+	EHL_STRESS_SLOW=$${EHL_STRESS_SLOW-600}; export EHL_STRESS_SLOW; \
+	EHL_STRESS_HANG=$${EHL_STRESS_HANG-1800}; export EHL_STRESS_HANG; \
 	for t in $(check_PROGRAMS); do \
 	  if $(LIBTOOL) --mode=execute $(VALGRIND) $(VALGRIND_FLAGS) ./$$t \
 	       >$$t.vg.log 2>&1; then \
@@ -151,4 +201,50 @@ else
 	@echo "check-valgrind: valgrind not found by configure" >&2; exit 1
 endif
 
-.PHONY: bench check-valgrind clean-local-tests
+# ---------------------------------------------------------------- stress, fuzz
+# (issue 7; neither is part of make check)
+#
+# make check-stress    tests/t-stress with STRESS_CASES random cases (a few
+#                      minutes); make check runs its short default (150).
+# make fuzz            build the libFuzzer target tests/fuzz/fuzz-cli.c with
+#                      FUZZ_CC (clang; Debian: libclang-rt-14-dev) and run
+#                      it for FUZZ_SECONDS on a copy of the seed corpus in
+#                      tests/fuzz/corpus-cli.run.  A crash is saved in
+#                      tests/fuzz/crashes-cli.run/: copy it to
+#                      tests/fuzz/crashes-cli/ to keep it as a regression
+#                      test (tests/fuzz/replay-cli replays it in make check),
+#                      and new corpus entries worth keeping to corpus-cli/.
+
+STRESS_CASES = 2000
+STRESS_SEED = 20240607
+check-stress: tests/t-stress$(EXEEXT)
+	OPENBLAS_NUM_THREADS=1 EHL_STRESS_CASES=$(STRESS_CASES) \
+	  EHL_STRESS_SEED=$(STRESS_SEED) ./tests/t-stress$(EXEEXT)
+
+FUZZ_CC = clang
+FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
+FUZZ_SECONDS = 60
+FUZZ_FLAGS = -close_fd_mask=2 -max_len=512
+EXTRA_DIST += tests/fuzz/corpus-cli tests/fuzz/crashes-cli
+
+tests/fuzz/fuzz-cli-bin: $(top_srcdir)/tests/fuzz/fuzz-cli.c \
+	  $(top_srcdir)/apps/cli_options.c $(top_srcdir)/apps/cli_options.h \
+	  $(top_srcdir)/include/ehl.h
+	@$(MKDIR_P) tests/fuzz
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -I$(top_srcdir)/include -I$(top_builddir)/include \
+	  -I$(top_srcdir)/apps $(top_srcdir)/tests/fuzz/fuzz-cli.c \
+	  $(top_srcdir)/apps/cli_options.c -lm -o $@
+
+fuzz: tests/fuzz/fuzz-cli-bin
+	rm -rf tests/fuzz/corpus-cli.run
+	$(MKDIR_P) tests/fuzz/corpus-cli.run tests/fuzz/crashes-cli.run
+	cp $(top_srcdir)/tests/fuzz/corpus-cli/* tests/fuzz/corpus-cli.run/
+	./tests/fuzz/fuzz-cli-bin -max_total_time=$(FUZZ_SECONDS) $(FUZZ_FLAGS) \
+	  -artifact_prefix=tests/fuzz/crashes-cli.run/ tests/fuzz/corpus-cli.run
+
+clean-local: clean-local-fuzz
+clean-local-fuzz:
+	-rm -rf tests/fuzz/corpus-cli.run tests/fuzz/crashes-cli.run
+	-rm -f tests/fuzz/fuzz-cli-bin tests/fuzz/*.vg.log
+
+.PHONY: bench check-valgrind clean-local-tests check-stress fuzz clean-local-fuzz

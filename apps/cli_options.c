@@ -16,7 +16,10 @@
 typedef enum {
   OPT_LAMBDA, OPT_TORQUE, OPT_SUBSTRATE, OPT_METHOD, OPT_N, OPT_TOL, OPT_FORMAT,
   OPT_PROFILE, OPT_CONVERGENCE, OPT_BOUNDARY_LAYER, OPT_LAMBDA_RANGE,
-  OPT_LEVELS, OPT_OUTPUT, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
+  OPT_LEVELS, OPT_OUTPUT, OPT_SLIDING, OPT_RADIUS, OPT_LOAD,
+  OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
+  OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_TABLE,
+  OPT_TORQUE_CURVES, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
 } cli_option_id;
 
 /* The one table.  A default, if any, is applied through the same code as
@@ -39,7 +42,7 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_METHOD] = {"method", 0, "nk|dense",
                   "nk: Newton-Krylov; dense: dense-Jacobian baseline", "nk"},
   [OPT_N] = {"n", 'n', "N",
-             "grid points, 16 to 2^24; 0: automatic", "0"},
+             "grid points, 32 to 2^24; 0: automatic", "0"},
   [OPT_TOL] = {"tol", 't', "TOL",
                "relative error target, in (0, 0.1]", "1e-6"},
   [OPT_FORMAT] = {"format", 'f', "text|json", "output format", "text"},
@@ -53,7 +56,38 @@ static const cli_option options[OPT_COUNT] = {
                         "N log-spaced Lambda from LO to HI", NULL},
   [OPT_LEVELS] = {"levels", 0, "K",
                   "--convergence: number of grids, 3 to 12", "5"},
-  [OPT_OUTPUT] = {"output", 'o', "FILE", "write a study's table (CSV)", NULL},
+  [OPT_OUTPUT] = {"output", 'o', "FILE",
+                  "write a study's or a sweep's table (CSV)", NULL},
+  [OPT_SLIDING] = {"sliding", 0, "LAMBDA_S",
+                   "find every state with Lambda - Omega = LAMBDA_S at "
+                   "--torque", NULL},
+  [OPT_RADIUS] = {"radius", 0, "R", "physical units: cylinder radius [m]",
+                  NULL},
+  [OPT_LOAD] = {"load", 0, "L", "normal load per unit length [N/m]", NULL},
+  [OPT_SHEAR_MODULUS] = {"shear-modulus", 0, "G",
+                         "substrate shear modulus [Pa]", NULL},
+  [OPT_YOUNGS_MODULUS] = {"youngs-modulus", 0, "E",
+                          "or Young's modulus [Pa] (G = E / (2 (1 + nu)))",
+                          NULL},
+  [OPT_POISSON] = {"poisson", 0, "NU", "Poisson ratio, in (-1, 1/2]", NULL},
+  [OPT_VISCOSITY] = {"viscosity", 0, "MU", "liquid viscosity [Pa s]", NULL},
+  [OPT_SPEED] = {"speed", 0, "V",
+                 "sliding speed v_w of the substrate [m/s]", NULL},
+  [OPT_TORQUE_SI] = {"torque-si", 0, "TAU",
+                     "applied torque per unit length [N m/m]", "0"},
+  [OPT_THICKNESS] = {"thickness", 0, "D",
+                     "thin coating thickness [m] (--substrate thin)", NULL},
+  [OPT_SWEEP] = {"sweep", 0, "LO:HI:N",
+                 "N log-spaced Lambda, with error bars, into --output",
+                 NULL},
+  [OPT_RESUME] = {"resume", 0, NULL,
+                  "continue the interrupted --sweep of --output", NULL},
+  [OPT_TABLE] = {"table", 0, "FILE",
+                 "a --sweep file: the scan of --sliding, the data of "
+                 "--torque-curves", NULL},
+  [OPT_TORQUE_CURVES] = {"torque-curves", 0, "T1,T2,...",
+                         "Omega-lambda curves at these torques (+-T: both "
+                         "signs)", NULL},
   [OPT_VERBOSE] = {"verbose", 'v', NULL,
                    "progress on stderr; twice: each Newton step", NULL},
   [OPT_HELP] = {"help", 'h', NULL, "print this help and exit", NULL},
@@ -149,6 +183,8 @@ static int set_lambda(const char *arg, cli_args *a)
     return -1;
   if (!(a->Lambda > 0))
     return bad_value(OPT_LAMBDA, arg, "must be > 0");
+  if (a->Lambda > EHL_LAMBDA_MAX)
+    return bad_value(OPT_LAMBDA, arg, "must be <= 1e12");
   return 0;
 }
 
@@ -171,7 +207,7 @@ static int set_n(const char *arg, cli_args *a)
     return bad_value(OPT_N, arg, why);
   if (a->n != 0 && (a->n < CLI_N_MIN || a->n > CLI_N_MAX))
     return bad_value(OPT_N, arg,
-                     "must be 0 (automatic) or between 16 and 16777216");
+                     "must be 0 (automatic) or between 32 and 16777216");
   return 0;
 }
 
@@ -237,6 +273,7 @@ static int set_lambda_range(const char *arg, cli_args *a)
   if (!(a->lambda_lo > 0) || !(a->lambda_hi > a->lambda_lo))
     return bad_value(OPT_LAMBDA_RANGE, arg, "must have 0 < LO < HI");
   a->lambda_points = 8;
+  a->lambda_points_given = second != NULL;
   if (second && (cli_parse_size(second + 1, &a->lambda_points) ||
                  a->lambda_points < 3 || a->lambda_points > 200))
     return bad_value(OPT_LAMBDA_RANGE, arg, "needs N from 3 to 200");
@@ -260,6 +297,84 @@ static int set_output(const char *arg, cli_args *a)
   return 0;
 }
 
+/* A real number that must be > 0 (a length, a modulus, a viscosity). */
+static int set_positive(int id, const char *arg, double *out)
+{
+  if (set_real(id, arg, out))
+    return -1;
+  if (!(*out > 0))
+    return bad_value(id, arg, "must be > 0");
+  return 0;
+}
+
+static int set_poisson(const char *arg, cli_args *a)
+{
+  if (set_real(OPT_POISSON, arg, &a->poisson))
+    return -1;
+  if (!(a->poisson > -1 && a->poisson <= 0.5))
+    return bad_value(OPT_POISSON, arg, "must be in (-1, 1/2]");
+  return 0;
+}
+
+/* "LO:HI:N": 0 < LO < HI finite, 2 <= N <= 100000. */
+static int set_sweep(const char *arg, cli_args *a)
+{
+  char buf[256], *c1, *c2;
+  size_t len = strlen(arg);
+  if (len == 0 || len >= sizeof buf)
+    return bad_value(OPT_SWEEP, arg, "is not of the form LO:HI:N");
+  memcpy(buf, arg, len + 1);
+  c1 = strchr(buf, ':');
+  c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+  if (!c1 || !c2)
+    return bad_value(OPT_SWEEP, arg, "is not of the form LO:HI:N");
+  *c1 = *c2 = '\0';
+  if (cli_parse_double(buf, &a->sweep_lo) ||
+      cli_parse_double(c1 + 1, &a->sweep_hi))
+    return bad_value(OPT_SWEEP, arg, "does not hold two numbers LO:HI");
+  if (!(a->sweep_lo > 0) || !(a->sweep_hi > a->sweep_lo))
+    return bad_value(OPT_SWEEP, arg, "must have 0 < LO < HI");
+  if (cli_parse_size(c2 + 1, &a->sweep_points) || a->sweep_points < 2 ||
+      a->sweep_points > 100000)
+    return bad_value(OPT_SWEEP, arg, "needs N from 2 to 100000");
+  return 0;
+}
+
+/* "0,+-0.05,-0.1": finite numbers; "+-T" stands for T and -T. */
+static int set_torque_curves(const char *arg, cli_args *a)
+{
+  char buf[1024], *tok, *save = NULL;
+  size_t len = strlen(arg);
+  a->curves = 0;
+  if (len == 0 || len >= sizeof buf)
+    return bad_value(OPT_TORQUE_CURVES, arg,
+                     "is not a comma-separated list of torques");
+  memcpy(buf, arg, len + 1);
+  if (buf[0] == ',' || buf[len - 1] == ',' || strstr(buf, ",,"))
+    return bad_value(OPT_TORQUE_CURVES, arg, "has an empty item");
+  for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    int both = strncmp(tok, "+-", 2) == 0;
+    double T;
+    if (cli_parse_double(both ? tok + 2 : tok, &T))
+      return bad_value(OPT_TORQUE_CURVES, arg,
+                       "holds an item that is not a number");
+    for (int k = 0; k < (both && T != 0 ? 2 : 1); k++) {
+      if (a->curves >= CLI_MAX_CURVES)
+        return bad_value(OPT_TORQUE_CURVES, arg, "has more than 32 torques");
+      a->curve_T[a->curves++] = (k ? -T : T) + 0.0;
+    }
+  }
+  return 0;
+}
+
+static int set_file(int id, const char *arg, const char **out)
+{
+  if (arg[0] == '\0')
+    return bad_value(id, arg, "is empty, expected a file name");
+  *out = arg;
+  return 0;
+}
+
 /* Apply one option with its argument (NULL for flags); 0 or -1. */
 static int set_option(int id, const char *arg, cli_args *a)
 {
@@ -268,6 +383,8 @@ static int set_option(int id, const char *arg, cli_args *a)
   case OPT_TORQUE:
     if (set_real(OPT_TORQUE, arg, &a->T))
       return -1;
+    if (fabs(a->T) > EHL_TORQUE_MAX)
+      return bad_value(OPT_TORQUE, arg, "must be within [-1e6, 1e6]");
     a->T += 0.0;              /* -0 prints as 0 */
     return 0;
   case OPT_SUBSTRATE: return set_substrate(arg, a);
@@ -281,6 +398,34 @@ static int set_option(int id, const char *arg, cli_args *a)
   case OPT_LAMBDA_RANGE: return set_lambda_range(arg, a);
   case OPT_LEVELS: return set_levels(arg, a);
   case OPT_OUTPUT: return set_output(arg, a);
+  case OPT_SLIDING:
+    if (set_real(OPT_SLIDING, arg, &a->lambda_s))
+      return -1;
+    a->lambda_s += 0.0;
+    return 0;
+  case OPT_RADIUS: return set_positive(OPT_RADIUS, arg, &a->radius);
+  case OPT_LOAD: return set_positive(OPT_LOAD, arg, &a->load);
+  case OPT_SHEAR_MODULUS:
+    return set_positive(OPT_SHEAR_MODULUS, arg, &a->shear_modulus);
+  case OPT_YOUNGS_MODULUS:
+    return set_positive(OPT_YOUNGS_MODULUS, arg, &a->youngs_modulus);
+  case OPT_POISSON: return set_poisson(arg, a);
+  case OPT_VISCOSITY: return set_positive(OPT_VISCOSITY, arg, &a->viscosity);
+  case OPT_SPEED:
+    if (set_real(OPT_SPEED, arg, &a->speed))
+      return -1;
+    a->speed += 0.0;
+    return 0;
+  case OPT_TORQUE_SI:
+    if (set_real(OPT_TORQUE_SI, arg, &a->torque_si))
+      return -1;
+    a->torque_si += 0.0;
+    return 0;
+  case OPT_THICKNESS: return set_positive(OPT_THICKNESS, arg, &a->thickness);
+  case OPT_SWEEP: return set_sweep(arg, a);
+  case OPT_RESUME: a->resume = 1; return 0;
+  case OPT_TABLE: return set_file(OPT_TABLE, arg, &a->table);
+  case OPT_TORQUE_CURVES: return set_torque_curves(arg, a);
   case OPT_VERBOSE: a->verbose++; return 0;
   case OPT_HELP: a->help = 1; return 0;
   case OPT_VERSION: a->version = 1; return 0;
@@ -379,14 +524,182 @@ static void report_getopt_error(int c, char **argv)
     cli_error("unrecognized option '%s'", word);
 }
 
-/* Checks that need the whole command line. */
-static int check_combination(const cli_args *a, const int *count)
+static const int si_options[] = {
+  OPT_RADIUS, OPT_LOAD, OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON,
+  OPT_VISCOSITY, OPT_SPEED, OPT_TORQUE_SI, OPT_THICKNESS,
+};
+#define N_SI (sizeof si_options / sizeof si_options[0])
+
+/* The first SI option on the command line, or -1. */
+static int first_si(const int *count)
 {
+  for (size_t k = 0; k < N_SI; k++)
+    if (count[si_options[k]])
+      return si_options[k];
+  return -1;
+}
+
+/* The modes of issue 5: --sliding, physical units, --sweep and
+ * --torque-curves.  Sets a->mode; returns 0 if none of them applies, 1 if
+ * the command line is one of them and fine, -1 after an error. */
+static int check_coupling(cli_args *a, const int *count)
+{
+  static const int mode_opts[] = {OPT_CONVERGENCE, OPT_BOUNDARY_LAYER,
+                                  OPT_SLIDING, OPT_SWEEP};
+  const char *mode_name = NULL;
+  int si = first_si(count), modes = 0;
+  char first[32] = "";
+  for (size_t k = 0; k < sizeof mode_opts / sizeof mode_opts[0]; k++)
+    if (count[mode_opts[k]]) {
+      if (modes++) {
+        cli_error("--%s conflicts with %s: one mode at a time",
+                  options[mode_opts[k]].name, first);
+        return -1;
+      }
+      if (!first[0])
+        snprintf(first, sizeof first, "--%s", options[mode_opts[k]].name);
+    }
+  if (si >= 0 && modes) {
+    cli_error("--%s (physical units) conflicts with %s: one mode at a time",
+              options[si].name, first);
+    return -1;
+  }
+  if (count[OPT_SLIDING])
+    a->mode = CLI_MODE_SLIDING, mode_name = "--sliding";
+  else if (si >= 0)
+    a->mode = CLI_MODE_SI, mode_name = "physical units";
+  else if (count[OPT_SWEEP])
+    a->mode = CLI_MODE_SWEEP, mode_name = "--sweep";
+  else if (count[OPT_TORQUE_CURVES] && !modes)
+    a->mode = CLI_MODE_CURVES, mode_name = "--torque-curves";
+  else {
+    /* options that only these modes take */
+    static const int only[] = {OPT_RESUME, OPT_TABLE, OPT_TORQUE_CURVES};
+    for (size_t k = 0; k < sizeof only / sizeof only[0]; k++)
+      if (count[only[k]]) {
+        cli_error("--%s goes with --sweep, --sliding or --torque-curves",
+                  options[only[k]].name);
+        return -1;
+      }
+    return 0;
+  }
+  if (count[OPT_LAMBDA]) {
+    cli_error("--lambda conflicts with %s (Lambda is found, not given)",
+              mode_name);
+    return -1;
+  }
+  if (count[OPT_LEVELS]) {
+    cli_error("--levels goes with --convergence");
+    return -1;
+  }
+  if (count[OPT_PROFILE]) {
+    cli_error("--profile goes with a single --lambda solve, not with %s",
+              mode_name);
+    return -1;
+  }
+  if (count[OPT_OUTPUT] && a->mode != CLI_MODE_SWEEP) {
+    cli_error("--output goes with --sweep (or --convergence, "
+              "--boundary-layer), not with %s", mode_name);
+    return -1;
+  }
+  if (count[OPT_LAMBDA_RANGE] && a->mode != CLI_MODE_SLIDING &&
+      a->mode != CLI_MODE_SI) {
+    cli_error("--lambda-range goes with --boundary-layer, --sliding or the "
+              "physical units, not with %s", mode_name);
+    return -1;
+  }
+  if (count[OPT_RESUME] && (a->mode != CLI_MODE_SWEEP || !count[OPT_OUTPUT])) {
+    cli_error("--resume goes with --sweep LO:HI:N --output FILE");
+    return -1;
+  }
+  if (a->mode == CLI_MODE_SWEEP && !count[OPT_OUTPUT]) {
+    cli_error("--sweep needs --output FILE (the table is written row by "
+              "row)");
+    return -1;
+  }
+  if (count[OPT_TABLE] && a->mode == CLI_MODE_SWEEP) {
+    cli_error("--table conflicts with --sweep (a sweep writes --output)");
+    return -1;
+  }
+  if (a->mode == CLI_MODE_CURVES && !count[OPT_TABLE]) {
+    cli_error("--torque-curves needs --sweep LO:HI:N --output FILE or "
+              "--table FILE");
+    return -1;
+  }
+  if (count[OPT_TORQUE_CURVES] && a->mode != CLI_MODE_SWEEP &&
+      a->mode != CLI_MODE_CURVES) {
+    cli_error("--torque-curves goes with --sweep or --table, not with %s",
+              mode_name);
+    return -1;
+  }
+  if (count[OPT_TORQUE] && a->mode != CLI_MODE_SLIDING) {
+    cli_error("--torque conflicts with %s (%s)", mode_name,
+              a->mode == CLI_MODE_SI ? "use --torque-si"
+                                     : "use --torque-curves");
+    return -1;
+  }
+  if (a->mode == CLI_MODE_SI) {
+    static const int required[] = {OPT_RADIUS, OPT_LOAD, OPT_POISSON,
+                                   OPT_VISCOSITY, OPT_SPEED};
+    for (size_t k = 0; k < sizeof required / sizeof required[0]; k++)
+      if (!count[required[k]]) {
+        cli_error("physical units: missing --%s %s", options[required[k]].name,
+                  options[required[k]].arg);
+        return -1;
+      }
+    if (count[OPT_SHEAR_MODULUS] && count[OPT_YOUNGS_MODULUS]) {
+      cli_error("--shear-modulus conflicts with --youngs-modulus: give one");
+      return -1;
+    }
+    if (!count[OPT_SHEAR_MODULUS] && !count[OPT_YOUNGS_MODULUS]) {
+      cli_error("physical units: missing --shear-modulus G (or "
+                "--youngs-modulus E)");
+      return -1;
+    }
+    if (count[OPT_YOUNGS_MODULUS]) {
+      a->shear_modulus = a->youngs_modulus / (2 * (1 + a->poisson));
+      if (!(a->shear_modulus > 0) || !isfinite(a->shear_modulus)) {
+        cli_error("--youngs-modulus: E / (2 (1 + nu)) is not a usable "
+                  "shear modulus");
+        return -1;
+      }
+    }
+    if (a->substrate == EHL_THIN) {
+      if (!count[OPT_THICKNESS]) {
+        cli_error("physical units: --substrate thin needs --thickness D");
+        return -1;
+      }
+      if (a->poisson == 0.5) {
+        cli_error("--poisson 0.5 (incompressible) has no Winkler response: "
+                  "--substrate thin needs nu < 1/2");
+        return -1;
+      }
+    } else if (count[OPT_THICKNESS]) {
+      cli_error("--thickness goes with --substrate thin (the thick "
+                "substrate is a half-space)");
+      return -1;
+    }
+  }
+  if (count[OPT_TOL] && a->n != 0) {
+    cli_error("--tol conflicts with --n %zu: a fixed grid has no error "
+              "target (use --n 0 or drop --tol)", a->n);
+    return -1;
+  }
+  return 1;
+}
+
+/* Checks that need the whole command line. */
+static int check_combination(cli_args *a, const int *count)
+{
+  int coupling;
   if (count[OPT_CONVERGENCE] && count[OPT_BOUNDARY_LAYER]) {
     cli_error("--convergence conflicts with --boundary-layer: one study at "
               "a time");
     return -1;
   }
+  coupling = check_coupling(a, count);
+  if (coupling != 0)
+    return coupling < 0 ? -1 : 0;
   if (a->mode == CLI_MODE_BOUNDARY_LAYER) {
     if (count[OPT_LAMBDA_RANGE] == 0) {
       cli_error("--boundary-layer needs --lambda-range LO:HI[:N]");
@@ -477,6 +790,12 @@ void cli_print_help(FILE *out)
   fputs("Usage: " CLI_PROGRAM " --lambda L [OPTION]...\n"
         "       " CLI_PROGRAM " --convergence --lambda L [--levels K]\n"
         "       " CLI_PROGRAM " --boundary-layer --lambda-range LO:HI[:N]\n"
+        "       " CLI_PROGRAM " --sliding LAMBDA_S [--torque T]\n"
+        "       " CLI_PROGRAM " --radius R --load L --shear-modulus G "
+        "--poisson NU\n"
+        "                    --viscosity MU --speed V [--torque-si TAU]\n"
+        "       " CLI_PROGRAM " --sweep LO:HI:N --output FILE [--resume]\n"
+        "       " CLI_PROGRAM " --torque-curves T1,... --table FILE\n"
         "Soft elastohydrodynamic lubrication of a rigid cylinder sliding and\n"
         "spinning near an elastic substrate: solve at one entrainment speed\n"
         "Lambda and print c, A, B, E, h_min, h(0), p_max, Omega, lambda and\n"

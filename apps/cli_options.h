@@ -26,7 +26,7 @@ enum {
 };
 
 /** Grid sizes accepted by --n (0 means automatic). */
-#define CLI_N_MIN ((size_t)16)
+#define CLI_N_MIN ((size_t)32)
 #define CLI_N_MAX ((size_t)1 << 24)
 
 typedef enum { CLI_FORMAT_TEXT, CLI_FORMAT_JSON } cli_format;
@@ -35,8 +35,15 @@ typedef enum { CLI_FORMAT_TEXT, CLI_FORMAT_JSON } cli_format;
 typedef enum {
   CLI_MODE_SOLVE,          /**< one Lambda (default)                      */
   CLI_MODE_CONVERGENCE,    /**< --convergence: grid-refinement table      */
-  CLI_MODE_BOUNDARY_LAYER  /**< --boundary-layer: scaling study and fits  */
+  CLI_MODE_BOUNDARY_LAYER, /**< --boundary-layer: scaling study and fits  */
+  CLI_MODE_SLIDING,        /**< --sliding: every state at lambda and T    */
+  CLI_MODE_SI,             /**< --radius ... --speed: physical units      */
+  CLI_MODE_SWEEP,          /**< --sweep: a table of log-spaced Lambda     */
+  CLI_MODE_CURVES          /**< --torque-curves --table: curves only      */
 } cli_mode;
+
+/** Most torques in --torque-curves. */
+#define CLI_MAX_CURVES 32
 
 /** What the command line asked for. */
 typedef struct {
@@ -54,6 +61,22 @@ typedef struct {
   size_t lambda_points;    /**< --lambda-range :N, default 8              */
   int levels;              /**< --levels, default 5                       */
   const char *output;      /**< --output FILE (a study's CSV) or NULL     */
+  int lambda_points_given; /**< --lambda-range had its :N                */
+  double lambda_s;         /**< --sliding                                 */
+  double radius, load;     /**< --radius [m], --load [N/m]                */
+  double shear_modulus;    /**< --shear-modulus [Pa], or from E and nu    */
+  double youngs_modulus;   /**< --youngs-modulus [Pa]                     */
+  double poisson;          /**< --poisson                                 */
+  double viscosity;        /**< --viscosity [Pa s]                        */
+  double speed;            /**< --speed: sliding speed v_w [m/s]          */
+  double torque_si;        /**< --torque-si [N m / m], default 0          */
+  double thickness;        /**< --thickness [m] (thin coating)            */
+  double sweep_lo, sweep_hi; /**< --sweep LO:HI:N                         */
+  size_t sweep_points;
+  int resume;              /**< --resume                                  */
+  const char *table;       /**< --table FILE (a --sweep file) or NULL     */
+  double curve_T[CLI_MAX_CURVES]; /**< --torque-curves                    */
+  size_t curves;           /**< number of torques in curve_T              */
   int verbose;             /**< number of --verbose flags                 */
   int help, version;       /**< --help / --version seen                   */
 } cli_args;

@@ -13,6 +13,7 @@
 #include "cli_options.h"
 #include "cli_output.h"
 #include "cli_study.h"
+#include "cli_coupling.h"
 
 /* Exit status for a status code of ehl_compute(). */
 static int exit_status(int status)
@@ -168,6 +169,15 @@ int main(int argc, char **argv)
     return CLI_EXIT_USAGE;
   case CLI_PARSE_RUN:
     break;
+  }
+  if (args.mode == CLI_MODE_SLIDING || args.mode == CLI_MODE_SI ||
+      args.mode == CLI_MODE_SWEEP || args.mode == CLI_MODE_CURVES) {
+    ehl_options opts;
+    fill_options(&args, &opts);
+    code = args.mode == CLI_MODE_SWEEP    ? cli_run_sweep(&args, &opts)
+           : args.mode == CLI_MODE_CURVES ? cli_run_curves(&args, &opts)
+                                          : cli_run_sliding(&args, &opts);
+    return close_stdout(code);
   }
   if (args.mode != CLI_MODE_SOLVE)
     return close_stdout(study(&args));

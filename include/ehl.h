@@ -54,6 +54,12 @@ const char *ehl_strerror(int status);
 /** @brief Library version string, e.g. "0.1.0". */
 const char *ehl_version(void);
 
+/** The accepted inputs: 0 < Lambda <= EHL_LAMBDA_MAX, |T| <= EHL_TORQUE_MAX.
+ * Beyond them the far-field expansion and the torque balance overflow or
+ * lose meaning; the calls refuse them with EHL_EINVAL. */
+#define EHL_LAMBDA_MAX 1e12
+#define EHL_TORQUE_MAX 1e6
+
 /** Substrate model. */
 typedef enum {
   EHL_THICK = 0,   /**< elastic half-space, log kernel (E), load pi/2 */
@@ -75,7 +81,11 @@ typedef enum {
                               (default)                                  */
   EHL_DENSE = 1          /**< baseline: Newton with the full dense Jacobian
                               (exact influence coefficients) and LAPACKE
-                              dgetrf/dgetrs; O(n^3) per step              */
+                              dgetrf/dgetrs; O(n^3) per step, (n+1)^2
+                              doubles allocated per solve; the LU uses
+                              the BLAS's threads (OPENBLAS_NUM_THREADS).
+                              Same stopping test, results and failure
+                              semantics as the default; thick and thin   */
 } ehl_method;
 
 /** Plain-data options: fill with ehl_options_default(), then change fields. */
@@ -99,10 +109,13 @@ typedef struct {
                                 boundary values, the deflection and the
                                 integrals A, B, E; 0: plain p = 0 at the
                                 ends and no tail terms                    */
-  double rtol;             /**< Newton: scaled residual norm target;
-                                default 1e-11                             */
-  int max_newton;          /**< Newton steps per solve; default 50        */
-  int krylov_dim;          /**< GMRES restart length; default 40          */
+  double rtol;             /**< Newton: target of the relative residual
+                                (each cell's flux imbalance over the size
+                                of its flux terms, and the load); default
+                                1e-10                                     */
+  int max_newton;          /**< Newton steps per KINSOL call; default 30  */
+  int krylov_dim;          /**< GMRES restart length, 1 to 1000; default
+                                40                                        */
   int precond_band;        /**< half bandwidth of the near-field kernel in
                                 the banded preconditioner; default 8;
                                 0 disables the preconditioner             */
@@ -154,7 +167,8 @@ typedef struct {
   long convolutions;       /**< residual evaluations plus J*v products of
                                 the finest grid's last solve (each one FFT
                                 convolution on the thick substrate)       */
-  double residual;         /**< final scaled residual norm (max norm)     */
+  double residual;         /**< final relative residual (max norm); 1 if
+                                it is undefined (a film h <= 0)           */
   double observed_order;   /**< grid-refinement order of c (0: unknown)   */
   double wall_s;           /**< wall time of the whole call, seconds      */
   char message[256];       /**< why it failed, or "" on success          */
@@ -273,6 +287,196 @@ typedef struct {
 /** @brief Fit y = C x^k to m points with x > 0, y > 0 (m >= 3).
  * @return EHL_SUCCESS or EHL_EINVAL. */
 int ehl_fit_power(size_t m, const double *x, const double *y, ehl_fit *fit);
+
+
+
+/* ---- physical units (FORMULATION.md sec. 1, 2; lib/units.c) ------------ */
+
+/** The dimensional problem, SI units, per unit length of the cylinder. */
+typedef struct {
+  ehl_substrate substrate; /**< EHL_THICK or EHL_THIN                      */
+  double radius;           /**< R [m], > 0                                 */
+  double load;             /**< L [N/m], normal load per unit length, > 0  */
+  double shear_modulus;    /**< G [Pa], > 0                                */
+  double poisson;          /**< nu, in (-1, 1/2]; thin: in (-1, 1/2)       */
+  double viscosity;        /**< mu [Pa s], > 0                             */
+  double thickness;        /**< d [m], thin coating only (> 0); ignored
+                                for the thick substrate                    */
+} ehl_si_params;
+
+/** The scales that make the problem dimensionless; every dimensionless
+ * quantity q of ehl_result is q * (its scale) in SI. */
+typedef struct {
+  double a;          /**< contact half-width [m]: thick
+                          sqrt(2 (1-nu) R L / (pi G)); thin
+                          (3 L d R (1-2nu) / (4 G (1-nu)))^(1/3)          */
+  double p_max;      /**< dry peak pressure [Pa]: 2 L/(pi a) thick,
+                          3 L/(4 a) thin                                   */
+  double film;       /**< film thickness and indentation scale a^2/(2R) [m] */
+  double speed;      /**< speed scale [m/s]: Lambda = (v_w + R omega) /
+                          speed; thick (1-nu) L^2 / (6 pi^2 mu G R), thin
+                          L a^2 / (32 mu R^2)                              */
+  double rotation;   /**< rotation-rate scale speed / R [rad/s]: omega =
+                          Omega * rotation                                 */
+  double torque;     /**< torque scale L a [N m / m]: T = torque / (L a)   */
+  double force;      /**< horizontal force scale L a / R [N/m]: D_SI =
+                          D * force                                        */
+  double thickness_ratio; /**< d / a (thin; 0 thick): the Winkler model
+                          needs d << a                                      */
+} ehl_scales;
+
+/** @brief The scales of the problem *p.
+ * @return EHL_SUCCESS, or EHL_EINVAL (nothing written to *s) when a length,
+ * modulus or viscosity is not positive and finite, nu is outside (-1, 1/2],
+ * or nu = 1/2 with the thin coating (incompressible: no Winkler response).
+ * If why is not NULL it receives a static text naming the bad field
+ * ("" on success). */
+int ehl_units_scales(const ehl_si_params *p, ehl_scales *s, const char **why);
+
+/** What a dimensionless value measures (its scale in ehl_scales). */
+typedef enum {
+  EHL_UNIT_LENGTH = 0,   /**< x, contact positions: a                      */
+  EHL_UNIT_FILM = 1,     /**< h, c: a^2 / (2R)                             */
+  EHL_UNIT_PRESSURE = 2, /**< p: p_max                                     */
+  EHL_UNIT_SPEED = 3,    /**< Lambda, lambda (v_w), Omega (R omega): speed  */
+  EHL_UNIT_ROTATION = 4, /**< Omega as a rotation rate omega [rad/s]       */
+  EHL_UNIT_TORQUE = 5,   /**< T: L a                                       */
+  EHL_UNIT_FORCE = 6     /**< D: L a / R                                   */
+} ehl_unit;
+
+/** @brief Dimensionless value -> SI (value times the scale); NAN for an
+ * unknown unit. */
+double ehl_units_to_si(const ehl_scales *s, ehl_unit unit, double value);
+
+/** @brief SI value -> dimensionless (value divided by the scale); the
+ * inverse of ehl_units_to_si(). */
+double ehl_units_from_si(const ehl_scales *s, ehl_unit unit, double value);
+
+
+/* ---- rotation-translation coupling (FORMULATION.md sec. 3; coupling.c) - */
+
+/** @brief k_T of the torque balance Omega = (Lambda/2)(1 - (3A - k_T T)/B):
+ * 6 pi (thick), 16 (thin). */
+double ehl_torque_factor(ehl_substrate substrate);
+
+/** @brief The sliding speed lambda = Lambda - Omega(Lambda; T)
+ * = (Lambda/2)(1 + (3A - k_T T)/B) of a solution with torque integrals
+ * A, B (values only). */
+double ehl_sliding_speed(ehl_substrate substrate, double Lambda, double A,
+                         double B, double T);
+
+/** Options of ehl_sliding_states(); fill with ehl_sliding_options_default(). */
+typedef struct {
+  double Lambda_min;   /**< search range; default 1e-3                    */
+  double Lambda_max;   /**< default 1e4                                   */
+  size_t points;       /**< log-spaced scan points of the range (>= 2);
+                            default 36 (5 per decade)                    */
+  double xtol;         /**< Brent: relative width of the final bracket in
+                            Lambda on the fixed grid; default 1e-10      */
+  int max_iter;        /**< Brent iterations per root; default 100        */
+} ehl_sliding_options;
+
+/** @brief Fill *so with the defaults documented above. */
+void ehl_sliding_options_default(ehl_sliding_options *so);
+
+/** One state with sliding speed lambda_s under torque T. */
+typedef struct {
+  ehl_estimate Lambda;     /**< the root of Lambda - Omega(Lambda; T) =
+                                lambda_s, with its error bar: the error of
+                                lambda at fixed Lambda divided by the slope */
+  double slope;            /**< d lambda / d Lambda at the state: > 0 on a
+                                rising branch, < 0 on a falling one       */
+  int iterations;          /**< Brent iterations on the fixed grid        */
+  ehl_result result;       /**< everything at Lambda.value, torque T: the
+                                film data with error bars that include the
+                                uncertainty of Lambda; Omega = Lambda -
+                                lambda_s (its error is Lambda's), lambda =
+                                lambda_s (error 0), D = k_E E + T          */
+} ehl_state;
+
+/** Most states ehl_sliding_states() reports. */
+#define EHL_STATES_MAX 8
+
+/** What ehl_sliding_states() found. */
+typedef struct {
+  size_t count;            /**< states found in the range, by Lambda       */
+  ehl_state state[EHL_STATES_MAX];
+  int below;               /**< 1: lambda_s lies strictly between 0 and
+                                lambda(Lambda_min), so (lambda -> 0 as
+                                Lambda -> 0) at least one more state has
+                                Lambda < Lambda_min                       */
+  int above;               /**< 1: lambda_s > lambda(Lambda_max), so
+                                (lambda -> +inf) at least one more state
+                                has Lambda > Lambda_max                   */
+  double lambda_at_min;    /**< lambda of the scan at Lambda_min           */
+  double lambda_at_max;    /**< and at Lambda_max                          */
+  double lambda_extremum;  /**< the smallest lambda of the scan (T > 0:
+                                the most reversed sliding reachable in the
+                                range), scan accuracy                      */
+  size_t scan_points;      /**< points of the scan table used              */
+  double wall_s;
+  char message[256];       /**< why it failed, or ""                       */
+} ehl_states;
+
+/** @brief Scan table for ehl_sliding_states(): at each Lambda[i] a solve on
+ * a fixed grid (opts->n if set and smaller, else twice
+ * ehl_grid_size_hint()) with the automatic domain of that Lambda, from a
+ * cold start; values only (error 0).  rows[i] is filled even on failure
+ * (converged = 0).
+ * @return EHL_SUCCESS, EHL_EINVAL, or the status of the first failure. */
+int ehl_scan_table(const ehl_options *opts, const double *Lambda,
+                   size_t count, ehl_result *rows);
+
+/** @brief Every state with Lambda - Omega(Lambda; T) = lambda_s in
+ * [so->Lambda_min, so->Lambda_max].
+ *
+ * g(Lambda) = lambda(Lambda; T) - lambda_s is scanned on a table (given, or
+ * built with ehl_scan_table() on so->points log-spaced Lambda) for sign
+ * changes; each bracket is refined by GSL's Brent method
+ * (gsl_root_fsolver_brent, in ln Lambda) on warm-started solves on one
+ * fixed grid; the root is then solved with ehl_compute() (error bars from
+ * grid refinement) and corrected by one Newton step with the fixed grid's
+ * slope.  Roots closer together than the table spacing (at a fold of
+ * lambda(Lambda)) can be missed; the table's local extrema of lambda are
+ * refined (GSL Brent minimizer) so that a fold inside a table interval is
+ * split into its two brackets.
+ * @param[in] table  NULL (build one), or count rows sorted by Lambda with
+ *                   Lambda, A, B and converged set (e.g. from a sweep)
+ * @return EHL_SUCCESS (out->count may be 0: no state in the range),
+ *         EHL_EINVAL, or the negative status of a failed solve (out->message
+ *         says where; states found before it are kept). */
+int ehl_sliding_states(const ehl_options *opts, const ehl_sliding_options *so,
+                       double lambda_s, double T, const ehl_result *table,
+                       size_t count, ehl_states *out);
+
+/** Interpolation of a table of solutions in ln Lambda (opaque). */
+typedef struct ehl_table_interp ehl_table_interp;
+
+/** @brief Interpolate rows (sorted by Lambda, converged ones only are used,
+ * at least 5) with GSL's Akima spline (gsl_interp_akima: local, C1; it
+ * beat Steffen and the natural cubic spline by 5x at 5 points per decade)
+ * in ln Lambda: ln A, ln B, ln h_min, ln h0, ln p_max, and c, E directly;
+ * their error bars linearly.  The rows are copied.
+ * @return EHL_SUCCESS, EHL_EINVAL (fewer than 5 usable rows, unsorted, or
+ * A, B, h_min, h0, p_max not positive) or EHL_ENOMEM. */
+int ehl_table_interp_create(const ehl_result *rows, size_t count,
+                            ehl_table_interp **out);
+
+/** @brief The interpolated result at Lambda inside the table's range: c, A,
+ * B, E, h_min, h0, p_max with errors (the table's, interpolated; the
+ * interpolation error itself is not included: see ehl-spectral(1),
+ * ACCURACY), then Omega, lambda, D for torque T (ehl_apply_torque()).
+ * Other fields are zero; converged = 1.
+ * @return EHL_SUCCESS or EHL_EINVAL (Lambda outside the table). */
+int ehl_table_interp_eval(const ehl_table_interp *t, double Lambda, double T,
+                          ehl_result *r);
+
+/** @brief The table's Lambda range. */
+void ehl_table_interp_range(const ehl_table_interp *t, double *Lambda_min,
+                            double *Lambda_max);
+
+/** @brief Free; NULL is allowed. */
+void ehl_table_interp_free(ehl_table_interp *t);
 
 #ifdef __cplusplus
 }

@@ -9,6 +9,7 @@
  * coating first tries Newton at the target itself (its Jacobian is exact). */
 #include <math.h>
 #include <string.h>
+#include <time.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
@@ -81,6 +82,41 @@ int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src)
   return EHL_SUCCESS;
 }
 
+static double now_s(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Above this size a cold start first solves on a grid 4 times coarser
+ * (recursively) and starts from its interpolated solution: cheaper, and
+ * Newton from the built-in guesses fails on very fine grids (measured: from
+ * n = 2^18 at Lambda = 0.1). */
+#define COARSE_START_N ((size_t)1 << 16)
+
+static int cold_start_from_coarse(ehl_solver *s, double Lambda, double T,
+                                  ehl_result *res)
+{
+  ehl_options o = s->opt;
+  ehl_solver *coarse = NULL;
+  int rc;
+  o.n = s->n / 4;
+  o.x_min = s->x_min;
+  o.x_max = s->x_max;
+  rc = ehl_solver_create(&o, Lambda, &coarse);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solve_continuation(coarse, Lambda, T, res);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solver_guess_from(s, coarse);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solve(s, Lambda, T, res);
+  ehl_solver_free(coarse);
+  if (rc != EHL_SUCCESS)
+    s->have_solution = 0; /* the caller goes on from the built-in guess */
+  return rc;
+}
+
 /* u = u1 + (u1 - u0) * t: the secant predictor in log Lambda. */
 static void predict(N_Vector u, N_Vector u0, double t)
 {
@@ -91,11 +127,16 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
                            ehl_result *res)
 {
   N_Vector keep;
-  double step = M_LN2, min_step = 1e-3;
+  double step = M_LN2, min_step = 0.01, t0 = now_s();
   int rc, steps = 0;
   long newton = 0, krylov = 0;
-  if (!s || !res || !(Lambda > 0) || !isfinite(Lambda) || !isfinite(T))
+  if (!s || !res || !ehl_inputs_valid(Lambda, T))
     return EHL_EINVAL;
+  if (!s->have_solution && s->n > COARSE_START_N &&
+      cold_start_from_coarse(s, Lambda, T, res) == EHL_SUCCESS) {
+    res->wall_s = now_s() - t0;
+    return EHL_SUCCESS;
+  }
   if (!s->have_solution) {
     double start = fmin(fmax(Lambda, START_MIN), START_MAX);
     s->have_prev = 0;
@@ -167,5 +208,6 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
   res->newton_iterations = (int)newton;
   res->krylov_iterations = (int)krylov;
   res->continuation_steps = steps;
+  res->wall_s = now_s() - t0; /* the whole path, not its last step */
   return rc;
 }

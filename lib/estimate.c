@@ -155,12 +155,12 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   else
     ehl_options_default(&o);
   {
-    const char *bad = !(Lambda > 0) || !isfinite(Lambda) ? "Lambda must be > 0 and finite"
-                      : !isfinite(T)                      ? "T must be finite"
-                      : !(o.tol > 0) || !(o.tol < 1)      ? "tol must be in (0, 1)"
-                      : o.n != 0 && o.n < 16              ? "n must be 0 or >= 16"
-                      : o.max_n < 64                      ? "max_n must be >= 64"
-                                                          : NULL;
+    const char *bad = !ehl_inputs_valid(Lambda, 0.0) ? "Lambda must be in (0, 1e12]"
+                      : !ehl_inputs_valid(1.0, T)      ? "T must be in [-1e6, 1e6]"
+                      : !(o.tol > 0) || !(o.tol < 1)   ? "tol must be in (0, 1)"
+                      : o.n != 0 && o.n < 32           ? "n must be 0 or >= 32"
+                      : o.max_n < 64                   ? "max_n must be >= 64"
+                                                       : NULL;
     if (bad) {
       snprintf(res->message, sizeof res->message, "%s", bad);
       return EHL_EINVAL;
@@ -168,7 +168,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   }
   automatic = o.n == 0;
   n = automatic ? starting_size(&o, Lambda) : o.n;
-  levels = n / 4 >= 8 ? 3 : 2;
+  levels = n / 4 >= 16 ? 3 : 2; /* every level has >= 16 points */
 
   /* coarsest first: each finer grid starts from the coarser solution */
   for (int k = levels - 1; k >= 0; k--) {

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "jacobian.h"
 #include "solver_impl.h"
 
 int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick)
@@ -55,12 +56,42 @@ static void add_entry(ehl_precond *pc, size_t n, long i, long j, double v)
   *band_at(pc, (size_t)i, (size_t)j) += v;
 }
 
+void ehl_row_derivatives(const ehl_solver *s, const double *p,
+                         const double *h, size_t i, double Fp[3],
+                         double Fh[4])
+{
+  double dx = s->dx, Lam = s->Lambda, scale = 1.0 / (Lam * dx);
+  double a[3], b[3], gR, gL, H3R, H3L;
+  gR = (p[i + 1] - p[i]) / dx;
+  gL = (p[i] - p[i - 1]) / dx;
+  H3R = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
+  H3L = 0.5 * (h[i - 1] * h[i - 1] * h[i - 1] + h[i] * h[i] * h[i]);
+  /* Poiseuille part: direct p dependence (tridiagonal) */
+  Fp[0] = H3L / dx * scale;
+  Fp[1] = -(H3R + H3L) / dx * scale;
+  Fp[2] = H3R / dx * scale;
+  /* ... and through h^3 */
+  Fh[0] = 0.0;
+  Fh[3] = 1.5 * h[i + 1] * h[i + 1] * gR * scale;
+  Fh[2] = 1.5 * h[i] * h[i] * (gR - gL) * scale;
+  Fh[1] = -1.5 * h[i - 1] * h[i - 1] * gL * scale;
+  /* Couette part: -Lambda (hc_i - hc_{i-1}) scale */
+  ehl_face_weights(s->opt.scheme, i, a);
+  ehl_face_weights(s->opt.scheme, i - 1, b);
+  for (int k = 0; k < 3; k++) {
+    Fh[1 + k] -= Lam * a[k] * scale; /* face i touches nodes i-1..i+1 */
+    Fh[k] += Lam * b[k] * scale;     /* face i-1 touches i-2..i      */
+  }
+  if (i < 2)
+    Fh[0] = 0.0; /* node i-2 does not exist (its weight is zero) */
+}
+
 int ehl_precond_setup(ehl_solver *s, const double *u)
 {
   ehl_precond *pc = &s->pc;
   size_t n = s->n;
   const double *p = u;
-  double dx = s->dx, Lam = s->Lambda, scale = 1.0 / (Lam * dx);
+  double dx = s->dx, Lam = s->Lambda;
   int band = pc->ku - 1, thick = s->conv != NULL;
   lapack_int info;
 
@@ -81,29 +112,11 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   }
 
   for (size_t i = 1; i + 1 < n; i++) {
-    double Fh[4] = {0, 0, 0, 0}; /* d F_i / d h_{i-2 .. i+1} */
-    double a[3], b[3], gR, gL, H3R, H3L;
-    gR = (p[i + 1] - p[i]) / dx;
-    gL = (p[i] - p[i - 1]) / dx;
-    H3R = 0.5 * (pow(h[i], 3) + pow(h[i + 1], 3));
-    H3L = 0.5 * (pow(h[i - 1], 3) + pow(h[i], 3));
-    /* Poiseuille part: direct p dependence (tridiagonal) */
-    add_entry(pc, n, (long)i, (long)i + 1, H3R / dx * scale);
-    add_entry(pc, n, (long)i, (long)i - 1, H3L / dx * scale);
-    add_entry(pc, n, (long)i, (long)i, -(H3R + H3L) / dx * scale);
-    /* ... and through h^3 */
-    Fh[3] += 1.5 * h[i + 1] * h[i + 1] * gR * scale;
-    Fh[2] += 1.5 * h[i] * h[i] * (gR - gL) * scale;
-    Fh[1] -= 1.5 * h[i - 1] * h[i - 1] * gL * scale;
-    /* Couette part: -Lambda (hc_i - hc_{i-1}) scale */
-    ehl_face_weights(s->opt.scheme, i, a);
-    ehl_face_weights(s->opt.scheme, i - 1, b);
-    for (int k = 0; k < 3; k++) {
-      Fh[1 + k] -= Lam * a[k] * scale; /* face i touches nodes i-1..i+1 */
-      Fh[k] += Lam * b[k] * scale;     /* face i-1 touches i-2..i      */
-    }
-    if (i < 2)
-      Fh[0] = 0.0; /* node i-2 does not exist (its weight is zero) */
+    double Fp[3], Fh[4];
+    ehl_row_derivatives(s, p, h, i, Fp, Fh);
+    add_entry(pc, n, (long)i, (long)i + 1, Fp[2]);
+    add_entry(pc, n, (long)i, (long)i - 1, Fp[0]);
+    add_entry(pc, n, (long)i, (long)i, Fp[1]);
     for (int k = 0; k < 4; k++) {
       long m = (long)i - 2 + k;
       if (Fh[k] == 0.0 || m < 0)
@@ -113,20 +126,26 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
         add_entry(pc, n, (long)i, m, Fh[k]); /* dh/dp = +1 (W) */
         continue;
       }
-      for (long j = m - band; j <= m + band; j++) /* dh/dp = -K near field */
-        if (j >= 0 && j < (long)n)
-          add_entry(pc, n, (long)i, j, -Fh[k] * s->K[labs(m - j)]);
+      /* dh/dp = -K near field; |j - m| <= band keeps (i, j) in the band,
+       * so only the grid ends need a bound check */
+      long jlo = m - band > 0 ? m - band : 0;
+      long jhi = m + band < (long)n - 1 ? m + band : (long)n - 1;
+      for (long j = jlo; j <= jhi; j++)
+        *band_at(pc, i, (size_t)j) -= Fh[k] * s->K[labs(m - j)];
     }
   }
-  info = LAPACKE_dgbtrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n,
-                        pc->kl, pc->ku, pc->ab, pc->ldab, pc->ipiv);
+  /* the _work variants skip LAPACKE's NaN scan of the whole band, which
+   * every call made (perf: 12% of a solve at n = 32768); a NaN still shows
+   * up in the Schur pivot below and in KINSOL's norms */
+  info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n,
+                             pc->kl, pc->ku, pc->ab, pc->ldab, pc->ipiv);
   if (info != 0) {
     pc->factored = 0;
     return 1; /* recoverable: KINSOL may retry with a fresh Jacobian */
   }
-  info = LAPACKE_dgbtrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
-                        1, pc->ab, pc->ldab, pc->ipiv, pc->col_c,
-                        (lapack_int)n);
+  info = LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl,
+                             pc->ku, 1, pc->ab, pc->ldab, pc->ipiv, pc->col_c,
+                             (lapack_int)n);
   /* Schur pivot of the load row: w . A^{-1} b / load */
   double sum = 0.5 * (pc->col_c[0] + pc->col_c[n - 1]);
   for (size_t i = 1; i + 1 < n; i++)
@@ -144,8 +163,8 @@ int ehl_precond_solve(ehl_solver *s, double *v)
   double rc = v[n], wz = 0.0, yc;
   if (!pc->factored)
     return 1;
-  if (LAPACKE_dgbtrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku, 1,
-                     pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
+  if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
+                          1, pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
     return -1;
   wz = 0.5 * (v[0] + v[n - 1]);
   for (size_t i = 1; i + 1 < n; i++)

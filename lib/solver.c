@@ -13,6 +13,7 @@
 #include <kinsol/kinsol.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 
+#include "jacobian.h"
 #include "solver_impl.h"
 
 #define CHECK(cond, status, ...)                                             \
@@ -114,11 +115,12 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
 static int options_valid(const ehl_options *o)
 {
   return (o->substrate == EHL_THICK || o->substrate == EHL_THIN) &&
-         o->n >= 8 && o->n <= ((size_t)1 << 26) && isfinite(o->x_min) &&
+         o->n >= 16 && o->n <= ((size_t)1 << 26) && isfinite(o->x_min) &&
          isfinite(o->x_max) &&
          (o->domain_factor == 0 || o->domain_factor >= 2) &&
          o->domain_factor <= 1e3 && o->rtol > 0 && o->rtol < 1 &&
-         o->max_newton > 0 && o->krylov_dim > 0 && o->precond_band >= -1 &&
+         o->max_newton > 0 && o->krylov_dim > 0 && o->krylov_dim <= 1000 &&
+         o->precond_band >= -1 &&
          (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
          (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
           o->scheme == EHL_UPWIND1);
@@ -143,10 +145,12 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
     ehl_options_default(&o);
   if (o.n == 0)
     o.n = 4096;
-  if (!options_valid(&o) || !(Lambda_hint > 0) || !isfinite(Lambda_hint))
+  if (!options_valid(&o) || !ehl_inputs_valid(Lambda_hint, 0.0))
     return EHL_EINVAL;
-  if ((o.x_min != 0 || o.x_max != 0) && !(o.x_min < -1 && o.x_max > 1))
-    return EHL_EINVAL; /* the domain must contain the contact */
+  if ((o.x_min != 0 || o.x_max != 0) &&
+      !(o.x_min < -1 && o.x_max > 1 && isfinite(o.x_max - o.x_min) &&
+        o.x_max - o.x_min < 1e6))
+    return EHL_EINVAL; /* contain the contact, with a representable width */
 
   s = calloc(1, sizeof *s);
   if (!s)
@@ -305,8 +309,8 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
   double t0 = now_s(), resid = INFINITY;
   long nni = 0, nli = 0, evals0 = s ? s->residual_evals + s->jv_evals : 0;
-  int flag = 0, rc;
-  if (!s || !res || !(Lambda > 0) || !isfinite(Lambda) || !isfinite(T))
+  int flag = 0, dense_rc = 0, rc;
+  if (!s || !res || !ehl_inputs_valid(Lambda, T))
     return EHL_EINVAL;
   s->errmsg[0] = '\0';
   N_VScale(1.0, s->u, s->usave);
@@ -314,6 +318,9 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
   if (!s->have_solution)
     ehl_initial_guess(s, Lambda, N_VGetArrayPointer(s->u));
 
+  if (s->opt.method == EHL_DENSE) /* the baseline of dense.c */
+    dense_rc = ehl_dense_newton(s, &nni, &resid);
+  else
   for (int attempt = 0; attempt < 3; attempt++) {
     long it = 0, li = 0;
     if (set_scaling(s)) {
@@ -336,7 +343,8 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
     N_VScale(1.0, s->usave, s->u); /* restore the previous state */
     if (s->have_solution)
       s->Lambda = s->sol_Lambda;
-    rc = flag == KIN_FIRST_SYSFUNC_ERR ? EHL_ERESIDUAL
+    rc = dense_rc                        ? dense_rc
+         : flag == KIN_FIRST_SYSFUNC_ERR ? EHL_ERESIDUAL
          : flag == KIN_LINSOLV_NO_RECOVERY || flag == KIN_LSETUP_FAIL ||
                  flag == KIN_LSOLVE_FAIL
              ? EHL_ELINSOLVE
@@ -344,15 +352,17 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
     memset(res, 0, sizeof *res);
     res->Lambda = Lambda;
     res->T = T;
-    res->residual = resid;
+    res->residual = isfinite(resid) ? resid : 1.0; /* 1: undefined */
     res->newton_iterations = (int)nni;
     res->krylov_iterations = (int)nli;
     res->n = s->n;
     res->wall_s = now_s() - t0;
     ehl_fail(s, rc,
              "no convergence at Lambda = %g on n = %zu: residual %.2e > %.1e "
-             "after %ld Newton steps (KINSOL flag %d%s%.120s)",
-             Lambda, s->n, resid, s->opt.rtol, nni, flag, kin[0] ? "; " : "",
+             "after %ld Newton steps (%s %d%s%.120s)",
+             Lambda, s->n, resid, s->opt.rtol, nni,
+             dense_rc ? "dense Newton status" : "KINSOL flag",
+             dense_rc ? dense_rc : flag, kin[0] ? "; " : "",
              kin);
     snprintf(res->message, sizeof res->message, "%s", s->errmsg);
     if (s->opt.verbose)

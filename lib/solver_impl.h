@@ -62,6 +62,13 @@ struct ehl_solver {
   char errmsg[256];
 };
 
+/* 1 if Lambda and T are accepted inputs (ehl.h: EHL_LAMBDA_MAX, ...). */
+static inline int ehl_inputs_valid(double Lambda, double T)
+{
+  return Lambda > 0 && Lambda <= EHL_LAMBDA_MAX && T >= -EHL_TORQUE_MAX &&
+         T <= EHL_TORQUE_MAX;
+}
+
 /* solver.c: half-width of the automatic domain, f max(1, sqrt|c|). */
 double ehl_domain_halfwidth(const ehl_options *o, double Lambda);
 

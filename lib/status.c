@@ -58,7 +58,7 @@ void ehl_options_default(ehl_options *opts)
   opts->scheme = EHL_UPWIND2;
   opts->farfield = 1;
   opts->rtol = 1e-10;
-  opts->max_newton = 50;
+  opts->max_newton = 30;
   opts->krylov_dim = 40;
   opts->precond_band = 8;
   opts->exact_jv = 1;

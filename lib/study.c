@@ -16,8 +16,8 @@ int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,
   ehl_options o;
   ehl_solver *prev = NULL;
   int rc = EHL_SUCCESS;
-  if (!rows || levels < 1 || levels > 24 || n0 < 16 || !(Lambda > 0) ||
-      !isfinite(Lambda) || !isfinite(T))
+  if (!rows || levels < 1 || levels > 24 || n0 < 16 ||
+      !ehl_inputs_valid(Lambda, T) || n0 > ((size_t)1 << 26) >> (levels - 1))
     return EHL_EINVAL;
   if (opts)
     o = *opts;

@@ -1,0 +1,795 @@
+/* cli_coupling.c -- --sliding, physical units, --sweep, --torque-curves.
+ *
+ * Sweep file (format version 1), written row by row to FILE.part, each row
+ * flushed and synced with SIGINT/SIGTERM/SIGHUP blocked (a row is whole or
+ * absent), renamed onto FILE when the last row is in:
+ *   # ehl-spectral sweep v1
+ *   # substrate=thick lo=... hi=... points=N n=0 tol=1e-06 method=nk
+ *   index,Lambda,converged,n,c,c_error,...,wall_s
+ *   0,1.0000000000000001e-05,1,16384,...
+ * --resume checks the header against the command line and every row (its
+ * index, its Lambda, its field count, a final newline) before appending;
+ * anything else is refused with exit 2 and the file left as it is. */
+#define _POSIX_C_SOURCE 200809L
+
+#include "cli_coupling.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli_output.h"
+
+#define PLUS_MINUS "\xc2\xb1"
+
+static const char *substrate_name(ehl_substrate s)
+{
+  return s == EHL_THIN ? "thin" : "thick";
+}
+
+static void json_num(FILE *out, const char *key, double v, int comma)
+{
+  if (isfinite(v))
+    fprintf(out, "\"%s\": %.17g%s", key, v, comma ? ", " : "");
+  else
+    fprintf(out, "\"%s\": null%s", key, comma ? ", " : "");
+}
+
+static void json_est(FILE *out, const char *key, ehl_estimate e, int comma)
+{
+  fprintf(out, "\"%s\": {", key);
+  json_num(out, "value", e.value, 1);
+  json_num(out, "error", e.error, 0);
+  fprintf(out, "}%s", comma ? ", " : "");
+}
+
+/* -------------------------------------------------------- sweep file */
+
+#define SWEEP_VERSION 1
+#define SWEEP_COLUMNS 21
+static const char *sweep_columns =
+    "index,Lambda,converged,n,c,c_error,A,A_error,B,B_error,E,E_error,"
+    "h_min,h_min_error,x_h_min,x_h_min_error,h0,h0_error,p_max,p_max_error,"
+    "wall_s";
+
+static double sweep_Lambda(double lo, double hi, size_t points, size_t i)
+{
+  if (i + 1 == points)
+    return hi;
+  return lo * pow(hi / lo, (double)i / (double)(points - 1));
+}
+
+static void sweep_params_line(char *buf, size_t len, const char *substrate,
+                              double lo, double hi, size_t points, size_t n,
+                              double tol, const char *method)
+{
+  snprintf(buf, len, "# substrate=%s lo=%.17g hi=%.17g points=%zu n=%zu "
+           "tol=%.17g method=%s", substrate, lo, hi, points, n, tol, method);
+}
+
+static void write_row(FILE *f, size_t i, const ehl_result *r)
+{
+  const ehl_estimate *q[] = {&r->c, &r->A, &r->B, &r->E, &r->h_min,
+                             &r->x_h_min, &r->h0, &r->p_max};
+  fprintf(f, "%zu,%.17g,%d,%zu", i, r->Lambda, r->converged, r->n);
+  for (size_t k = 0; k < sizeof q / sizeof q[0]; k++)
+    fprintf(f, ",%.17g,%.17g", q[k]->value, q[k]->error);
+  fprintf(f, ",%.6g\n", r->wall_s);
+}
+
+/* Parse one row; 0 or -1 with *why. */
+static int parse_row(char *line, size_t want_index, double want_Lambda,
+                     ehl_result *r, const char **why)
+{
+  double v[SWEEP_COLUMNS];
+  size_t k = 0;
+  char *save = NULL;
+  ehl_estimate *q[] = {&r->c, &r->A, &r->B, &r->E, &r->h_min,
+                       &r->x_h_min, &r->h0, &r->p_max};
+  for (char *tok = strtok_r(line, ",", &save); tok;
+       tok = strtok_r(NULL, ",", &save)) {
+    char *end;
+    if (k == SWEEP_COLUMNS) {
+      *why = "has too many fields";
+      return -1;
+    }
+    errno = 0;
+    v[k] = strtod(tok, &end);
+    if (end == tok || *end != '\0') {
+      *why = "holds a field that is not a number";
+      return -1;
+    }
+    k++;
+  }
+  if (k != SWEEP_COLUMNS) {
+    *why = "has too few fields";
+    return -1;
+  }
+  if (v[0] != (double)want_index) {
+    *why = "has the wrong index";
+    return -1;
+  }
+  if (!(fabs(v[1] - want_Lambda) <= 1e-12 * want_Lambda)) {
+    *why = "has a Lambda that is not this sweep's";
+    return -1;
+  }
+  if (v[2] != 0 && v[2] != 1) {
+    *why = "has a converged field that is not 0 or 1";
+    return -1;
+  }
+  memset(r, 0, sizeof *r);
+  r->Lambda = want_Lambda;
+  r->converged = (int)v[2];
+  r->n = (size_t)v[3];
+  for (size_t j = 0; j < sizeof q / sizeof q[0]; j++) {
+    q[j]->value = v[4 + 2 * j];
+    q[j]->error = v[5 + 2 * j];
+  }
+  r->wall_s = v[20];
+  if (r->converged && !(r->A.value > 0 && r->B.value > 0 &&
+                        isfinite(r->c.value) && isfinite(r->E.value))) {
+    *why = "is marked converged but holds unusable values";
+    return -1;
+  }
+  return 0;
+}
+
+typedef struct {
+  char substrate[16], method[16];
+  double lo, hi, tol;
+  size_t points, n;
+  size_t rows;           /* complete rows read */
+  ehl_result *row;       /* points entries */
+} sweep_file;
+
+/* Read and check a sweep file; 0, or -1 after one line on stderr naming
+ * option and path.  The file is never changed. */
+static int read_sweep(const char *path, const char *option, sweep_file *sf)
+{
+  FILE *f = fopen(path, "r");
+  char *line = NULL;
+  size_t cap = 0, lineno = 0;
+  ssize_t len;
+  int rc = -1;
+  memset(sf, 0, sizeof *sf);
+  if (!f) {
+    cli_error("%s: cannot open '%s': %s", option, path, strerror(errno));
+    return -1;
+  }
+  while ((len = getline(&line, &cap, f)) >= 0) {
+    const char *why = NULL;
+    lineno++;
+    if (len == 0 || line[len - 1] != '\n') {
+      cli_error("%s: '%s' line %zu is truncated (no end of line): an "
+                "interrupted write; refusing it (the file is left as it "
+                "is)", option, path, lineno);
+      goto done;
+    }
+    line[len - 1] = '\0';
+    if (lineno == 1) {
+      int version;
+      char extra;
+      if (sscanf(line, "# ehl-spectral sweep v%d%c", &version, &extra) != 1) {
+        cli_error("%s: '%s' is not an ehl-spectral sweep file (line 1)",
+                  option, path);
+        goto done;
+      }
+      if (version != SWEEP_VERSION) {
+        cli_error("%s: '%s' is a sweep file of format version %d; this "
+                  "program reads version %d", option, path, version,
+                  SWEEP_VERSION);
+        goto done;
+      }
+    } else if (lineno == 2) {
+      char check[512];
+      if (sscanf(line, "# substrate=%15s lo=%lf hi=%lf points=%zu n=%zu "
+                 "tol=%lf method=%15s", sf->substrate, &sf->lo, &sf->hi,
+                 &sf->points, &sf->n, &sf->tol, sf->method) != 7 ||
+          !(sf->lo > 0) || !(sf->hi > sf->lo) || sf->points < 2 ||
+          sf->points > 100000) {
+        cli_error("%s: '%s' line 2 does not hold the sweep parameters",
+                  option, path);
+        goto done;
+      }
+      sweep_params_line(check, sizeof check, sf->substrate, sf->lo, sf->hi,
+                        sf->points, sf->n, sf->tol, sf->method);
+      if (strcmp(check, line) != 0) {
+        cli_error("%s: '%s' line 2 is corrupted", option, path);
+        goto done;
+      }
+      sf->row = calloc(sf->points, sizeof *sf->row);
+      if (!sf->row) {
+        cli_error("%s: out of memory", option);
+        goto done;
+      }
+    } else if (lineno == 3) {
+      if (strcmp(line, sweep_columns) != 0) {
+        cli_error("%s: '%s' line 3 is not the column header of format "
+                  "version %d", option, path, SWEEP_VERSION);
+        goto done;
+      }
+    } else {
+      if (sf->rows >= sf->points) {
+        cli_error("%s: '%s' has more rows than its %zu points", option, path,
+                  sf->points);
+        goto done;
+      }
+      if (parse_row(line, sf->rows,
+                    sweep_Lambda(sf->lo, sf->hi, sf->points, sf->rows),
+                    &sf->row[sf->rows], &why) != 0) {
+        cli_error("%s: '%s' line %zu %s; refusing it (the file is left as "
+                  "it is)", option, path, lineno, why);
+        goto done;
+      }
+      sf->row[sf->rows].substrate =
+          strcmp(sf->substrate, "thin") == 0 ? EHL_THIN : EHL_THICK;
+      sf->rows++;
+    }
+  }
+  if (ferror(f)) {
+    cli_error("%s: cannot read '%s': %s", option, path, strerror(errno));
+    goto done;
+  }
+  if (lineno < 3) {
+    cli_error("%s: '%s' is truncated before its column header", option,
+              path);
+    goto done;
+  }
+  rc = 0;
+done:
+  free(line);
+  fclose(f);
+  if (rc) {
+    free(sf->row);
+    sf->row = NULL;
+  }
+  return rc;
+}
+
+/* --------------------------------------------------------- sweep run */
+
+static const char *volatile interrupted_part;
+
+static void on_interrupt(int sig)
+{
+  static const char msg1[] = CLI_PROGRAM ": interrupted; the rows done are "
+                             "kept in ";
+  static const char msg2[] = " (continue with --resume)\n";
+  const char *p = interrupted_part;
+  if (p) {
+    ssize_t w = write(STDERR_FILENO, msg1, sizeof msg1 - 1);
+    w = write(STDERR_FILENO, p, strlen(p));
+    w = write(STDERR_FILENO, msg2, sizeof msg2 - 1);
+    (void)w;
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+static void sweep_signals(sigset_t *set)
+{
+  static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+  sigemptyset(set);
+  for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+    struct sigaction old, sa;
+    sigaddset(set, sigs[i]);
+    if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+      continue;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_interrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(sigs[i], &sa, NULL);
+  }
+}
+
+static void progress(size_t i, size_t points, double Lambda, double wall,
+                     int done)
+{
+  if (isatty(STDERR_FILENO)) {
+    fprintf(stderr, "\r" CLI_PROGRAM ": sweep %zu/%zu, Lambda = %-10.4g "
+            "(%.2f s)  ", i + 1, points, Lambda, wall);
+    if (done)
+      fputc('\n', stderr);
+  } else {
+    fprintf(stderr, CLI_PROGRAM ": sweep %zu/%zu, Lambda = %.6g (%.2f s)\n",
+            i + 1, points, Lambda, wall);
+  }
+  fflush(stderr);
+}
+
+static int write_curves(const cli_args *a, const ehl_result *rows,
+                        size_t count);
+
+int cli_run_sweep(const cli_args *a, const ehl_options *o)
+{
+  const char *target = a->output;
+  char *part = malloc(strlen(target) + sizeof ".part");
+  char params[512];
+  const char *method = o->method == EHL_DENSE ? "dense" : "nk";
+  sweep_file sf;
+  FILE *f = NULL;
+  size_t start = 0;
+  sigset_t block, old;
+  int failed = 0, code = CLI_EXIT_OK;
+  struct stat st;
+
+  memset(&sf, 0, sizeof sf);
+  if (!part) {
+    cli_error("out of memory");
+    return CLI_EXIT_RUNTIME;
+  }
+  strcpy(part, target);
+  strcat(part, ".part");
+  sweep_params_line(params, sizeof params, substrate_name(o->substrate),
+                    a->sweep_lo, a->sweep_hi, a->sweep_points, o->n, o->tol,
+                    method);
+  if (stat(target, &st) == 0 && !S_ISREG(st.st_mode)) {
+    cli_error("--output: '%s' exists and is not a regular file", target);
+    free(part);
+    return CLI_EXIT_USAGE;
+  }
+  if (a->resume) {
+    char check[512];
+    if (access(part, F_OK) != 0) {
+      cli_error("--resume: no interrupted sweep '%s' to resume", part);
+      free(part);
+      return CLI_EXIT_USAGE;
+    }
+    if (read_sweep(part, "--resume", &sf) != 0) {
+      free(part);
+      return CLI_EXIT_USAGE;
+    }
+    sweep_params_line(check, sizeof check, sf.substrate, sf.lo, sf.hi,
+                      sf.points, sf.n, sf.tol, sf.method);
+    if (strcmp(check, params) != 0) {
+      cli_error("--resume: '%s' holds a different sweep (%s); refusing to "
+                "mix them", part, check + 2);
+      free(sf.row);
+      free(part);
+      return CLI_EXIT_USAGE;
+    }
+    start = sf.rows;
+    f = fopen(part, "a");
+  } else {
+    int fd;
+    sf.row = calloc(a->sweep_points, sizeof *sf.row);
+    if (!sf.row) {
+      cli_error("out of memory");
+      free(part);
+      return CLI_EXIT_RUNTIME;
+    }
+    fd = open(part, O_WRONLY | O_CREAT | O_EXCL, 0666);
+    if (fd < 0) {
+      if (errno == EEXIST)
+        cli_error("--output: '%s' exists: an interrupted sweep; continue it "
+                  "with --resume, or remove it", part);
+      else
+        cli_error("--output: cannot create '%s': %s", part, strerror(errno));
+      free(sf.row);
+      free(part);
+      return CLI_EXIT_USAGE;
+    }
+    f = fdopen(fd, "w");
+    if (f)
+      fprintf(f, "# ehl-spectral sweep v%d\n%s\n%s\n", SWEEP_VERSION, params,
+              sweep_columns);
+  }
+  if (!f || fflush(f) != 0 || fsync(fileno(f)) != 0) {
+    cli_error("--output: cannot write '%s': %s", part, strerror(errno));
+    if (f)
+      fclose(f);
+    free(sf.row);
+    free(part);
+    return CLI_EXIT_RUNTIME;
+  }
+  interrupted_part = part;
+  sweep_signals(&block);
+  for (size_t i = 0; i < start; i++)
+    failed += !sf.row[i].converged;
+  for (size_t i = start; i < a->sweep_points; i++) {
+    double L = sweep_Lambda(a->sweep_lo, a->sweep_hi, a->sweep_points, i);
+    ehl_result *r = &sf.row[i];
+    int rc = ehl_compute(o, L, 0.0, r, NULL);
+    r->Lambda = L;
+    r->substrate = o->substrate;
+    if (rc != EHL_SUCCESS) {
+      r->converged = 0;
+      failed++;
+      if (isatty(STDERR_FILENO))
+        fputc('\n', stderr);
+      cli_error("sweep: Lambda = %g: %s: %s", L, ehl_strerror(rc),
+                r->message);
+    }
+    /* a row is whole or absent: no signal between its first byte and its
+     * sync */
+    sigprocmask(SIG_BLOCK, &block, &old);
+    write_row(f, i, r);
+    if (fflush(f) != 0 || fsync(fileno(f)) != 0 || ferror(f)) {
+      sigprocmask(SIG_SETMASK, &old, NULL);
+      cli_error("--output: cannot write '%s': %s", part, strerror(errno));
+      fclose(f);
+      interrupted_part = NULL;
+      free(sf.row);
+      free(part);
+      return CLI_EXIT_RUNTIME;
+    }
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    progress(i, a->sweep_points, L, r->wall_s, i + 1 == a->sweep_points);
+  }
+  sigprocmask(SIG_BLOCK, &block, &old);
+  if (fclose(f) != 0 || rename(part, target) != 0) {
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    cli_error("--output: cannot rename '%s' onto '%s': %s", part, target,
+              strerror(errno));
+    interrupted_part = NULL;
+    free(sf.row);
+    free(part);
+    return CLI_EXIT_RUNTIME;
+  }
+  interrupted_part = NULL;
+  sigprocmask(SIG_SETMASK, &old, NULL);
+  if (a->curves)
+    code = write_curves(a, sf.row, a->sweep_points);
+  else if (a->format == CLI_FORMAT_JSON)
+    printf("{\"sweep\": \"%s\", \"points\": %zu, \"failed\": %d, "
+           "\"resumed_at\": %zu}\n", target, a->sweep_points, failed, start);
+  else
+    printf("# sweep of %zu Lambda from %g to %g (%s substrate) written to "
+           "%s%s; %d failed\n", a->sweep_points, a->sweep_lo, a->sweep_hi,
+           substrate_name(o->substrate), target,
+           start ? " (resumed)" : "", failed);
+  free(sf.row);
+  free(part);
+  if (code != CLI_EXIT_OK)
+    return code;
+  return failed ? CLI_EXIT_NOCONV : CLI_EXIT_OK;
+}
+
+/* ------------------------------------------------------------ curves */
+
+/* Omega-lambda curves at each torque of a->curve_T, by interpolation of
+ * the table in ln Lambda (ehl_table_interp), 8 samples per table interval,
+ * in order of Lambda along each curve; a branch ends where lambda turns. */
+static int write_curves(const cli_args *a, const ehl_result *rows,
+                        size_t count)
+{
+  ehl_table_interp *t = NULL;
+  double lo, hi;
+  size_t samples;
+  int rc = ehl_table_interp_create(rows, count, &t), json;
+  if (rc != EHL_SUCCESS) {
+    cli_error("--torque-curves: the table has fewer than 5 usable rows");
+    return CLI_EXIT_USAGE;
+  }
+  ehl_table_interp_range(t, &lo, &hi);
+  samples = 8 * (count - 1) + 1;
+  json = a->format == CLI_FORMAT_JSON;
+  if (json)
+    printf("{\"curves\": [");
+  else
+    printf("# Omega-lambda curves by Akima interpolation in ln Lambda of a "
+           "table of %zu rows (Lambda %g to %g)\n"
+           "T,branch,Lambda,lambda,lambda_error,Omega,Omega_error\n",
+           count, lo, hi);
+  for (size_t k = 0; k < a->curves; k++) {
+    double T = a->curve_T[k], prev_lambda = NAN, prev_d = 0;
+    int branch = 0;
+    if (json)
+      printf("%s\n  {\"T\": %.17g, \"points\": [", k ? "," : "", T);
+    for (size_t j = 0; j < samples; j++) {
+      ehl_result r;
+      double L = lo * pow(hi / lo, (double)j / (double)(samples - 1));
+      if (ehl_table_interp_eval(t, j + 1 == samples ? hi : L, T, &r) != 0)
+        continue;
+      if (isfinite(prev_lambda)) {
+        double d = r.lambda.value - prev_lambda;
+        if (prev_d != 0 && d != 0 && (d > 0) != (prev_d > 0))
+          branch++;
+        if (d != 0)
+          prev_d = d;
+      }
+      prev_lambda = r.lambda.value;
+      if (json)
+        printf("%s\n    {\"branch\": %d, \"Lambda\": %.17g, \"lambda\": "
+               "%.17g, \"lambda_error\": %.3g, \"Omega\": %.17g, "
+               "\"Omega_error\": %.3g}", j ? "," : "", branch, r.Lambda,
+               r.lambda.value, r.lambda.error, r.Omega.value, r.Omega.error);
+      else
+        printf("%.6g,%d,%.10g,%.10g,%.3g,%.10g,%.3g\n", T, branch, r.Lambda,
+               r.lambda.value, r.lambda.error, r.Omega.value, r.Omega.error);
+    }
+    if (json)
+      printf("\n  ]}");
+  }
+  if (json)
+    printf("\n]}\n");
+  ehl_table_interp_free(t);
+  return CLI_EXIT_OK;
+}
+
+int cli_run_curves(const cli_args *a, const ehl_options *o)
+{
+  sweep_file sf;
+  int code;
+  (void)o;
+  if (read_sweep(a->table, "--table", &sf) != 0)
+    return CLI_EXIT_USAGE;
+  if (sf.rows != sf.points) {
+    cli_error("--table: '%s' holds %zu of its %zu rows (an unfinished "
+              "sweep: complete it with --resume)", a->table, sf.rows,
+              sf.points);
+    free(sf.row);
+    return CLI_EXIT_USAGE;
+  }
+  code = write_curves(a, sf.row, sf.rows);
+  free(sf.row);
+  return code;
+}
+
+/* ----------------------------------------------------------- sliding */
+
+static void print_state_text(const ehl_state *s, const ehl_scales *sc)
+{
+  const ehl_result *r = &s->result;
+  printf("  Lambda  = %-19.10g " PLUS_MINUS " %-8.2g  entrainment speed\n",
+         s->Lambda.value, s->Lambda.error);
+  printf("  Omega   = %-19.10g " PLUS_MINUS " %-8.2g  rotation rate%s\n",
+         r->Omega.value, r->Omega.error,
+         r->Omega.value < 0 ? " (back-spin)" : "");
+  printf("  lambda  = %-19.10g   %-8s  sliding speed (given)\n",
+         r->lambda.value, "");
+  printf("  D       = %-19.10g " PLUS_MINUS " %-8.2g  horizontal force D R / "
+         "(L a)\n", r->D.value, r->D.error);
+  printf("  c       = %-19.10g " PLUS_MINUS " %-8.2g  indentation\n",
+         r->c.value, r->c.error);
+  printf("  h_min   = %-19.10g " PLUS_MINUS " %-8.2g  at x = %.6g\n",
+         r->h_min.value, r->h_min.error, r->x_h_min.value);
+  printf("  h(0)    = %-19.10g " PLUS_MINUS " %-8.2g  film thickness at x = "
+         "0\n", r->h0.value, r->h0.error);
+  printf("  p_max   = %-19.10g " PLUS_MINUS " %-8.2g  peak pressure\n",
+         r->p_max.value, r->p_max.error);
+  printf("  branch  %s (d lambda / d Lambda = %.4g), %d Brent iterations, "
+         "n = %zu\n", s->slope > 0 ? "rising" : "falling", s->slope,
+         s->iterations, r->n);
+  if (sc) {
+    printf("  SI: omega = %.6g " PLUS_MINUS " %.2g rad/s, entrainment "
+           "v_w + R omega = %.6g m/s\n",
+           ehl_units_to_si(sc, EHL_UNIT_ROTATION, r->Omega.value),
+           ehl_units_to_si(sc, EHL_UNIT_ROTATION, r->Omega.error),
+           ehl_units_to_si(sc, EHL_UNIT_SPEED, s->Lambda.value));
+    printf("      h_min = %.6g " PLUS_MINUS " %.2g m, h(0) = %.6g " PLUS_MINUS
+           " %.2g m, p_max = %.6g " PLUS_MINUS " %.2g Pa\n",
+           ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.value),
+           ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.error),
+           ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.value),
+           ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.error),
+           ehl_units_to_si(sc, EHL_UNIT_PRESSURE, r->p_max.value),
+           ehl_units_to_si(sc, EHL_UNIT_PRESSURE, r->p_max.error));
+    printf("      drag D = %.6g " PLUS_MINUS " %.2g N/m, indentation c = "
+           "%.6g m\n", ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.value),
+           ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.error),
+           ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.value));
+  }
+}
+
+static void print_state_json(const ehl_state *s, const ehl_scales *sc)
+{
+  const ehl_result *r = &s->result;
+  printf("\n    {");
+  json_num(stdout, "Lambda", s->Lambda.value, 1);
+  json_num(stdout, "Omega", r->Omega.value, 1);
+  json_num(stdout, "lambda", r->lambda.value, 1);
+  json_num(stdout, "D", r->D.value, 1);
+  json_num(stdout, "c", r->c.value, 1);
+  json_num(stdout, "A", r->A.value, 1);
+  json_num(stdout, "B", r->B.value, 1);
+  json_num(stdout, "E", r->E.value, 1);
+  json_num(stdout, "h_min", r->h_min.value, 1);
+  json_num(stdout, "x_h_min", r->x_h_min.value, 1);
+  json_num(stdout, "h0", r->h0.value, 1);
+  json_num(stdout, "p_max", r->p_max.value, 1);
+  printf("\"error_estimate\": {");
+  json_num(stdout, "Lambda", s->Lambda.error, 1);
+  json_num(stdout, "Omega", r->Omega.error, 1);
+  json_num(stdout, "D", r->D.error, 1);
+  json_num(stdout, "c", r->c.error, 1);
+  json_num(stdout, "A", r->A.error, 1);
+  json_num(stdout, "B", r->B.error, 1);
+  json_num(stdout, "E", r->E.error, 1);
+  json_num(stdout, "h_min", r->h_min.error, 1);
+  json_num(stdout, "x_h_min", r->x_h_min.error, 1);
+  json_num(stdout, "h0", r->h0.error, 1);
+  json_num(stdout, "p_max", r->p_max.error, 0);
+  printf("}, ");
+  json_num(stdout, "slope", s->slope, 1);
+  printf("\"branch\": \"%s\", \"back_spin\": %s, \"brent_iterations\": %d, "
+         "\"n\": %zu", s->slope > 0 ? "rising" : "falling",
+         r->Omega.value < 0 ? "true" : "false", s->iterations, r->n);
+  if (sc) {
+    printf(", \"si\": {");
+    json_est(stdout, "omega_rad_s",
+             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_ROTATION,
+                                            r->Omega.value),
+                            ehl_units_to_si(sc, EHL_UNIT_ROTATION,
+                                            r->Omega.error)}, 1);
+    json_num(stdout, "entrainment_speed_m_s",
+             ehl_units_to_si(sc, EHL_UNIT_SPEED, s->Lambda.value), 1);
+    json_est(stdout, "h_min_m",
+             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.value),
+                            ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.error)},
+             1);
+    json_est(stdout, "h0_m",
+             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.value),
+                            ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.error)},
+             1);
+    json_est(stdout, "indentation_m",
+             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.value),
+                            ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.error)},
+             1);
+    json_est(stdout, "p_max_Pa",
+             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
+                                            r->p_max.value),
+                            ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
+                                            r->p_max.error)}, 1);
+    json_est(stdout, "drag_N_per_m",
+             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.value),
+                            ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.error)},
+             0);
+    printf("}");
+  }
+  printf("}");
+}
+
+int cli_run_sliding(const cli_args *a, const ehl_options *o)
+{
+  ehl_sliding_options so;
+  ehl_states st;
+  ehl_scales sc, *scp = NULL;
+  sweep_file sf = {0};
+  double lambda_s = a->lambda_s, T = a->T;
+  int rc;
+
+  ehl_sliding_options_default(&so);
+  if (a->mode == CLI_MODE_SI) {
+    ehl_si_params p = {a->substrate, a->radius, a->load, a->shear_modulus,
+                       a->poisson, a->viscosity, a->thickness};
+    const char *why;
+    if (ehl_units_scales(&p, &sc, &why) != EHL_SUCCESS) {
+      cli_error("physical units: %s", why);
+      return CLI_EXIT_USAGE;
+    }
+    scp = &sc;
+    lambda_s = ehl_units_from_si(&sc, EHL_UNIT_SPEED, a->speed);
+    T = ehl_units_from_si(&sc, EHL_UNIT_TORQUE, a->torque_si);
+    if (!isfinite(lambda_s) || !isfinite(T)) {
+      cli_error("--speed: the dimensionless sliding speed overflows");
+      return CLI_EXIT_USAGE;
+    }
+    if (sc.thickness_ratio > 0.1)
+      cli_error("warning: --thickness: d/a = %.3g > 0.1; the thin-coating "
+                "(Winkler) model assumes d << a", sc.thickness_ratio);
+  }
+  if (a->lambda_lo > 0) {
+    so.Lambda_min = a->lambda_lo;
+    so.Lambda_max = a->lambda_hi;
+    so.points = a->lambda_points_given
+                    ? a->lambda_points
+                    : (size_t)ceil(5 * log10(a->lambda_hi / a->lambda_lo)) + 1;
+    if (so.points < 3)
+      so.points = 3;
+  }
+  if (a->table) {
+    if (read_sweep(a->table, "--table", &sf) != 0)
+      return CLI_EXIT_USAGE;
+    if (strcmp(sf.substrate, substrate_name(a->substrate)) != 0) {
+      cli_error("--table: '%s' is a %s-substrate sweep, not %s", a->table,
+                sf.substrate, substrate_name(a->substrate));
+      free(sf.row);
+      return CLI_EXIT_USAGE;
+    }
+    if (a->lambda_lo <= 0) {
+      so.Lambda_min = sf.lo;
+      so.Lambda_max = sf.rows ? sf.row[sf.rows - 1].Lambda : sf.hi;
+    }
+    if (sf.rows < 2) {
+      cli_error("--table: '%s' holds fewer than 2 rows", a->table);
+      free(sf.row);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  rc = ehl_sliding_states(o, &so, lambda_s, T, a->table ? sf.row : NULL,
+                          sf.rows, &st);
+  free(sf.row);
+  if (rc > 0) {
+    cli_error("%s: %s", ehl_strerror(rc), st.message);
+    return rc == EHL_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_RUNTIME;
+  }
+  if (a->format == CLI_FORMAT_JSON) {
+    printf("{");
+    json_num(stdout, "lambda_s", lambda_s, 1);
+    json_num(stdout, "T", T, 1);
+    printf("\"version\": \"%s\", \"substrate\": \"%s\", ", ehl_version(),
+           substrate_name(a->substrate));
+    printf("\"Lambda_range\": [%.17g, %.17g], \"scan_points\": %zu, ",
+           so.Lambda_min, so.Lambda_max, st.scan_points);
+    printf("\"count\": %zu, \"states\": [", st.count);
+    for (size_t k = 0; k < st.count; k++) {
+      print_state_json(&st.state[k], scp);
+      if (k + 1 < st.count)
+        printf(",");
+    }
+    printf("%s], ", st.count ? "\n  " : "");
+    printf("\"state_below_range\": %s, \"state_above_range\": %s, ",
+           st.below ? "true" : "false", st.above ? "true" : "false");
+    json_num(stdout, "lambda_at_Lambda_min", st.lambda_at_min, 1);
+    json_num(stdout, "lambda_at_Lambda_max", st.lambda_at_max, 1);
+    json_num(stdout, "lambda_min_in_range", st.lambda_extremum, 1);
+    if (scp) {
+      printf("\"si\": {");
+      json_num(stdout, "radius_m", a->radius, 1);
+      json_num(stdout, "load_N_per_m", a->load, 1);
+      json_num(stdout, "shear_modulus_Pa", a->shear_modulus, 1);
+      json_num(stdout, "poisson", a->poisson, 1);
+      json_num(stdout, "viscosity_Pa_s", a->viscosity, 1);
+      json_num(stdout, "speed_m_s", a->speed, 1);
+      json_num(stdout, "torque_N", a->torque_si, 1);
+      if (a->substrate == EHL_THIN)
+        json_num(stdout, "thickness_m", a->thickness, 1);
+      json_num(stdout, "half_width_m", sc.a, 1);
+      json_num(stdout, "p_hertz_Pa", sc.p_max, 1);
+      json_num(stdout, "film_scale_m", sc.film, 1);
+      json_num(stdout, "speed_scale_m_s", sc.speed, 1);
+      json_num(stdout, "torque_scale_N", sc.torque, 1);
+      json_num(stdout, "force_scale_N_per_m", sc.force, 0);
+      printf("}, ");
+    }
+    printf("\"converged\": %s, \"message\": ", rc ? "false" : "true");
+    cli_json_string(stdout, st.message);
+    printf(", ");
+    json_num(stdout, "wall_s", st.wall_s, 0);
+    printf("}\n");
+  } else {
+    printf(CLI_PROGRAM " %s: %s substrate, sliding speed lambda = %.10g, "
+           "T = %.10g\n", ehl_version(), substrate_name(a->substrate),
+           lambda_s, T);
+    if (scp)
+      printf("  from SI: a = %.6g m, p_Hertz = %.6g Pa, film scale "
+             "a^2/(2R) = %.6g m, speed scale %.6g m/s, torque scale L a = "
+             "%.6g N\n", sc.a, sc.p_max, sc.film, sc.speed, sc.torque);
+    if (st.count == 0)
+      printf("  no state: no Lambda in [%g, %g] has Lambda - Omega(Lambda; "
+             "T) = %.6g\n", so.Lambda_min, so.Lambda_max, lambda_s);
+    else
+      printf("  %zu state%s with Lambda in [%g, %g]:\n", st.count,
+             st.count == 1 ? "" : "s", so.Lambda_min, so.Lambda_max);
+    for (size_t k = 0; k < st.count; k++) {
+      printf(" state %zu\n", k + 1);
+      print_state_text(&st.state[k], scp);
+    }
+    if (st.below)
+      printf("  and at least one more state with Lambda < %g (lambda -> 0 "
+             "as Lambda -> 0; lambda at the lowest scan point = %.6g)\n",
+             so.Lambda_min, st.lambda_at_min);
+    if (st.above)
+      printf("  and at least one more state with Lambda > %g (lambda at "
+             "the highest scan point = %.6g < %.6g)\n", so.Lambda_max,
+             st.lambda_at_max, lambda_s);
+    if (T > 0)
+      printf("  most reversed sliding in the range at this torque: lambda "
+             "= %.6g\n", st.lambda_extremum);
+    printf("  wall time [s]  %.3g\n", st.wall_s);
+    if (st.message[0])
+      printf("  message        %s\n", st.message);
+  }
+  if (rc) {
+    cli_error("%s: %s", ehl_strerror(rc), st.message);
+    return CLI_EXIT_NOCONV;
+  }
+  return CLI_EXIT_OK;
+}

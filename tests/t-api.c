@@ -1,0 +1,476 @@
+/* t-api.c -- bad input through the library API (issue 7): NULL pointers,
+ * NaN, inf, negative, zero and extreme Lambda and T, tolerances out of
+ * range, grid sizes 0, 1, 2, 15, 2^40, SIZE_MAX, absurd domains, invalid
+ * enums and limits.  Each bad call must return the documented status
+ * (ehl.h: > 0 a bad call, nothing was changed), leave the solver's state
+ * bit for bit as it was, leave the caller's result untouched (ehl_solve,
+ * ehl_solve_continuation), and the solver must still solve afterwards.
+ * Valid but extreme inputs (Lambda = 5e-324 or DBL_MAX, T = 1e308, a domain
+ * of +-1e200) must either be refused or give a clean result: converged with
+ * every number finite, or a negative status with a message.
+ *
+ * Calls that might crash or exhaust memory run in a child process, so that
+ * a crash is one "not ok" line and the rest of the file still runs. */
+#define _XOPEN_SOURCE 700 /* fork, M_PI */
+
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "solver_impl.h"
+#include "tap.h"
+
+/* Under AddressSanitizer (configure --enable-sanitizers) a huge calloc
+ * returns NULL, as with the C library, instead of aborting: the library's
+ * own out-of-memory path is what is tested.  Unused without ASan. */
+const char *__asan_default_options(void);
+const char *__asan_default_options(void)
+{
+  return "allocator_may_return_null=1";
+}
+
+#define N 256
+static ehl_solver *S;      /* the shared solver, converged at Lambda = 1 */
+static double *saved;      /* its state before each bad call              */
+static double c_good;      /* its c at Lambda = 1                         */
+
+static void save_state(void)
+{
+  memcpy(saved, N_VGetArrayPointer(S->u), (N + 1) * sizeof *saved);
+}
+
+static int state_unchanged(void)
+{
+  return memcmp(saved, N_VGetArrayPointer(S->u), (N + 1) * sizeof *saved) == 0;
+}
+
+static int all_finite(const ehl_result *r)
+{
+  const ehl_estimate *e[] = {&r->c, &r->A, &r->B, &r->E, &r->h_min,
+                             &r->x_h_min, &r->h0, &r->p_max, &r->x_p_max,
+                             &r->Omega, &r->lambda, &r->D};
+  for (size_t i = 0; i < sizeof e / sizeof e[0]; i++)
+    if (!isfinite(e[i]->value) || !isfinite(e[i]->error))
+      return 0;
+  return isfinite(r->Lambda) && isfinite(r->T) && isfinite(r->load_error) &&
+         isfinite(r->flux_error) && isfinite(r->residual) &&
+         isfinite(r->x_min) && isfinite(r->x_max) &&
+         isfinite(r->observed_order) && isfinite(r->wall_s);
+}
+
+/* The shared solver still solves at Lambda = 1 and finds the same c. */
+static void still_solves(const char *after)
+{
+  ehl_result r;
+  int rc = ehl_solve(S, 1.0, 0.0, &r);
+  ok(rc == EHL_SUCCESS && r.converged && fabs(r.c.value - c_good) <= 1e-9,
+     "after %s: the solver solves Lambda=1 again (status %d, c %.12g vs "
+     "%.12g, within 1e-9 = 10 rtol)", after, rc, r.c.value, c_good);
+}
+
+/* A bad call of ehl_solve or ehl_solve_continuation: EHL_EINVAL, result
+ * untouched, state unchanged. */
+static void bad_solve(int continuation, ehl_solver *s, double Lambda, double T,
+                      int null_res, const char *what)
+{
+  ehl_result r, before;
+  int rc;
+  memset(&r, 0x5a, sizeof r);
+  before = r;
+  save_state();
+  rc = continuation ? ehl_solve_continuation(s, Lambda, T, null_res ? NULL : &r)
+                    : ehl_solve(s, Lambda, T, null_res ? NULL : &r);
+  ok(rc == EHL_EINVAL && memcmp(&r, &before, sizeof r) == 0 &&
+         state_unchanged(),
+     "%s(%s): EHL_EINVAL (got %d), result and state untouched",
+     continuation ? "ehl_solve_continuation" : "ehl_solve", what, rc);
+}
+
+/* ehl_solver_create with options changed by the caller: want one of the
+ * two statuses (want2 < 0: only want), *out NULL on failure. */
+static void bad_create(const ehl_options *o, double hint, int want, int want2,
+                       const char *what)
+{
+  ehl_solver *s = (ehl_solver *)&s; /* garbage in: must become NULL */
+  ehl_options copy = *o;
+  int rc = ehl_solver_create(o, hint, &s);
+  ok((rc == want || rc == want2) && s == NULL &&
+         memcmp(&copy, o, sizeof copy) == 0,
+     "ehl_solver_create(%s): %s (got %d), *out = NULL, options untouched",
+     what, ehl_strerror(want), rc);
+  if (rc == EHL_SUCCESS)
+    ehl_solver_free(s);
+}
+
+/* Run f in a child process; returns its exit status, or 128 + signal. */
+static int in_child(int (*f)(const void *), const void *arg)
+{
+  pid_t pid;
+  int ws;
+  fflush(stdout);
+  pid = fork();
+  if (pid == 0)
+    _exit(f(arg));
+  if (pid < 0)
+    return f(arg); /* no fork: run here */
+  while (waitpid(pid, &ws, 0) < 0)
+    ;
+  return WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + WTERMSIG(ws);
+}
+
+/* child: create only; exit status = 10 + status code (EINVAL 11, ENOMEM
+ * 12, SUCCESS 10, EEXTERNAL 6) */
+static int child_create(const void *arg)
+{
+  ehl_solver *s = NULL;
+  int rc = ehl_solver_create(arg, 1.0, &s);
+  ehl_solver_free(s);
+  return 10 + rc;
+}
+
+static void null_pointers(void)
+{
+  ehl_options o;
+  ehl_result r;
+  ehl_solver *s = NULL;
+  double x[N];
+  ehl_options_default(&o);
+  o.n = N;
+  ok(ehl_solver_create(&o, 1.0, NULL) == EHL_EINVAL,
+     "ehl_solver_create(out = NULL): EHL_EINVAL");
+  bad_solve(0, NULL, 1.0, 0.0, 0, "s = NULL");
+  bad_solve(1, NULL, 1.0, 0.0, 0, "s = NULL");
+  bad_solve(0, S, 1.0, 0.0, 1, "res = NULL");
+  bad_solve(1, S, 1.0, 0.0, 1, "res = NULL");
+  ok(ehl_solver_profile(NULL, x, x, x, x) == EHL_EINVAL,
+     "ehl_solver_profile(s = NULL): EHL_EINVAL");
+  save_state();
+  ok(ehl_solver_profile(S, NULL, NULL, NULL, NULL) == EHL_SUCCESS &&
+         state_unchanged(),
+     "ehl_solver_profile(all arrays NULL): success, state untouched");
+  ok(ehl_solver_size(NULL) == 0, "ehl_solver_size(NULL) = 0");
+  ok(ehl_solver_last_error(NULL) != NULL &&
+         ehl_solver_last_error(NULL)[0] == '\0',
+     "ehl_solver_last_error(NULL) = \"\"");
+  ehl_solver_free(NULL);
+  ok(1, "ehl_solver_free(NULL) is a no-op");
+  ok(ehl_compute(&o, 1.0, 0.0, NULL, &s) == EHL_EINVAL && s == NULL,
+     "ehl_compute(res = NULL): EHL_EINVAL, *finest = NULL");
+  memset(&r, 0x5a, sizeof r);
+  ok(ehl_compute(NULL, -1.0, 0.0, &r, NULL) == EHL_EINVAL && !r.converged &&
+         r.message[0] != '\0',
+     "ehl_compute(opts = NULL, Lambda = -1): EHL_EINVAL with a message "
+     "('%s')", r.message);
+  ok(strcmp(ehl_strerror(INT_MIN), "unknown status code") == 0 &&
+         strcmp(ehl_strerror(INT_MAX), "unknown status code") == 0,
+     "ehl_strerror(INT_MIN), (INT_MAX): \"unknown status code\"");
+  {
+    int known = 1;
+    for (int k = -5; k <= 3; k++)
+      known &= ehl_strerror(k) != NULL &&
+               strcmp(ehl_strerror(k), "unknown status code") != 0;
+    ok(known, "ehl_strerror knows every code -5..3");
+  }
+  ok(ehl_version() != NULL && ehl_version()[0] != '\0', "ehl_version: '%s'",
+     ehl_version());
+}
+
+static void bad_numbers(void)
+{
+  const double bad_L[] = {NAN, -NAN, INFINITY, -INFINITY, -1.0, 0.0, -0.0,
+                          -DBL_MIN, -DBL_MAX};
+  const double bad_T[] = {NAN, INFINITY, -INFINITY};
+  char what[64];
+  for (size_t i = 0; i < sizeof bad_L / sizeof bad_L[0]; i++) {
+    snprintf(what, sizeof what, "Lambda = %g", bad_L[i]);
+    bad_solve(0, S, bad_L[i], 0.0, 0, what);
+    bad_solve(1, S, bad_L[i], 0.0, 0, what);
+  }
+  for (size_t i = 0; i < sizeof bad_T / sizeof bad_T[0]; i++) {
+    snprintf(what, sizeof what, "T = %g", bad_T[i]);
+    bad_solve(0, S, 1.0, bad_T[i], 0, what);
+    bad_solve(1, S, 1.0, bad_T[i], 0, what);
+  }
+  still_solves("the bad Lambda and T");
+
+  /* ehl_compute: refused with a message, *finest NULL */
+  {
+    struct {
+      double Lambda, T, tol;
+      size_t n, max_n;
+      const char *what;
+    } c[] = {
+        {NAN, 0, 1e-6, 64, 0, "Lambda = NaN"},
+        {0, 0, 1e-6, 64, 0, "Lambda = 0"},
+        {INFINITY, 0, 1e-6, 64, 0, "Lambda = inf"},
+        {1, NAN, 1e-6, 64, 0, "T = NaN"},
+        {1, -INFINITY, 1e-6, 64, 0, "T = -inf"},
+        {1, 0, 0, 0, 0, "tol = 0"},
+        {1, 0, -1e-6, 0, 0, "tol = -1e-6"},
+        {1, 0, 1, 0, 0, "tol = 1"},
+        {1, 0, NAN, 0, 0, "tol = NaN"},
+        {1, 0, INFINITY, 0, 0, "tol = inf"},
+        {1, 0, 1e-6, 1, 0, "n = 1"},
+        {1, 0, 1e-6, 2, 0, "n = 2"},
+        {1, 0, 1e-6, 15, 0, "n = 15"},
+        {1, 0, 1e-6, (size_t)1 << 40, 0, "n = 2^40"},
+        {1, 0, 1e-6, SIZE_MAX, 0, "n = SIZE_MAX"},
+        {1, 0, 1e-6, 0, 63, "max_n = 63"},
+        {1, 0, 1e-6, 0, 1, "max_n = 1"},
+    };
+    for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+      ehl_options o;
+      ehl_result r;
+      ehl_solver *fin = (ehl_solver *)&fin;
+      int rc;
+      ehl_options_default(&o);
+      o.n = c[i].n;
+      o.tol = c[i].tol;
+      if (c[i].max_n)
+        o.max_n = c[i].max_n;
+      memset(&r, 0x5a, sizeof r);
+      rc = ehl_compute(&o, c[i].Lambda, c[i].T, &r, &fin);
+      ok(rc == EHL_EINVAL && fin == NULL && !r.converged &&
+             r.message[0] != '\0' && strlen(r.message) < sizeof r.message,
+         "ehl_compute(%s): EHL_EINVAL (got %d), *finest = NULL, message '%s'",
+         c[i].what, rc, rc == EHL_EINVAL ? r.message : "");
+      if (rc == EHL_SUCCESS || rc < 0)
+        ehl_solver_free(fin);
+    }
+  }
+}
+
+static void bad_options(void)
+{
+  ehl_options d, o;
+  ehl_options_default(&d);
+  d.n = N;
+  /* grid sizes */
+  {
+    size_t sizes[] = {1, 2, 7, 15, ((size_t)1 << 26) + 1, (size_t)1 << 40,
+                      SIZE_MAX};
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
+      char what[48];
+      o = d;
+      o.n = sizes[i];
+      snprintf(what, sizeof what, "n = %zu", sizes[i]);
+      /* ehl.h: opts->n must be >= 16 here */
+      bad_create(&o, 1.0, EHL_EINVAL, -1, what);
+    }
+  }
+  /* tolerances and limits */
+#define BAD(field, value, label)                                             \
+  do {                                                                       \
+    o = d;                                                                   \
+    o.field = value;                                                         \
+    bad_create(&o, 1.0, EHL_EINVAL, -1, label);                              \
+  } while (0)
+  BAD(rtol, 0.0, "rtol = 0");
+  BAD(rtol, -1e-10, "rtol = -1e-10");
+  BAD(rtol, 1.0, "rtol = 1");
+  BAD(rtol, 2.0, "rtol = 2");
+  BAD(rtol, NAN, "rtol = NaN");
+  BAD(rtol, INFINITY, "rtol = inf");
+  BAD(max_newton, 0, "max_newton = 0");
+  BAD(max_newton, -1, "max_newton = -1");
+  BAD(krylov_dim, 0, "krylov_dim = 0");
+  BAD(krylov_dim, INT_MIN, "krylov_dim = INT_MIN");
+  BAD(precond_band, -2, "precond_band = -2");
+  BAD(precond_band, INT_MIN, "precond_band = INT_MIN");
+  /* invalid enums */
+  BAD(substrate, (ehl_substrate)2, "substrate = 2");
+  BAD(substrate, (ehl_substrate)-1, "substrate = -1");
+  BAD(method, (ehl_method)7, "method = 7");
+  BAD(scheme, (ehl_scheme)3, "scheme = 3");
+  BAD(scheme, (ehl_scheme)-1, "scheme = -1");
+  /* absurd domains */
+  BAD(domain_factor, 1.0, "domain_factor = 1 (< 2)");
+  BAD(domain_factor, -8.0, "domain_factor = -8");
+  BAD(domain_factor, 1e4, "domain_factor = 1e4 (> 1e3)");
+  BAD(domain_factor, NAN, "domain_factor = NaN");
+  BAD(domain_factor, INFINITY, "domain_factor = inf");
+#undef BAD
+  {
+    struct {
+      double lo, hi;
+      const char *what;
+    } dom[] = {
+        {-0.5, 3, "x = [-0.5, 3] (contact not inside)"},
+        {-3, 0.5, "x = [-3, 0.5]"},
+        {3, -3, "x = [3, -3] (reversed)"},
+        {-1, 1, "x = [-1, 1] (the contact's edge)"},
+        {0, 5, "x = [0, 5]"},
+        {NAN, 5, "x_min = NaN"},
+        {-5, NAN, "x_max = NaN"},
+        {-INFINITY, INFINITY, "x = [-inf, inf]"},
+        {-1e308, 1e308, "x = [-1e308, 1e308] (x_max - x_min overflows)"},
+    };
+    for (size_t i = 0; i < sizeof dom / sizeof dom[0]; i++) {
+      o = d;
+      o.x_min = dom[i].lo;
+      o.x_max = dom[i].hi;
+      char what[96];
+      snprintf(what, sizeof what, "thick, %s", dom[i].what);
+      bad_create(&o, 1.0, EHL_EINVAL, -1, what);
+      o.substrate = EHL_THIN;
+      snprintf(what, sizeof what, "thin, %s", dom[i].what);
+      bad_create(&o, 1.0, EHL_EINVAL, -1, what);
+    }
+  }
+  /* the Lambda hint */
+  {
+    double hints[] = {NAN, INFINITY, 0.0, -1.0, -INFINITY};
+    for (size_t i = 0; i < sizeof hints / sizeof hints[0]; i++) {
+      char what[48];
+      snprintf(what, sizeof what, "Lambda_hint = %g", hints[i]);
+      bad_create(&d, hints[i], EHL_EINVAL, -1, what);
+    }
+  }
+  /* FFTW_WISDOM_ONLY (1U << 21) without wisdom: kernel.h says the planner
+   * returns no plan, EHL_EEXTERNAL */
+  o = d;
+  o.fftw_flags = 1U << 21;
+  bad_create(&o, 1.0, EHL_EEXTERNAL, -1, "fftw_flags = FFTW_WISDOM_ONLY");
+  /* limits so large that the workspaces cannot exist: the solver must say
+   * so (EINVAL or ENOMEM) instead of overflowing int arithmetic or
+   * allocating without bound.  In a child process: a crash is one line. */
+  {
+    struct {
+      int band, krylov;
+      const char *what;
+    } big[] = {
+        {INT_MAX, 40, "precond_band = INT_MAX"},
+        {INT_MAX - 2, 40, "precond_band = INT_MAX - 2"},
+        {8, INT_MAX, "krylov_dim = INT_MAX"},
+    };
+    for (size_t i = 0; i < sizeof big / sizeof big[0]; i++) {
+      int st;
+      o = d;
+      o.precond_band = big[i].band;
+      o.krylov_dim = big[i].krylov;
+      st = in_child(child_create, &o);
+      ok(st == 10 + EHL_EINVAL || st == 10 + EHL_ENOMEM,
+         "ehl_solver_create(%s): EHL_EINVAL or EHL_ENOMEM (child exit %d = "
+         "%s)", big[i].what, st,
+         st >= 128 ? "killed by a signal" : ehl_strerror(st - 10));
+    }
+  }
+  still_solves("the refused options");
+}
+
+/* Valid but extreme inputs: refused, or a clean outcome. */
+static void clean_outcome(int rc, const ehl_result *r, const char *what)
+{
+  int good = rc == EHL_EINVAL ||
+             (rc == EHL_SUCCESS && r->converged && all_finite(r)) ||
+             (rc < 0 && !r->converged && r->message[0] != '\0' &&
+              all_finite(r));
+  ok(good, "%s: refused, or a clean outcome (status %d, converged %d, all "
+     "finite %d, '%.60s')", what, rc, r->converged, all_finite(r), r->message);
+}
+
+static void extreme_values(void)
+{
+  const double L[] = {5e-324, DBL_MIN, 1e-300, 1e300, DBL_MAX};
+  ehl_result r;
+  int rc;
+  char what[80];
+  for (size_t i = 0; i < sizeof L / sizeof L[0]; i++) {
+    memset(&r, 0, sizeof r);
+    rc = ehl_solve(S, L[i], 0.0, &r);
+    snprintf(what, sizeof what, "ehl_solve(Lambda = %g)", L[i]);
+    clean_outcome(rc, &r, what);
+    if (rc != EHL_SUCCESS)
+      still_solves(what);
+  }
+  for (size_t i = 0; i < sizeof L / sizeof L[0]; i += 2) {
+    ehl_solver *s = NULL;
+    ehl_options o;
+    ehl_options_default(&o);
+    o.n = N;
+    memset(&r, 0, sizeof r);
+    rc = ehl_solver_create(&o, L[i], &s);
+    if (rc == EHL_SUCCESS)
+      rc = ehl_solve_continuation(s, L[i], 0.0, &r);
+    snprintf(what, sizeof what, "create + continuation at Lambda = %g", L[i]);
+    clean_outcome(rc, &r, what);
+    ehl_solver_free(s);
+  }
+  /* a huge torque: Omega = (Lambda/2)(1 - (3A - 6 pi T)/B) overflows */
+  memset(&r, 0, sizeof r);
+  rc = ehl_solve(S, 1.0, 1e308, &r);
+  clean_outcome(rc, &r, "ehl_solve(Lambda = 1, T = 1e308)");
+  memset(&r, 0, sizeof r);
+  rc = ehl_solve(S, 1.0, -DBL_MAX, &r);
+  clean_outcome(rc, &r, "ehl_solve(Lambda = 1, T = -DBL_MAX)");
+  still_solves("the extreme torques");
+  /* a finite but absurd domain: x^2 overflows */
+  {
+    ehl_options o;
+    ehl_solver *s = NULL;
+    ehl_options_default(&o);
+    o.n = N;
+    o.x_min = -1e200;
+    o.x_max = 1e200;
+    for (int sub = 0; sub < 2; sub++) {
+      o.substrate = sub ? EHL_THIN : EHL_THICK;
+      memset(&r, 0, sizeof r);
+      rc = ehl_solver_create(&o, 1.0, &s);
+      if (rc == EHL_SUCCESS)
+        rc = ehl_solve_continuation(s, 1.0, 0.0, &r);
+      snprintf(what, sizeof what, "%s, x = [-1e200, 1e200]",
+               sub ? "thin" : "thick");
+      clean_outcome(rc, &r, what);
+      ehl_solver_free(s);
+      s = NULL;
+    }
+  }
+  /* compute: an unreachable tolerance within a small max_n */
+  {
+    ehl_options o;
+    ehl_solver *fin = NULL;
+    ehl_options_default(&o);
+    o.tol = 1e-300;
+    o.max_n = 512;
+    o.domain_factor = 4; /* [-4, 4]: n/4 = 64 points resolve the contact */
+    memset(&r, 0, sizeof r);
+    rc = ehl_compute(&o, 1.0, 0.0, &r, &fin);
+    ok(rc == EHL_EACCURACY && r.message[0] != '\0' && all_finite(&r),
+       "ehl_compute(tol = 1e-300, max_n = 512): EHL_EACCURACY with finite "
+       "numbers and a message (status %d: '%.70s')", rc, r.message);
+    ehl_solver_free(fin);
+  }
+}
+
+int main(void)
+{
+  ehl_options o;
+  ehl_result r;
+  int rc;
+  ehl_options_default(&o);
+  o.n = N;
+  saved = malloc((N + 1) * sizeof *saved);
+  rc = ehl_solver_create(&o, 1.0, &S);
+  if (rc != EHL_SUCCESS || !saved) {
+    printf("Bail out! cannot create the n=%d solver (%d)\n", N, rc);
+    return 1;
+  }
+  rc = ehl_solve_continuation(S, 1.0, 0.0, &r);
+  if (rc != EHL_SUCCESS) {
+    printf("Bail out! the n=%d solver does not solve Lambda=1 (%d)\n", N, rc);
+    return 1;
+  }
+  c_good = r.c.value;
+  null_pointers();
+  bad_numbers();
+  bad_options();
+  extreme_values();
+  ehl_solver_free(S);
+  free(saved);
+  return tap_done();
+}
