@@ -53,7 +53,6 @@ typedef struct {
   ehl_method method;       /**< --method, default EHL_NEWTON_KRYLOV       */
   size_t n;                /**< --n, 0 = automatic                        */
   double tol;              /**< --tol, default 1e-6                       */
-  int tol_given;           /**< --tol appeared on the command line        */
   cli_format format;       /**< --format, default text                    */
   const char *profile;     /**< --profile FILE (points into argv) or NULL */
   cli_mode mode;           /**< --convergence / --boundary-layer          */

@@ -113,12 +113,16 @@ typedef struct {
                                 (each cell's flux imbalance over the size
                                 of its flux terms, and the load); default
                                 1e-10                                     */
-  int max_newton;          /**< Newton steps per KINSOL call; default 30  */
+  int max_newton;          /**< Newton steps per KINSOL call, at most
+                                10000; default 30.  A continuation gives
+                                up after 10 max_newton steps in failed
+                                attempts                                  */
   int krylov_dim;          /**< GMRES restart length, 1 to 1000; default
                                 40                                        */
   int precond_band;        /**< half bandwidth of the near-field kernel in
-                                the banded preconditioner; default 8;
-                                0 disables the preconditioner             */
+                                the banded preconditioner, 0 to 1000;
+                                default 8; -1 disables the preconditioner
+                                (thick; the thin one is always exact)     */
   int exact_jv;            /**< 1 (default): exact J*v through the FFT;
                                 0: KINSOL's difference quotient           */
   size_t max_n;            /**< ehl_compute(): finest grid allowed;

@@ -8,6 +8,7 @@
  * with a secant predictor; a failed step is halved and retried.  The thin
  * coating first tries Newton at the target itself (its Jacobian is exact). */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include <time.h>
 
@@ -129,7 +130,7 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
   N_Vector keep;
   double step = M_LN2, min_step = 0.01, t0 = now_s();
   int rc, steps = 0;
-  long newton = 0, krylov = 0;
+  long newton = 0, krylov = 0, failed_newton = 0;
   if (!s || !res || !ehl_inputs_valid(Lambda, T))
     return EHL_EINVAL;
   if (!s->have_solution && s->n > COARSE_START_N &&
@@ -189,6 +190,17 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
       step *= 0.5;
       if (step < min_step || rc > 0)
         break;
+      /* a path that keeps failing is not worth unbounded work */
+      failed_newton += res->newton_iterations;
+      if (failed_newton > 10L * s->opt.max_newton) {
+        snprintf(res->message, sizeof res->message,
+                 "continuation to Lambda = %g stopped at %g after %ld Newton "
+                 "steps in failed attempts (limit 10 max_newton); the grid "
+                 "may not resolve the boundary layers", Lambda, L1,
+                 failed_newton);
+        rc = EHL_ENOCONV;
+        break;
+      }
       continue;
     }
     N_VScale(1.0, keep, s->uprev);

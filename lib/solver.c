@@ -119,8 +119,9 @@ static int options_valid(const ehl_options *o)
          isfinite(o->x_max) &&
          (o->domain_factor == 0 || o->domain_factor >= 2) &&
          o->domain_factor <= 1e3 && o->rtol > 0 && o->rtol < 1 &&
-         o->max_newton > 0 && o->krylov_dim > 0 && o->krylov_dim <= 1000 &&
-         o->precond_band >= -1 &&
+         o->max_newton > 0 && o->max_newton <= 10000 && o->krylov_dim > 0 &&
+         o->krylov_dim <= 1000 && o->precond_band >= -1 &&
+         o->precond_band <= 1000 &&
          (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
          (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
           o->scheme == EHL_UPWIND1);

@@ -248,6 +248,7 @@ static void bad_numbers(void)
 static void bad_options(void)
 {
   ehl_options d, o;
+  memset(&d, 0, sizeof d); /* padding too: bad_create compares bytes */
   ehl_options_default(&d);
   d.n = N;
   /* grid sizes */
