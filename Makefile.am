@@ -169,6 +169,7 @@ endif
 
 # Golden files and other data read by the tests: add them to EXTRA_DIST
 # (paths relative to top_srcdir; read them as $$top_srcdir/tests/...).
+EXTRA_DIST += tests/cli-lib.sh
 
 clean-local: clean-local-tests
 clean-local-tests:

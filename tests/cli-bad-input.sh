@@ -12,27 +12,13 @@
 
 # shellcheck disable=SC2086  # the wrapper is split on purpose
 
-prog=${EHL_SPECTRAL:-./apps/ehl-spectral}
-case $prog in
-  */*) case $prog in /*) ;; *) prog=$(pwd)/$prog ;; esac ;;
-esac
 srcdir_top=${top_srcdir:-$(dirname "$0")/..}
 man_page=$srcdir_top/apps/ehl-spectral.1
-
-if ! command -v "$prog" >/dev/null 2>&1; then
-  echo "Bail out! $prog is not an executable program"
-  exit 1
-fi
-
-# Scratch space in the build directory (distcheck: never in the source).
-tmp=$(mktemp -d "$(pwd)/cli-bad-input.XXXXXX") || {
-  echo "Bail out! cannot create a scratch directory"; exit 1; }
-trap 'rm -rf "$tmp"' EXIT
+. "$srcdir_top/tests/cli-lib.sh"
+cli_setup cli-bad-input
 work=$tmp/work             # the program runs here; must stay empty
 regular=$tmp/regular       # a regular file: nothing can be created under it
 : >"$regular"
-
-count=0
 
 # bad DESCRIPTION WANT ARG...: run the program with ARGs in an empty
 # directory; expect status 2, one stderr line starting "ehl-spectral: " and

@@ -5,16 +5,8 @@
 # sweep, with nothing lost, resumed), --torque-curves and --sliding JSON.
 # Small fixed grids: seconds.  TAP output.
 
-prog=${EHL_SPECTRAL:-./apps/ehl-spectral}
-case $prog in
-  */*) case $prog in /*) ;; *) prog=$(pwd)/$prog ;; esac ;;
-esac
-tmp=$(mktemp -d "$(pwd)/cli-coupling.XXXXXX") || {
-  echo "Bail out! cannot create a scratch directory"; exit 1; }
-trap 'rm -rf "$tmp"' EXIT
-count=0
-ok() { count=$((count + 1)); if [ "$1" -eq 0 ]; then echo "ok $count - $2";
-       else echo "not ok $count - $2"; fi; }
+. "${top_srcdir:-$(dirname "$0")/..}/tests/cli-lib.sh"
+cli_setup cli-coupling
 
 # bad WANT ARG...: exit 2, one stderr line naming WANT, empty stdout
 bad() {

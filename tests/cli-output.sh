@@ -9,30 +9,12 @@
 
 # shellcheck disable=SC2086  # the wrapper and $args are split on purpose
 
-prog=${EHL_SPECTRAL:-./apps/ehl-spectral}
-case $prog in
-  */*) case $prog in /*) ;; *) prog=$(pwd)/$prog ;; esac ;;
-esac
-if ! command -v "$prog" >/dev/null 2>&1; then
-  echo "Bail out! $prog is not an executable program"
-  exit 1
-fi
-tmp=$(mktemp -d "$(pwd)/cli-output.XXXXXX") || {
-  echo "Bail out! cannot create a scratch directory"; exit 1; }
-trap 'rm -rf "$tmp"' EXIT
+. "${top_srcdir:-$(dirname "$0")/..}/tests/cli-lib.sh"
+cli_setup cli-output
 
 have_python=no
 command -v python3 >/dev/null 2>&1 && have_python=yes
 
-count=0
-ok() {      # ok STATUS DESCRIPTION: one TAP line, STATUS 0 = pass
-  count=$((count + 1))
-  if [ "$1" -eq 0 ]; then
-    echo "ok $count - $2"
-  else
-    echo "not ok $count - $2"
-  fi
-}
 ok_if() {   # ok_if DESCRIPTION COMMAND...: pass if COMMAND succeeds
   desc=$1
   shift
