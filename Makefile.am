@@ -40,7 +40,8 @@ lib_libehl_la_SOURCES = \
 	lib/estimate.c \
 	lib/study.c \
 	lib/units.c \
-	lib/coupling.c
+	lib/coupling.c \
+	lib/constants.c
 noinst_HEADERS = lib/kernel.h lib/solver_impl.h lib/jacobian.h tests/tap.h
 lib_libehl_la_LIBADD = $(EHL_DEPS_LIBS)
 # -version-info: see the table and the update rule in configure.ac.
@@ -59,7 +60,8 @@ apps_ehl_spectral_SOURCES = \
 	apps/cli_options.c apps/cli_options.h \
 	apps/cli_output.c apps/cli_output.h \
 	apps/cli_study.c apps/cli_study.h \
-	apps/cli_coupling.c apps/cli_coupling.h
+	apps/cli_coupling.c apps/cli_coupling.h \
+	apps/cli_constants.c apps/cli_constants.h
 dist_man_MANS = apps/ehl-spectral.1
 
 # Benchmarks: not built by "make" or "make check"; "make bench" builds and
@@ -111,7 +113,9 @@ check_PROGRAMS = \
 	tests/t-threads \
 	tests/t-stress \
 	tests/t-coupling \
-	tests/fuzz/replay-cli
+	tests/t-constants \
+	tests/fuzz/replay-cli \
+	tests/fuzz/replay-sweep
 tests_t_convolution_SOURCES = tests/t-convolution.c
 tests_t_reynolds_SOURCES = tests/t-reynolds.c
 tests_t_study_SOURCES = tests/t-study.c
@@ -122,6 +126,8 @@ tests_t_dense_SOURCES = tests/t-dense.c
 tests_t_sweep_SOURCES = tests/t-sweep.c
 # Issue 5 (coupling): units, the sliding-speed form, table interpolation.
 tests_t_coupling_SOURCES = tests/t-coupling.c
+# --constants: extrapolation, the zero of c, the back-spin torque bound.
+tests_t_constants_SOURCES = tests/t-constants.c
 # Issue 7 (reliability): bad API input, threads, random stress, and the
 # replay of the CLI parser's fuzzing corpus (no libFuzzer needed).
 tests_t_api_SOURCES = tests/t-api.c
@@ -131,6 +137,11 @@ tests_fuzz_replay_cli_SOURCES = tests/fuzz/replay-cli.c tests/fuzz/fuzz-cli.c \
 	apps/cli_options.c apps/cli_options.h
 tests_fuzz_replay_cli_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/apps
 tests_fuzz_replay_cli_LDADD = $(LIBM)
+# The sweep file reader's corpus (fuzz-sweep.c includes apps/cli_coupling.c).
+tests_fuzz_replay_sweep_SOURCES = tests/fuzz/replay-sweep.c \
+	tests/fuzz/fuzz-sweep.c apps/cli_options.c apps/cli_options.h \
+	apps/cli_output.c apps/cli_output.h
+tests_fuzz_replay_sweep_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/apps
 
 dist_check_SCRIPTS = \
 	tests/cli-bad-input.sh \
@@ -215,6 +226,10 @@ endif
 #                      tests/fuzz/crashes-cli/ to keep it as a regression
 #                      test (tests/fuzz/replay-cli replays it in make check),
 #                      and new corpus entries worth keeping to corpus-cli/.
+#                      Then the same for the sweep file reader,
+#                      tests/fuzz/fuzz-sweep.c (corpus-sweep, crashes-sweep,
+#                      replay-sweep; it links libehl, compiled here with
+#                      FUZZ_CC).  make fuzz-cli, make fuzz-sweep: one only.
 
 STRESS_CASES = 2000
 STRESS_SEED = 20240607
@@ -223,10 +238,13 @@ check-stress: tests/t-stress$(EXEEXT)
 	  EHL_STRESS_SEED=$(STRESS_SEED) ./tests/t-stress$(EXEEXT)
 
 FUZZ_CC = clang
-FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
+FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
+	-fno-sanitize-recover=undefined -fno-omit-frame-pointer
 FUZZ_SECONDS = 60
 FUZZ_FLAGS = -close_fd_mask=2 -max_len=512
-EXTRA_DIST += tests/fuzz/corpus-cli tests/fuzz/crashes-cli
+FUZZ_SWEEP_FLAGS = -close_fd_mask=2 -max_len=4096
+EXTRA_DIST += tests/fuzz/corpus-cli tests/fuzz/crashes-cli \
+	tests/fuzz/corpus-sweep tests/fuzz/crashes-sweep
 
 tests/fuzz/fuzz-cli-bin: $(top_srcdir)/tests/fuzz/fuzz-cli.c \
 	  $(top_srcdir)/apps/cli_options.c $(top_srcdir)/apps/cli_options.h \
@@ -236,16 +254,43 @@ tests/fuzz/fuzz-cli-bin: $(top_srcdir)/tests/fuzz/fuzz-cli.c \
 	  -I$(top_srcdir)/apps $(top_srcdir)/tests/fuzz/fuzz-cli.c \
 	  $(top_srcdir)/apps/cli_options.c -lm -o $@
 
-fuzz: tests/fuzz/fuzz-cli-bin
+# libehl's sources and the CLI's, all instrumented: no libtool, no -lehl.
+tests/fuzz/fuzz-sweep-bin: $(top_srcdir)/tests/fuzz/fuzz-sweep.c \
+	  $(top_srcdir)/apps/cli_coupling.c $(top_srcdir)/apps/cli_coupling.h \
+	  $(top_srcdir)/apps/cli_options.c $(top_srcdir)/apps/cli_output.c \
+	  $(top_srcdir)/include/ehl.h lib/libehl.la
+	@$(MKDIR_P) tests/fuzz
+	srcs=; for s in $(lib_libehl_la_SOURCES); do \
+	  srcs="$$srcs $(top_srcdir)/$$s"; done; \
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(DEFS) $(DEFAULT_INCLUDES) $(AM_CPPFLAGS) \
+	  -I$(top_srcdir)/apps $(top_srcdir)/tests/fuzz/fuzz-sweep.c \
+	  $(top_srcdir)/apps/cli_options.c $(top_srcdir)/apps/cli_output.c \
+	  $$srcs $(EHL_DEPS_LIBS) -o $@
+
+fuzz: tests/fuzz/fuzz-cli-bin tests/fuzz/fuzz-sweep-bin
+	@$(MAKE) $(AM_MAKEFLAGS) fuzz-cli
+	@$(MAKE) $(AM_MAKEFLAGS) fuzz-sweep
+
+fuzz-cli: tests/fuzz/fuzz-cli-bin
 	rm -rf tests/fuzz/corpus-cli.run
 	$(MKDIR_P) tests/fuzz/corpus-cli.run tests/fuzz/crashes-cli.run
 	cp $(top_srcdir)/tests/fuzz/corpus-cli/* tests/fuzz/corpus-cli.run/
 	./tests/fuzz/fuzz-cli-bin -max_total_time=$(FUZZ_SECONDS) $(FUZZ_FLAGS) \
 	  -artifact_prefix=tests/fuzz/crashes-cli.run/ tests/fuzz/corpus-cli.run
 
+fuzz-sweep: tests/fuzz/fuzz-sweep-bin
+	rm -rf tests/fuzz/corpus-sweep.run
+	$(MKDIR_P) tests/fuzz/corpus-sweep.run tests/fuzz/crashes-sweep.run
+	cp $(top_srcdir)/tests/fuzz/corpus-sweep/* tests/fuzz/corpus-sweep.run/
+	./tests/fuzz/fuzz-sweep-bin -max_total_time=$(FUZZ_SECONDS) \
+	  $(FUZZ_SWEEP_FLAGS) -artifact_prefix=tests/fuzz/crashes-sweep.run/ \
+	  tests/fuzz/corpus-sweep.run
+
 clean-local: clean-local-fuzz
 clean-local-fuzz:
 	-rm -rf tests/fuzz/corpus-cli.run tests/fuzz/crashes-cli.run
-	-rm -f tests/fuzz/fuzz-cli-bin tests/fuzz/*.vg.log
+	-rm -rf tests/fuzz/corpus-sweep.run tests/fuzz/crashes-sweep.run
+	-rm -f tests/fuzz/fuzz-cli-bin tests/fuzz/fuzz-sweep-bin tests/fuzz/*.vg.log
 
-.PHONY: bench check-valgrind clean-local-tests check-stress fuzz clean-local-fuzz
+.PHONY: bench check-valgrind clean-local-tests check-stress fuzz fuzz-cli \
+	fuzz-sweep clean-local-fuzz

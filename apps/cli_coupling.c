@@ -123,6 +123,11 @@ static int parse_row(char *line, size_t want_index, double want_Lambda,
     *why = "has a converged field that is not 0 or 1";
     return -1;
   }
+  /* before the cast to size_t: out of range it is undefined behaviour */
+  if (!(v[3] >= 0 && v[3] <= (double)CLI_N_MAX && v[3] == floor(v[3]))) {
+    *why = "has an n that is not a grid size";
+    return -1;
+  }
   memset(r, 0, sizeof *r);
   r->Lambda = want_Lambda;
   r->converged = (int)v[2];

@@ -19,7 +19,7 @@ typedef enum {
   OPT_LEVELS, OPT_OUTPUT, OPT_SLIDING, OPT_RADIUS, OPT_LOAD,
   OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
   OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_TABLE,
-  OPT_TORQUE_CURVES, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
+  OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
 } cli_option_id;
 
 /* The one table.  A default, if any, is applied through the same code as
@@ -88,6 +88,9 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_TORQUE_CURVES] = {"torque-curves", 0, "T1,T2,...",
                          "Omega-lambda curves at these torques (+-T: both "
                          "signs)", NULL},
+  [OPT_CONSTANTS] = {"constants", 0, NULL,
+                     "the theory's constants with error bars (both "
+                     "substrates unless --substrate)", NULL},
   [OPT_VERBOSE] = {"verbose", 'v', NULL,
                    "progress on stderr; twice: each Newton step", NULL},
   [OPT_HELP] = {"help", 'h', NULL, "print this help and exit", NULL},
@@ -426,6 +429,7 @@ static int set_option(int id, const char *arg, cli_args *a)
   case OPT_RESUME: a->resume = 1; return 0;
   case OPT_TABLE: return set_file(OPT_TABLE, arg, &a->table);
   case OPT_TORQUE_CURVES: return set_torque_curves(arg, a);
+  case OPT_CONSTANTS: a->mode = CLI_MODE_CONSTANTS; return 0;
   case OPT_VERBOSE: a->verbose++; return 0;
   case OPT_HELP: a->help = 1; return 0;
   case OPT_VERSION: a->version = 1; return 0;
@@ -697,6 +701,25 @@ static int check_combination(cli_args *a, const int *count)
               "a time");
     return -1;
   }
+  if (count[OPT_CONSTANTS]) {
+    /* --constants takes --substrate, --format, --tol, --method, --verbose */
+    static const int allowed[] = {OPT_CONSTANTS, OPT_SUBSTRATE, OPT_FORMAT,
+                                  OPT_TOL, OPT_METHOD, OPT_VERBOSE};
+    for (int id = 0; id < OPT_COUNT; id++) {
+      int ok = 0;
+      for (size_t k = 0; k < sizeof allowed / sizeof allowed[0]; k++)
+        ok |= allowed[k] == id;
+      if (count[id] && !ok) {
+        cli_error("--%s conflicts with --constants (which takes only "
+                  "--substrate, --format, --tol, --method, --verbose)",
+                  options[id].name);
+        return -1;
+      }
+    }
+    a->mode = CLI_MODE_CONSTANTS;
+    a->substrate_given = count[OPT_SUBSTRATE] > 0;
+    return 0;
+  }
   coupling = check_coupling(a, count);
   if (coupling != 0)
     return coupling < 0 ? -1 : 0;
@@ -796,6 +819,7 @@ void cli_print_help(FILE *out)
         "                    --viscosity MU --speed V [--torque-si TAU]\n"
         "       " CLI_PROGRAM " --sweep LO:HI:N --output FILE [--resume]\n"
         "       " CLI_PROGRAM " --torque-curves T1,... --table FILE\n"
+        "       " CLI_PROGRAM " --constants [--substrate S] [--format F]\n"
         "Soft elastohydrodynamic lubrication of a rigid cylinder sliding and\n"
         "spinning near an elastic substrate: solve at one entrainment speed\n"
         "Lambda and print c, A, B, E, h_min, h(0), p_max, Omega, lambda and\n"

@@ -39,7 +39,8 @@ typedef enum {
   CLI_MODE_SLIDING,        /**< --sliding: every state at lambda and T    */
   CLI_MODE_SI,             /**< --radius ... --speed: physical units      */
   CLI_MODE_SWEEP,          /**< --sweep: a table of log-spaced Lambda     */
-  CLI_MODE_CURVES          /**< --torque-curves --table: curves only      */
+  CLI_MODE_CURVES,         /**< --torque-curves --table: curves only      */
+  CLI_MODE_CONSTANTS       /**< --constants: the theory's constants       */
 } cli_mode;
 
 /** Most torques in --torque-curves. */
@@ -78,6 +79,7 @@ typedef struct {
   size_t curves;           /**< number of torques in curve_T              */
   int verbose;             /**< number of --verbose flags                 */
   int help, version;       /**< --help / --version seen                   */
+  int substrate_given;     /**< --substrate was on the command line       */
 } cli_args;
 
 /** Outcome of cli_parse(). */

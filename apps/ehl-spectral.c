@@ -14,6 +14,7 @@
 #include "cli_output.h"
 #include "cli_study.h"
 #include "cli_coupling.h"
+#include "cli_constants.h"
 
 /* Exit status for a status code of ehl_compute(). */
 static int exit_status(int status)
@@ -178,6 +179,11 @@ int main(int argc, char **argv)
            : args.mode == CLI_MODE_CURVES ? cli_run_curves(&args, &opts)
                                           : cli_run_sliding(&args, &opts);
     return close_stdout(code);
+  }
+  if (args.mode == CLI_MODE_CONSTANTS) {
+    ehl_options opts;
+    fill_options(&args, &opts);
+    return close_stdout(cli_run_constants(&args, &opts));
   }
   if (args.mode != CLI_MODE_SOLVE)
     return close_stdout(study(&args));

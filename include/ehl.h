@@ -115,7 +115,7 @@ typedef struct {
                                 1e-10                                     */
   int max_newton;          /**< Newton steps per KINSOL call, at most
                                 10000; default 30.  A continuation gives
-                                up after 10 max_newton steps in failed
+                                up after 5 max_newton steps in failed
                                 attempts                                  */
   int krylov_dim;          /**< GMRES restart length, 1 to 1000; default
                                 40                                        */
@@ -481,6 +481,40 @@ void ehl_table_interp_range(const ehl_table_interp *t, double *Lambda_min,
 
 /** @brief Free; NULL is allowed. */
 void ehl_table_interp_free(ehl_table_interp *t);
+
+/* ---- constants (ehl-spectral --constants; lib/constants.c) ------------- */
+
+/** A limit extrapolated to s = 0 from samples y(s_i). */
+typedef struct {
+  ehl_estimate limit;  /**< value: the degree-d fit at s = 0; error:
+                            |high - low| + data_error                     */
+  double high;         /**< degree-d least-squares polynomial at s = 0    */
+  double low;          /**< degree-(d-1) polynomial (same points) at 0    */
+  double data_error;   /**< sum |w_i| yerr_i, w the degree-d fit's weights */
+  int converged;       /**< 0 if the error exceeds 10 % of the value      */
+} ehl_limit;
+
+/** @brief Extrapolate samples y_i at s_i > 0 (m of them, degree + 2 <= m
+ * <= 64; yerr may be NULL) to s = 0 with polynomials in s of degree d and
+ * d - 1 (1 <= d <= 6): the spread between the extrapolations with and
+ * without the last correction term is the error bar.
+ * @return EHL_SUCCESS or EHL_EINVAL. */
+int ehl_extrapolate_limit(size_t m, const double *s, const double *y,
+                          const double *yerr, int degree, ehl_limit *out);
+
+/** @brief (3A - B)/k_T: the torque below which Omega(Lambda; T) < 0 at a
+ * solution with torque integrals A, B (FORMULATION.md sec. 3). */
+double ehl_back_spin_torque(ehl_substrate substrate, double A, double B);
+
+/** @brief The Lambda in [lo, hi] at which c (torque-free) crosses zero:
+ * GSL Brent (gsl_root_fsolver_brent, in ln Lambda) on ehl_compute(opts)
+ * solves; c(lo) and c(hi) must differ in sign.  root->error = (c's error
+ * bar + |c|) at the root over |dc/dLambda|, plus the final bracket's
+ * half-width.  slope (dc/dLambda) and solves (ehl_compute() calls) may be
+ * NULL.
+ * @return EHL_SUCCESS, EHL_EINVAL (not a bracket), or a solve's status. */
+int ehl_c_zero(const ehl_options *opts, double lo, double hi,
+               ehl_estimate *root, double *slope, int *solves);
 
 #ifdef __cplusplus
 }

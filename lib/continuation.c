@@ -192,10 +192,10 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
         break;
       /* a path that keeps failing is not worth unbounded work */
       failed_newton += res->newton_iterations;
-      if (failed_newton > 10L * s->opt.max_newton) {
+      if (failed_newton > 5L * s->opt.max_newton) {
         snprintf(res->message, sizeof res->message,
                  "continuation to Lambda = %g stopped at %g after %ld Newton "
-                 "steps in failed attempts (limit 10 max_newton); the grid "
+                 "steps in failed attempts (limit 5 max_newton); the grid "
                  "may not resolve the boundary layers", Lambda, L1,
                  failed_newton);
         rc = EHL_ENOCONV;

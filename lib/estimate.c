@@ -170,7 +170,10 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   n = automatic ? starting_size(&o, Lambda) : o.n;
   levels = n / 4 >= 16 ? 3 : 2; /* every level has >= 16 points */
 
-  /* coarsest first: each finer grid starts from the coarser solution */
+  /* coarsest first: each finer grid starts from the coarser solution.  A
+   * coarse level that does not converge (too few points for the boundary
+   * layers) is dropped with everything coarser; the estimate then rests on
+   * the levels left, and on none if only the finest remains. */
   for (int k = levels - 1; k >= 0; k--) {
     ehl_options ok = o;
     ok.n = n >> k;
@@ -179,10 +182,26 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
       goto fail;
     rc = solve_level(s[k], k + 1 < levels ? s[k + 1] : NULL, Lambda, T, &lv[k]);
     steps += lv[k].continuation_steps;
+    if (rc != EHL_SUCCESS && k > 0 && rc < 0) {
+      for (int j = k; j < levels; j++) {
+        ehl_solver_free(s[j]);
+        s[j] = NULL;
+      }
+      levels = k;
+      continue;
+    }
     if (rc != EHL_SUCCESS) {
       *res = lv[k];
       goto fail;
     }
+  }
+  if (levels < 2) {
+    *res = lv[0];
+    rc = EHL_ENOCONV;
+    snprintf(res->message, sizeof res->message,
+             "the grid n/2 = %zu for the error estimate did not converge: "
+             "use a larger n", n / 2);
+    goto fail;
   }
   for (;;) {
     *res = lv[0];

@@ -13,8 +13,7 @@
  *   tests/fuzz/replay-cli  (make check) replays the corpus and the kept
  *                        crashes, tests/fuzz/crashes-cli, without libFuzzer
  *
- * The sweep file reader of issue 7 does not exist yet: its target is to
- * come with it. */
+ * The sweep file reader has its own target, tests/fuzz/fuzz-sweep.c. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>

@@ -1,0 +1,384 @@
+/* cli_constants.c -- ehl-spectral --constants [--substrate S] [--format F].
+ *
+ * Every constant is computed here from ehl_compute() solves (values with
+ * grid-refinement error bars) and, for limits, an extrapolation in Lambda
+ * with the correction terms of the asymptotic structure
+ * (ehl_extrapolate_limit(): degree-d against degree-(d-1) polynomial in
+ * the correction variable s; their spread, plus the data errors, is the
+ * error bar).  Nothing is typed in; the closed forms of FORMULATION.md are
+ * printed beside two of them as a check, never instead of them.
+ *
+ * Solves and their cost (2 cores, -O2): thick small Lambda 1e-2..1e-4 (7,
+ * at tol max(--tol, 1e-5): the h0, h_min errors that tolerance leaves are
+ * 1e-4 of the extrapolation spread), thin small Lambda 1e-2..1e-7 (11),
+ * large Lambda 1e2..1e5 (4 per substrate, each solved with the default
+ * domain and with one twice as long: their difference is the domain
+ * truncation error, which the grid-refinement bar does not see), and
+ * about 12 solves per Brent root of c. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "ehl.h"
+#include "cli_constants.h"
+#include "cli_output.h"
+
+#define MAXPTS 16
+
+typedef struct {
+  const char *name;
+  int have;
+  ehl_estimate e;
+  int has_closed;
+  double closed;
+  char method[768];
+} constant;
+
+typedef struct {
+  size_t m;
+  double Lambda[MAXPTS];
+  ehl_result r[MAXPTS];
+  int ok;
+} series;
+
+static double now_s(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* m log-spaced Lambda from lo to hi, each an ehl_compute() solve with o
+ * (torque-free).  With domain_check, each is solved again on a domain
+ * twice as long (domain_factor 64): that value is kept, and the change of
+ * every quantity is added to its error bar.  0, or -1 after a failure
+ * (reported on stderr). */
+static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
+                        int domain_check, series *sr, int verbose)
+{
+  sr->m = m;
+  sr->ok = 0;
+  for (size_t i = 0; i < m; i++) {
+    double L = lo * pow(hi / lo, (double)i / (double)(m - 1));
+    ehl_result *r = &sr->r[i];
+    int rc;
+    sr->Lambda[i] = L;
+    rc = ehl_compute(o, L, 0.0, r, NULL);
+    if (rc == EHL_SUCCESS && domain_check) {
+      ehl_options o2 = *o;
+      ehl_result r2;
+      o2.domain_factor = 64;
+      rc = ehl_compute(&o2, L, 0.0, &r2, NULL);
+      if (rc == EHL_SUCCESS) {
+#define DOM(q) r2.q.error += fabs(r2.q.value - r->q.value)
+        DOM(c); DOM(A); DOM(B); DOM(h0); DOM(h_min); DOM(Omega); DOM(lambda);
+#undef DOM
+        *r = r2;
+      }
+    }
+    if (rc != EHL_SUCCESS || !r->converged) {
+      cli_error("--constants: the solve at Lambda = %g (%s) failed: %s", L,
+                o->substrate == EHL_THIN ? "thin" : "thick", r->message);
+      return -1;
+    }
+    if (verbose)
+      fprintf(stderr, "constants: %s Lambda=%.6g c=%.10g h0=%.10g "
+              "h_min=%.10g off=%.8g A=%.10g B=%.10g Omega=%.10g+-%.2g "
+              "(%.2fs)\n", o->substrate == EHL_THIN ? "thin" : "thick", L,
+              r->c.value, r->h0.value, r->h_min.value,
+              r->outlet_offset.value, r->A.value, r->B.value, r->Omega.value,
+              r->Omega.error, r->wall_s);
+  }
+  sr->ok = 1;
+  return 0;
+}
+
+/* The limit of y_i as s_i -> 0 by ehl_extrapolate_limit() of `degree`,
+ * with the error bar widened, if need be, to reach the fits of degree
+ * degree+1 .. maxdeg too (a check that the next terms do not move it
+ * further).  Writes the value, the error and the fits into c. */
+static int limit_of(constant *c, size_t m, const double *s, const double *y,
+                    const double *yerr, int degree, int maxdeg,
+                    const char *what)
+{
+  ehl_limit lim, more;
+  double err;
+  char fits[256] = "";
+  size_t used = 0;
+  if (ehl_extrapolate_limit(m, s, y, yerr, degree, &lim) != EHL_SUCCESS)
+    return -1;
+  err = lim.limit.error;
+  used += (size_t)snprintf(fits, sizeof fits, "degree %d: %.7g, %d: %.7g",
+                           degree - 1, lim.low, degree, lim.high);
+  for (int d = degree + 1; d <= maxdeg && (size_t)d + 2 <= m; d++)
+    if (ehl_extrapolate_limit(m, s, y, yerr, d, &more) == EHL_SUCCESS) {
+      double e = fabs(more.high - lim.high) + lim.data_error;
+      if (e > err)
+        err = e;
+      if (used < sizeof fits)
+        used += (size_t)snprintf(fits + used, sizeof fits - used,
+                                 ", %d: %.7g", d, more.high);
+    }
+  char head[sizeof c->method];
+  c->have = 1;
+  c->e.value = lim.limit.value;
+  c->e.error = err;
+  memcpy(head, c->method, sizeof head);
+  snprintf(c->method, sizeof c->method,
+           "%.400s; least squares in %s over %zu points, value of the degree-%d "
+           "fit at 0 (fits %s), error = spread of the fits + data errors "
+           "%.2g%s", head, what, m, degree, fits, lim.data_error,
+           err > 0.1 * fabs(lim.limit.value) ? "; NOT CONVERGED"
+           : err > 0.01 * fabs(lim.limit.value)
+               ? "; converges slowly: the fits differ by more than 1 %"
+               : "");
+  return 0;
+}
+
+/* Lambda_c0: the zero of c(Lambda), torque-free.  A bracket from a scan
+ * (Lambda = 0.5 * 2^k, cheap solves at tol 1e-3), then ehl_c_zero(): GSL
+ * Brent in ln Lambda on ehl_compute() solves at the requested tol; error =
+ * (c's error bar + |c|) / |dc/dLambda| + half the final bracket. */
+static void c_zero(constant *c, const ehl_options *o)
+{
+  ehl_options cheap = *o;
+  ehl_result r;
+  double lo = 0.5, clo = NAN, slope;
+  int solves;
+  cheap.tol = 1e-3;
+  for (int k = 0; k < 14; k++) {
+    double L = 0.5 * pow(2, k);
+    if (ehl_compute(&cheap, L, 0, &r, NULL) != EHL_SUCCESS)
+      return;
+    if (k > 0 && clo * r.c.value < 0) {
+      if (ehl_c_zero(o, lo, L, &c->e, &slope, &solves) != EHL_SUCCESS)
+        return;
+      c->have = 1;
+      snprintf(c->method, sizeof c->method,
+               "zero of c(Lambda), T = 0: bracket [%g, %g] from a scan, GSL "
+               "Brent in ln Lambda on %d ehl_compute solves (tol %g); error "
+               "= c's error bar / |dc/dLambda| (dc/dLambda = %.6g) + root "
+               "tolerance", lo, L, solves, o->tol, slope);
+      return;
+    }
+    lo = L;
+    clo = r.c.value;
+  }
+}
+
+/* H = q / Lambda^p as Lambda -> 0 from the small-Lambda series, in
+ * s = Lambda^sp.  which: 0 h0, 1 h_min, 2 outlet_offset (x_hmin - 1). */
+static void small_limit(constant *c, const series *sr, int which, double p,
+                        double sp, const char *sname, int degree, int maxdeg)
+{
+  double s[MAXPTS], y[MAXPTS], ye[MAXPTS];
+  for (size_t i = 0; i < sr->m; i++) {
+    const ehl_result *r = &sr->r[i];
+    const ehl_estimate *q = which == 0 ? &r->h0 : which == 1 ? &r->h_min
+                                                              : &r->outlet_offset;
+    double scale = pow(sr->Lambda[i], p);
+    s[i] = pow(sr->Lambda[i], sp);
+    y[i] = q->value / scale;
+    ye[i] = q->error / scale;
+  }
+  snprintf(c->method, sizeof c->method, "limit of %s/Lambda^%.4g, Lambda = "
+           "%.3g..%.3g (ehl_compute each)",
+           which == 0 ? "h0" : which == 1 ? "h_min" : "(x_hmin - 1)", p,
+           sr->Lambda[0], sr->Lambda[sr->m - 1]);
+  limit_of(c, sr->m, s, y, ye, degree, maxdeg, sname);
+}
+
+/* Torque-free Omega/lambda^k (k = 0 for Omega/lambda: kind 0; kind 1:
+ * Omega/lambda^k) in s = Lambda^sp, from series sr. */
+static void omega_limit(constant *c, const series *sr, double k, double sp,
+                        const char *sname, const char *what, int degree,
+                        int maxdeg)
+{
+  double s[MAXPTS], y[MAXPTS], ye[MAXPTS];
+  for (size_t i = 0; i < sr->m; i++) {
+    const ehl_result *r = &sr->r[i];
+    double l = r->lambda.value, O = r->Omega.value;
+    s[i] = pow(sr->Lambda[i], sp);
+    y[i] = O / pow(l, k);
+    /* d(O l^-k) = l^-k dO - k O l^-k-1 dl; dl = dO (lambda = Lambda - O) */
+    ye[i] = fabs(pow(l, -k) + k * O * pow(l, -k - 1)) * r->Omega.error;
+  }
+  snprintf(c->method, sizeof c->method, "%s, T = 0, Lambda = %.3g..%.3g",
+           what, sr->Lambda[0], sr->Lambda[sr->m - 1]);
+  limit_of(c, sr->m, s, y, ye, degree, maxdeg, sname);
+}
+
+/* T_back_min (thick).  Omega(Lambda; T) = (Lambda/2)(1 - (3A - 6 pi T)/B)
+ * < 0 exactly when T < f(Lambda) = (3A - B)/(6 pi) (B > 0).  For T < 0 the
+ * sliding speed lambda = (Lambda/2)(1 + (3A - 6 pi T)/B) is > 0 for every
+ * Lambda, so every state with lambda > 0 is some Lambda in (0, inf), and
+ * "Omega < 0 for every lambda > 0" means T < f(Lambda) for all Lambda:
+ * T_back_min = inf over Lambda of f.  f < 0 (torque-free rolling has
+ * Omega > 0), f -> 0 as Lambda -> 0 (B ~ Lambda^(2/5) >> A ~ Lambda^(4/5))
+ * and f decreases with Lambda over all the solves made here (checked
+ * below; an interior minimum would be reported instead), so the infimum
+ * is the limit Lambda -> inf, not attained: extrapolated in
+ * s = Lambda^(-2/3) like K_third (3A - B = -2 Omega B / Lambda, the same
+ * correction structure).  Every torque below it (strictly) back-spins the
+ * cylinder at every sliding speed. */
+static void back_spin(constant *c, const series *small, const series *mid,
+                      const series *large)
+{
+  const series *all[3] = {small, mid, large};
+  double prevL = 0, prevf = 0, s[MAXPTS], y[MAXPTS], ye[MAXPTS];
+  int monotone = 1;
+  for (int k = 0; k < 3; k++)
+    if (all[k] && all[k]->ok)
+      for (size_t i = 0; i < all[k]->m; i++) {
+        /* small: decreasing Lambda; walk each series by increasing Lambda */
+        size_t j = k == 0 ? all[k]->m - 1 - i : i;
+        const ehl_result *r = &all[k]->r[j];
+        double f = ehl_back_spin_torque(EHL_THICK, r->A.value, r->B.value);
+        if (prevL > 0 && all[k]->Lambda[j] > prevL && f > prevf)
+          monotone = 0;
+        prevL = all[k]->Lambda[j];
+        prevf = f;
+      }
+  for (size_t i = 0; i < large->m; i++) {
+    const ehl_result *r = &large->r[i];
+    s[i] = pow(large->Lambda[i], -2.0 / 3);
+    y[i] = ehl_back_spin_torque(EHL_THICK, r->A.value, r->B.value);
+    ye[i] = (3 * r->A.error + r->B.error) / ehl_torque_factor(EHL_THICK);
+  }
+  snprintf(c->method, sizeof c->method, "inf over Lambda of (3A - B)/(6 pi) "
+           "(below it Omega < 0 for every lambda > 0); (3A - B)/(6 pi) %s "
+           "over the Lambda solved, so the infimum is its limit Lambda "
+           "-> inf, from Lambda = %.3g..%.3g",
+           monotone ? "decreases monotonically"
+                    : "is NOT monotone (error set to |value|)",
+           large->Lambda[0],
+           large->Lambda[large->m - 1]);
+  if (limit_of(c, large->m, s, y, ye, 2, 3, "s = Lambda^(-2/3)") == 0 &&
+      !monotone)
+    c->e.error = fabs(c->e.value);   /* not a limit we can vouch for */
+}
+
+static void print_json(const constant *c, size_t n)
+{
+  int first = 1;
+  printf("{\n");
+  for (size_t i = 0; i < n; i++) {
+    if (!c[i].have)
+      continue;
+    printf("%s  \"%s\": {\"value\": %.12g, \"error\": %.3g", first ? "" : ",\n",
+           c[i].name, c[i].e.value, c[i].e.error);
+    if (c[i].has_closed)
+      printf(", \"closed_form\": %.12g", c[i].closed);
+    printf(", \"method\": ");
+    cli_json_string(stdout, c[i].method);
+    printf("}");
+    first = 0;
+  }
+  printf("\n}\n");
+}
+
+static void print_text(const constant *c, size_t n, double wall)
+{
+  for (size_t i = 0; i < n; i++) {
+    if (!c[i].have) {
+      printf("%-20s (not computed)\n", c[i].name);
+      continue;
+    }
+    printf("%-20s %.10g ± %.2g", c[i].name, c[i].e.value, c[i].e.error);
+    if (c[i].has_closed)
+      printf("   (closed form %.10g)", c[i].closed);
+    printf("\n    %s\n", c[i].method);
+  }
+  printf("wall time %.1f s\n", wall);
+}
+
+enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, TLC0, THSTAR, TROLL, TK7, NC };
+
+int cli_run_constants(const cli_args *a, const ehl_options *o)
+{
+  constant c[NC] = {
+    [LC0] = {"Lambda_c0", 0, {0, 0}, 0, 0, ""},
+    [HSTAR] = {"H_star", 0, {0, 0}, 0, 0, ""},
+    [HMIN] = {"H_min", 0, {0, 0}, 0, 0, ""},
+    [OFFSET] = {"outlet_offset", 0, {0, 0}, 0, 0, ""},
+    [K3] = {"K_third", 0, {0, 0}, 0, 0, ""},
+    [TBACK] = {"T_back_min", 0, {0, 0}, 0, 0, ""},
+    [TLC0] = {"thin_Lambda_c0", 0, {0, 0}, 0, 0, ""},
+    [THSTAR] = {"thin_H_star", 0, {0, 0}, 1, 0, ""},
+    [TROLL] = {"thin_rolling_ratio", 0, {0, 0}, 0, 0, ""},
+    [TK7] = {"thin_K_seventh", 0, {0, 0}, 1, 0, ""},
+  };
+  static series small, large, tsmall, tlarge;
+  int thick = !a->substrate_given || a->substrate == EHL_THICK;
+  int thin = !a->substrate_given || a->substrate == EHL_THIN;
+  int failed = 0, v = a->verbose;
+  double t0 = now_s();
+  ehl_options ot = *o, on = *o, os = *o;
+  ot.substrate = EHL_THICK;
+  on.substrate = EHL_THIN;
+  c[THSTAR].closed = sqrt(6.0) / 9;                    /* FORMULATION.md */
+  c[TK7].closed = 7 / (3 * pow(M_PI, 10.0 / 7));
+  if (thick) {
+    c_zero(&c[LC0], &ot);
+    os = ot;
+    if (os.tol < 1e-5)
+      os.tol = 1e-5;
+    if (solve_series(&os, 1e-2, 1e-4, 7, 0, &small, v) == 0) {
+      /* boundary-layer pressure scale Lambda^(1/5): corrections in s */
+      small_limit(&c[HSTAR], &small, 0, 0.6, 0.2, "s = Lambda^(1/5)", 2, 3);
+      small_limit(&c[HMIN], &small, 1, 0.6, 0.2, "s = Lambda^(1/5)", 2, 3);
+      small_limit(&c[OFFSET], &small, 2, 0.4, 0.2, "s = Lambda^(1/5)", 2, 4);
+    }
+    if (solve_series(&ot, 1e2, 1e5, 4, 1, &large, v) == 0) {
+      /* Omega ~ K lambda^(1/3) is the first deformation correction to the
+       * rigid 3A = B; the next one is smaller by 1/h0 ~ Lambda^(-2/3)
+       * (the data: increments shrink 4.5-4.7x per decade = 10^(2/3)) */
+      omega_limit(&c[K3], &large, 1.0 / 3, -2.0 / 3, "s = Lambda^(-2/3)",
+                  "limit of Omega/lambda^(1/3) as lambda -> inf", 2, 3);
+      back_spin(&c[TBACK], &small, NULL, &large);
+    }
+  }
+  if (thin) {
+    c_zero(&c[TLC0], &on);
+    if (solve_series(&on, 1e-2, 1e-7, 11, 0, &tsmall, v) == 0) {
+      /* the fold of -2x H^3 = H - H_s at x = -1: corrections ~ Lambda^(1/3) */
+      small_limit(&c[THSTAR], &tsmall, 0, 0.5, 1.0 / 3, "s = Lambda^(1/3)", 2,
+                  3);
+      snprintf(c[THSTAR].method + strlen(c[THSTAR].method),
+               sizeof c[THSTAR].method - strlen(c[THSTAR].method),
+               "; closed form sqrt(6)/9 from the fold of -2x H^3 = H - H_s");
+      /* same inlet fold structure: Lambda^(1/3) (fits in Lambda^(1/2) drift
+       * with the number of points, those in Lambda^(1/3) do not) */
+      omega_limit(&c[TROLL], &tsmall, 1.0, 1.0 / 3, "s = Lambda^(1/3)",
+                  "limit of Omega/lambda as lambda -> 0", 3, 4);
+    }
+    if (solve_series(&on, 1e2, 1e5, 4, 1, &tlarge, v) == 0)
+      /* first deformation correction to the rigid solution: relative size
+       * Lambda^(-6/7) (p ~ Lambda^(-2/7) over h0 ~ Lambda^(4/7); data:
+       * 7x per decade) */
+      omega_limit(&c[TK7], &tlarge, 1.0 / 7, -6.0 / 7, "s = Lambda^(-6/7)",
+                  "limit of Omega/lambda^(1/7) as lambda -> inf", 2, 2);
+  }
+  for (int i = 0; i < NC; i++) {
+    int wanted = (i < TLC0) ? thick : thin;
+    if (wanted && !c[i].have) {
+      failed = 1;
+      cli_error("--constants: %s could not be computed", c[i].name);
+    }
+    if (!wanted)
+      c[i].have = -1;
+  }
+  {
+    constant out[NC];
+    size_t n = 0;
+    for (int i = 0; i < NC; i++)
+      if (c[i].have >= 0)
+        out[n++] = c[i];
+    if (a->format == CLI_FORMAT_JSON)
+      print_json(out, n);
+    else
+      print_text(out, n, now_s() - t0);
+  }
+  return failed ? CLI_EXIT_NOCONV : CLI_EXIT_OK;
+}

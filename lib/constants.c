@@ -1,0 +1,191 @@
+/* constants.c -- the numerical tools behind ehl-spectral --constants:
+ * extrapolation of a sequence to a limit with an honest error bar, the
+ * zero of c(Lambda) by GSL's Brent method on ehl_compute() solves, and the
+ * back-spin torque bound of the torque balance (FORMULATION.md sec. 3).
+ * Nothing here is a typed-in constant: every number comes from solves. */
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_roots.h>
+
+#include "ehl.h"
+
+/* Least-squares polynomial of `degree` through (s_i, y_i), i < m: its value
+ * at s = 0 and the linear functional's weights w (value = sum w_i y_i), so
+ * that data errors propagate as sum |w_i| yerr_i (errors of neighbouring
+ * solves are correlated: no root-sum-square).  Returns 0 or -1. */
+static int poly_at_zero(size_t m, const double *s, const double *y,
+                        int degree, double *value, double *w)
+{
+  size_t p = (size_t)degree + 1;
+  gsl_matrix *X = NULL, *cov = NULL;
+  gsl_vector *Y = NULL, *c = NULL;
+  gsl_multifit_linear_workspace *ws = NULL;
+  double chisq;
+  int rc = -1;
+  if (m < p)
+    return -1;
+  X = gsl_matrix_alloc(m, p);
+  cov = gsl_matrix_alloc(p, p);
+  Y = gsl_vector_alloc(m);
+  c = gsl_vector_alloc(p);
+  ws = gsl_multifit_linear_alloc(m, p);
+  if (!X || !cov || !Y || !c || !ws)
+    goto done;
+  for (size_t i = 0; i < m; i++) {
+    double t = 1;
+    for (size_t j = 0; j < p; j++, t *= s[i])
+      gsl_matrix_set(X, i, j, t);
+  }
+  for (size_t i = 0; i < m; i++)
+    gsl_vector_set(Y, i, y[i]);
+  if (gsl_multifit_linear(X, Y, c, cov, &chisq, ws) != GSL_SUCCESS)
+    goto done;
+  *value = gsl_vector_get(c, 0);
+  if (w)                      /* the weights: fit each unit vector */
+    for (size_t k = 0; k < m; k++) {
+      gsl_vector_set_basis(Y, k);
+      if (gsl_multifit_linear(X, Y, c, cov, &chisq, ws) != GSL_SUCCESS)
+        goto done;
+      w[k] = gsl_vector_get(c, 0);
+    }
+  rc = isfinite(*value) ? 0 : -1;
+done:
+  gsl_multifit_linear_free(ws);
+  gsl_vector_free(c);
+  gsl_vector_free(Y);
+  gsl_matrix_free(cov);
+  gsl_matrix_free(X);
+  return rc;
+}
+
+/* The limit of y(s) as s -> 0 from samples: the degree-d least-squares
+ * polynomial in s (all points) against the degree-(d-1) one (the same
+ * points, one correction term fewer).  The first is the value; the error
+ * bar is their difference (the size of the last correction term kept,
+ * which bounds the one left out when the series converges) plus the data
+ * errors propagated through the degree-d fit.  A spread that is not small
+ * against the value (> 10 %) marks the limit not converged. */
+int ehl_extrapolate_limit(size_t m, const double *s, const double *y,
+                          const double *yerr, int degree, ehl_limit *out)
+{
+  double w[64], hi, lo;
+  if (!s || !y || !out || degree < 1 || degree > 6 || m > 64 ||
+      m < (size_t)degree + 2)
+    return EHL_EINVAL;
+  for (size_t i = 0; i < m; i++)
+    if (!isfinite(s[i]) || !(s[i] > 0) || !isfinite(y[i]) ||
+        (yerr && !(yerr[i] >= 0)))
+      return EHL_EINVAL;
+  memset(out, 0, sizeof *out);
+  if (poly_at_zero(m, s, y, degree, &hi, w) != 0 ||
+      poly_at_zero(m, s, y, degree - 1, &lo, NULL) != 0)
+    return EHL_EINVAL;
+  out->high = hi;
+  out->low = lo;
+  out->data_error = 0;
+  if (yerr)
+    for (size_t i = 0; i < m; i++)
+      out->data_error += fabs(w[i]) * yerr[i];
+  out->limit.value = hi;
+  out->limit.error = fabs(hi - lo) + out->data_error;
+  out->converged = out->limit.error <= 0.1 * fabs(hi);
+  return EHL_SUCCESS;
+}
+
+double ehl_back_spin_torque(ehl_substrate substrate, double A, double B)
+{
+  /* Omega = (Lambda/2)(1 - (3A - k_T T)/B) < 0  <=>  3A - k_T T > B
+   * <=>  T < (3A - B)/k_T  (B > 0, k_T > 0). */
+  return (3 * A - B) / ehl_torque_factor(substrate);
+}
+
+/* ---- zero of c(Lambda) -------------------------------------------------- */
+
+typedef struct {
+  const ehl_options *opts;
+  int status;                 /* first failure, or 0 */
+  int solves;
+  ehl_result last;
+} c_zero_ctx;
+
+/* c at Lambda = exp(u) (Brent in ln Lambda), from ehl_compute(). */
+static double c_of_u(double u, void *p)
+{
+  c_zero_ctx *ctx = p;
+  int rc = ehl_compute(ctx->opts, exp(u), 0.0, &ctx->last, NULL);
+  ctx->solves++;
+  if (rc != EHL_SUCCESS) {
+    if (!ctx->status)
+      ctx->status = rc;
+    return GSL_NAN;
+  }
+  return ctx->last.c.value;
+}
+
+/* The Lambda in [lo, hi] where c crosses zero (c(lo), c(hi) of opposite
+ * sign): GSL's Brent method in ln Lambda on ehl_compute() solves until the
+ * bracket is 1e-9 relative, then the slope dc/dLambda from one more solve
+ * at Lambda (1 + 1e-4).  Error bar: c's grid-refinement error bar at the
+ * root over |dc/dLambda|, plus the final bracket's half-width. */
+int ehl_c_zero(const ehl_options *opts, double lo, double hi,
+               ehl_estimate *root, double *slope, int *solves)
+{
+  gsl_function F;
+  gsl_root_fsolver *rs;
+  c_zero_ctx ctx;
+  double flo, fhi, r = NAN, xl = NAN, xu = NAN, c0, cerr, c1;
+  int status = GSL_CONTINUE, iter;
+  if (!root || !(lo > 0) || !(hi > lo) || hi > EHL_LAMBDA_MAX)
+    return EHL_EINVAL;
+  memset(&ctx, 0, sizeof ctx);
+  ctx.opts = opts;
+  F.function = c_of_u;
+  F.params = &ctx;
+  flo = c_of_u(log(lo), &ctx);
+  fhi = c_of_u(log(hi), &ctx);
+  if (ctx.status)
+    return ctx.status;
+  if (!(flo * fhi < 0))
+    return EHL_EINVAL;        /* no sign change: not a bracket */
+  rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!rs)
+    return EHL_ENOMEM;
+  if (gsl_root_fsolver_set(rs, &F, log(lo), log(hi)) != GSL_SUCCESS) {
+    gsl_root_fsolver_free(rs);
+    return ctx.status ? ctx.status : EHL_EEXTERNAL;
+  }
+  for (iter = 0; iter < 60 && status == GSL_CONTINUE; iter++) {
+    if (gsl_root_fsolver_iterate(rs) != GSL_SUCCESS)
+      break;
+    r = gsl_root_fsolver_root(rs);
+    xl = gsl_root_fsolver_x_lower(rs);
+    xu = gsl_root_fsolver_x_upper(rs);
+    status = gsl_root_test_interval(xl, xu, 0, 1e-9);
+  }
+  gsl_root_fsolver_free(rs);
+  if (ctx.status)
+    return ctx.status;
+  if (status != GSL_SUCCESS)
+    return EHL_ENOCONV;
+  /* c and its error bar at the root, and the local slope */
+  c0 = c_of_u(r, &ctx);
+  cerr = ctx.last.c.error;
+  c1 = c_of_u(r + 1e-4, &ctx);
+  if (ctx.status)
+    return ctx.status;
+  {
+    double L = exp(r), d = (c1 - c0) / (L * (exp(1e-4) - 1));
+    if (slope)
+      *slope = d;
+    root->value = L;
+    root->error = (cerr + fabs(c0)) / fabs(d) + 0.5 * (exp(xu) - exp(xl));
+  }
+  if (solves)
+    *solves = ctx.solves;
+  return EHL_SUCCESS;
+}

@@ -1,0 +1,104 @@
+/* t-constants.c -- the tools of ehl-spectral --constants (lib/constants.c):
+ * the extrapolation helper on synthetic data with a known limit, the zero
+ * of c(Lambda) on a fixed grid against an independent sign check, and the
+ * back-spin torque bound against direct Omega evaluations. */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "ehl.h"
+#include "tap.h"
+
+static void test_extrapolate(void)
+{
+  double s[7], y[7], q[7];
+  ehl_limit lim;
+  for (int i = 0; i < 7; i++) {
+    s[i] = 0.1 + 0.05 * i;
+    q[i] = 0.5 + 0.3 * s[i] - 0.2 * s[i] * s[i];      /* exact quadratic */
+    y[i] = q[i] + 0.05 * pow(s[i], 3);                 /* one more term */
+  }
+  int rc = ehl_extrapolate_limit(7, s, q, NULL, 2, &lim);
+  ok(rc == EHL_SUCCESS && fabs(lim.limit.value - 0.5) < 1e-12,
+     "quadratic data: degree-2 limit %.15g = 0.5", lim.limit.value);
+  ok(ehl_extrapolate_limit(7, s, y, NULL, 2, &lim) == EHL_SUCCESS &&
+         fabs(lim.limit.value - 0.5) <= lim.limit.error && lim.converged,
+     "cubic data: limit %.8g +- %.2g covers 0.5", lim.limit.value,
+     lim.limit.error);
+  ok(ehl_extrapolate_limit(7, s, y, NULL, 1, &lim) == EHL_SUCCESS &&
+         fabs(lim.limit.value - 0.5) <= lim.limit.error,
+     "cubic data, degree 1: limit %.8g +- %.2g covers 0.5", lim.limit.value,
+     lim.limit.error);
+  {
+    double e[7] = {1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3};
+    ehl_limit l2;
+    ehl_extrapolate_limit(7, s, q, e, 2, &l2);
+    ok(l2.data_error > 1e-3, "data errors propagate: %.3g > 1e-3",
+       l2.data_error);
+  }
+  ok(ehl_extrapolate_limit(3, s, y, NULL, 2, &lim) == EHL_EINVAL,
+     "too few points refused");
+}
+
+static void test_c_zero(void)
+{
+  ehl_options o;
+  ehl_estimate root;
+  ehl_result a, b;
+  double slope;
+  int solves, rc;
+  ehl_options_default(&o);
+  o.n = 1024;                 /* fixed grids n, n/2, n/4: fast */
+  o.x_min = -40;
+  o.x_max = 40;
+  rc = ehl_c_zero(&o, 3, 8, &root, &slope, &solves);
+  ok(rc == EHL_SUCCESS && fabs(root.value - 5) < 0.5,
+     "thick zero of c: %.8g +- %.2g (%d solves, status %d)", root.value,
+     root.error, solves, rc);
+  /* n = 1024 on [-40, 40]: c's grid error ~ 4e-3, so root.error ~ 0.03 */
+  ok(root.error > 0 && root.error < 0.1, "its error bar %.2g is < 0.1",
+     root.error);
+  /* independent check: c changes sign across the root */
+  ehl_compute(&o, root.value * (1 - 1e-3), 0, &a, NULL);
+  ehl_compute(&o, root.value * (1 + 1e-3), 0, &b, NULL);
+  ok(a.c.value > 0 && b.c.value < 0, "c(root - 0.1%%) = %.3g > 0 > "
+     "c(root + 0.1%%) = %.3g", a.c.value, b.c.value);
+  ok(slope < 0 && fabs((b.c.value - a.c.value) / (2e-3 * root.value) - slope)
+                      < 0.05 * fabs(slope),
+     "slope %.5g agrees with the secant", slope);
+  ok(ehl_c_zero(&o, 6, 8, &root, NULL, NULL) == EHL_EINVAL,
+     "no sign change: EHL_EINVAL");
+}
+
+static void test_back_spin(void)
+{
+  ehl_options o;
+  ehl_result r, t;
+  const double L[3] = {0.1, 5, 200};
+  ehl_options_default(&o);
+  o.n = 2048;
+  for (int i = 0; i < 3; i++) {
+    double f;
+    ehl_compute(&o, L[i], 0, &r, NULL);
+    f = ehl_back_spin_torque(EHL_THICK, r.A.value, r.B.value);
+    t = r;
+    ehl_apply_torque(&t, f - 1e-6);
+    ok(t.Omega.value < 0 && t.lambda.value > 0,
+       "Lambda %g: T = f - 1e-6 back-spins (Omega %.3g, f %.6g)", L[i],
+       t.Omega.value, f);
+    t = r;
+    ehl_apply_torque(&t, f + 1e-6);
+    ok(t.Omega.value > 0, "Lambda %g: T = f + 1e-6 does not (Omega %.3g)",
+       L[i], t.Omega.value);
+  }
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off();
+  test_extrapolate();
+  test_c_zero();
+  test_back_spin();
+  return tap_done();
+}
