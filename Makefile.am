@@ -98,6 +98,23 @@ bench: $(EXTRA_PROGRAMS)
 	./apps/ehl-bench $(BENCH_FLAGS) --csv $(BENCH_OUT) \
 	  --markdown $(srcdir)/doc/performance.md $(BENCH_PLOT)
 
+# make figures: the figures of FORMULATION.md section 5, drawn by
+# doc/figures.sh into doc/figures/*.png from the program's own output (data
+# files in $(FIG_OUT); about 45 s).  Needs gnuplot (configure).
+FIG_OUT = figures-data
+EXTRA_DIST += doc/figures.sh
+figures: apps/ehl-spectral$(EXEEXT)
+if HAVE_GNUPLOT
+	$(SHELL) $(srcdir)/doc/figures.sh ./apps/ehl-spectral$(EXEEXT) '$(GNUPLOT)' \
+	  $(FIG_OUT) $(srcdir)/doc/figures
+else
+	@echo "figures: gnuplot not found by configure; no figures drawn"
+endif
+clean-local: clean-local-figures
+clean-local-figures:
+	-rm -rf $(FIG_OUT)
+.PHONY: figures clean-local-figures
+
 # ---------------------------------------------------------------- tests
 
 check_PROGRAMS = \
