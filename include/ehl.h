@@ -125,8 +125,10 @@ typedef struct {
                                 (thick; the thin one is always exact)     */
   int exact_jv;            /**< 1 (default): exact J*v through the FFT;
                                 0: KINSOL's difference quotient           */
-  size_t max_n;            /**< ehl_compute(): finest grid allowed;
-                                default 1 << 20                           */
+  size_t max_n;            /**< ehl_compute(): finest grid of the
+                                automatic refinement; default 1 << 19 (a
+                                thick solve there takes seconds; beyond,
+                                refinement reports EHL_EACCURACY)         */
   unsigned fftw_flags;     /**< FFTW planner flags; default FFTW_ESTIMATE
                                 (deterministic)                           */
   int verbose;             /**< 0 silent (default); 1 one line per Newton
