@@ -150,15 +150,17 @@ tests_t_constants_SOURCES = tests/t-constants.c
 tests_t_api_SOURCES = tests/t-api.c
 tests_t_threads_SOURCES = tests/t-threads.c
 tests_t_stress_SOURCES = tests/t-stress.c
-tests_fuzz_replay_cli_SOURCES = tests/fuzz/replay-cli.c tests/fuzz/fuzz-cli.c \
+tests_fuzz_replay_cli_SOURCES = tests/fuzz/replay.c tests/fuzz/fuzz-cli.c \
 	apps/cli_options.c apps/cli_options.h
-tests_fuzz_replay_cli_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/apps
+tests_fuzz_replay_cli_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/apps \
+	-DREPLAY_NAME='"cli"' -DREPLAY_ENTRY='"cli_parse"'
 tests_fuzz_replay_cli_LDADD = $(LIBM)
 # The sweep file reader's corpus (fuzz-sweep.c includes apps/cli_coupling.c).
-tests_fuzz_replay_sweep_SOURCES = tests/fuzz/replay-sweep.c \
+tests_fuzz_replay_sweep_SOURCES = tests/fuzz/replay.c \
 	tests/fuzz/fuzz-sweep.c apps/cli_options.c apps/cli_options.h \
 	apps/cli_output.c apps/cli_output.h
-tests_fuzz_replay_sweep_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/apps
+tests_fuzz_replay_sweep_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/apps \
+	-DREPLAY_NAME='"sweep"' -DREPLAY_ENTRY='"read_sweep"'
 
 dist_check_SCRIPTS = \
 	tests/cli-bad-input.sh \

@@ -1,10 +1,12 @@
-/* replay-cli.c -- run the libFuzzer target fuzz-cli.c without libFuzzer
- * (make check): every file of tests/fuzz/corpus-cli (the seeds and what
- * fuzzing added) and of tests/fuzz/crashes-cli (inputs that once crashed:
+/* replay.c -- run a libFuzzer target (fuzz-NAME.c) without libFuzzer
+ * (make check): every file of tests/fuzz/corpus-NAME (the seeds and what
+ * fuzzing added) and of tests/fuzz/crashes-NAME (inputs that once crashed:
  * regression tests) is fed to LLVMFuzzerTestOneInput.  A crash or an
  * invariant violation aborts, which the TAP driver reports as an error.
- * Directories: arguments, or $top_srcdir/tests/fuzz/corpus-cli and
- * .../crashes-cli.  TAP output, one line per directory. */
+ * Built once per target with REPLAY_NAME ("cli", "sweep") and REPLAY_ENTRY
+ * (the function under test) defined.  Directories: arguments, or
+ * $top_srcdir/tests/fuzz/corpus-NAME and .../crashes-NAME.  TAP output,
+ * one line per directory. */
 #include <dirent.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -66,7 +68,8 @@ static void replay_dir(const char *dir, int must_exist)
   count++;
   if (unreadable || (must_exist && files == 0))
     failed++;
-  printf("%s %d - %s: %d inputs replayed through cli_parse, no crash, no "
+  printf("%s %d - %s: %d inputs replayed through " REPLAY_ENTRY ", no "
+         "crash, no "
          "invariant broken (%d unreadable)\n",
          unreadable || (must_exist && files == 0) ? "not ok" : "ok", count,
          dir, files, unreadable);
@@ -80,9 +83,11 @@ int main(int argc, char **argv)
   } else {
     const char *top = getenv("top_srcdir");
     char dir[4096];
-    snprintf(dir, sizeof dir, "%s/tests/fuzz/corpus-cli", top ? top : ".");
+    snprintf(dir, sizeof dir, "%s/tests/fuzz/corpus-" REPLAY_NAME,
+             top ? top : ".");
     replay_dir(dir, 1);
-    snprintf(dir, sizeof dir, "%s/tests/fuzz/crashes-cli", top ? top : ".");
+    snprintf(dir, sizeof dir, "%s/tests/fuzz/crashes-" REPLAY_NAME,
+             top ? top : ".");
     replay_dir(dir, 0);
   }
   printf("1..%d\n", count);
