@@ -735,6 +735,7 @@ int cli_run_sliding(const cli_args *a, const ehl_options *o)
     json_num(stdout, "lambda_at_Lambda_min", st.lambda_at_min, 1);
     json_num(stdout, "lambda_at_Lambda_max", st.lambda_at_max, 1);
     json_num(stdout, "lambda_min_in_range", st.lambda_extremum, 1);
+    json_num(stdout, "lambda_min_in_range_error", st.lambda_extremum_error, 1);
     if (scp) {
       printf("\"si\": {");
       json_num(stdout, "radius_m", a->radius, 1);
@@ -785,9 +786,15 @@ int cli_run_sliding(const cli_args *a, const ehl_options *o)
       printf("  and at least one more state with Lambda > %g (lambda at "
              "the highest scan point = %.6g < %.6g)\n", so.Lambda_max,
              st.lambda_at_max, lambda_s);
-    if (T > 0)
-      printf("  most reversed sliding in the range at this torque: lambda "
-             "= %.6g\n", st.lambda_extremum);
+    if (T > 0) {
+      if (isfinite(st.lambda_extremum_error))
+        printf("  most reversed sliding in the range at this torque: lambda "
+               "= %.8g ± %.2g (at Lambda = %.6g)\n", st.lambda_extremum,
+               st.lambda_extremum_error, st.Lambda_extremum);
+      else
+        printf("  most reversed sliding in the range at this torque: lambda "
+               "= %.6g (scan value)\n", st.lambda_extremum);
+    }
     printf("  wall time [s]  %.3g\n", st.wall_s);
     if (st.message[0])
       printf("  message        %s\n", st.message);

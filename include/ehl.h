@@ -416,9 +416,12 @@ typedef struct {
                                 has Lambda > Lambda_max                   */
   double lambda_at_min;    /**< lambda of the scan at Lambda_min           */
   double lambda_at_max;    /**< and at Lambda_max                          */
-  double lambda_extremum;  /**< the smallest lambda of the scan (T > 0:
-                                the most reversed sliding reachable in the
-                                range), scan accuracy                      */
+  double lambda_extremum;  /**< the smallest lambda in the range (T > 0:
+                                the most reversed sliding reachable):
+                                refined and solved with error bars where
+                                the minimum is interior, else the scan's  */
+  double lambda_extremum_error; /**< its error bar; NAN: scan value only  */
+  double Lambda_extremum;  /**< where it is (0 if not refined)            */
   size_t scan_points;      /**< points of the scan table used              */
   double wall_s;
   char message[256];       /**< why it failed, or ""                       */

@@ -334,6 +334,37 @@ fail:
   return rc ? rc : EHL_ENOCONV;
 }
 
+/* The most reversed sliding in the range, with an error bar: the table's
+ * smallest lambda, refined by Brent's minimizer when it is interior and
+ * then solved by ehl_compute at that Lambda.  At the minimum d lambda /
+ * d Lambda = 0, so the location's error does not enter: the error bar is
+ * lambda's own.  Without an interior minimum it stays the scan's value
+ * (error NAN). */
+static void most_reversed(const ehl_options *opts, const ehl_options *fixed,
+                          double T, size_t m, const double *Ls,
+                          const double *lam, ehl_states *out)
+{
+  size_t imin = 0;
+  double at, ext;
+  ehl_result r;
+  out->lambda_extremum_error = NAN;
+  if (!(T > 0)) /* the reversed translation needs T > 0 */
+    return;
+  for (size_t i = 1; i < m; i++)
+    if (lam[i] < lam[imin])
+      imin = i;
+  if (imin == 0 || imin + 1 >= m)
+    return;
+  if (refine_extremum(fixed, 0.0, T, Ls[imin - 1], Ls[imin], Ls[imin + 1],
+                      1.0, &at, &ext) != EHL_SUCCESS)
+    return;
+  if (ehl_compute(opts, at, T, &r, NULL) != EHL_SUCCESS)
+    return;
+  out->lambda_extremum = r.lambda.value;
+  out->lambda_extremum_error = r.lambda.error;
+  out->Lambda_extremum = at;
+}
+
 int ehl_sliding_states(const ehl_options *opts, const ehl_sliding_options *so_in,
                        double lambda_s, double T, const ehl_result *table,
                        size_t count, ehl_states *out)
@@ -463,6 +494,7 @@ int ehl_sliding_states(const ehl_options *opts, const ehl_sliding_options *so_in
     snprintf(out->message, sizeof out->message,
              "more than %d states; only the first are reported",
              EHL_STATES_MAX);
+  most_reversed(opts, &o, T, m, Ls, lam, out);
 done:
   if (rc == EHL_ENOMEM)
     snprintf(out->message, sizeof out->message, "out of memory");
