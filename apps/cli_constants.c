@@ -20,6 +20,8 @@
 #include <string.h>
 #include <time.h>
 
+#include <gsl/gsl_multimin.h>
+
 #include "ehl.h"
 #include "cli_constants.h"
 #include "cli_output.h"
@@ -259,6 +261,95 @@ static void back_spin(constant *c, const series *small, const series *mid,
     c->e.error = fabs(c->e.value);   /* not a limit we can vouch for */
 }
 
+/* A closed form of the torque-free Omega(lambda) (thick) over the whole
+ * range.  With r = 3A/B, Omega/lambda = (1 - r)/(1 + r) = 1/(1 + 2 s):
+ *   Omega = lambda / (1 + 2 s),  s = a lambda^p (1 + (lambda/lc)^w)^((2/3 - p)/w),
+ *   a = lc^(2/3 - p) / (2 K_third),
+ * which has both limits for any parameters: Omega/lambda -> 1 as
+ * lambda -> 0 and Omega -> K_third lambda^(1/3) as lambda -> inf.  p, w,
+ * lc are fitted (GSL Nelder-Mead, least squares in ln Omega) to the
+ * program's own torque-free solves; the constant's value is the maximum
+ * relative error of the fit over them, its error the largest relative
+ * error bar of the data. */
+typedef struct {
+  size_t m;
+  double lam[3 * MAXPTS], Om[3 * MAXPTS], K;
+} omega_data;
+
+static double omega_model(const double *q, double K, double l)
+{
+  double p = q[0], w = exp(q[1]), lc = exp(q[2]);
+  double a = pow(lc, 2.0 / 3 - p) / (2 * K);
+  double s = a * pow(l, p) * pow(1 + pow(l / lc, w), (2.0 / 3 - p) / w);
+  return l / (1 + 2 * s);
+}
+
+static double omega_misfit(const gsl_vector *v, void *data)
+{
+  const omega_data *d = data;
+  double q[3] = {gsl_vector_get(v, 0), gsl_vector_get(v, 1),
+                 gsl_vector_get(v, 2)}, sum = 0;
+  for (size_t i = 0; i < d->m; i++) {
+    double e = log(omega_model(q, d->K, d->lam[i]) / d->Om[i]);
+    sum += isfinite(e) ? e * e : 1e30;
+  }
+  return sum;
+}
+
+static void omega_closed_form(constant *c, double K, const series **all,
+                              int nall)
+{
+  omega_data d = {0, {0}, {0}, K};
+  double worst = 0, data_err = 0, q[3];
+  gsl_multimin_fminimizer *mz;
+  gsl_multimin_function F = {omega_misfit, 3, &d};
+  gsl_vector *x = gsl_vector_alloc(3), *step = gsl_vector_alloc(3);
+  int iter = 0;
+  for (int k = 0; k < nall; k++)
+    for (size_t i = 0; all[k] && all[k]->ok && i < all[k]->m; i++) {
+      const ehl_result *r = &all[k]->r[i];
+      if (r->Omega.value > 0 && r->lambda.value > 0) {
+        d.lam[d.m] = r->lambda.value;
+        d.Om[d.m++] = r->Omega.value;
+        data_err = fmax(data_err, r->Omega.error / r->Omega.value);
+      }
+    }
+  mz = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
+  if (d.m < 6 || !mz || !x || !step || !(K > 0))
+    goto done;
+  /* start: p between the two limits' powers, w = 1, lc = 1 */
+  gsl_vector_set(x, 0, 0.5);
+  gsl_vector_set(x, 1, 0.0);
+  gsl_vector_set(x, 2, 0.0);
+  gsl_vector_set_all(step, 0.2);
+  gsl_multimin_fminimizer_set(mz, &F, x, step);
+  while (iter++ < 5000 &&
+         gsl_multimin_fminimizer_iterate(mz) == GSL_SUCCESS &&
+         gsl_multimin_test_size(gsl_multimin_fminimizer_size(mz), 1e-10) ==
+             GSL_CONTINUE)
+    ;
+  for (int k = 0; k < 3; k++)
+    q[k] = gsl_vector_get(gsl_multimin_fminimizer_x(mz), (size_t)k);
+  for (size_t i = 0; i < d.m; i++)
+    worst = fmax(worst, fabs(omega_model(q, K, d.lam[i]) / d.Om[i] - 1));
+  c->have = 1;
+  c->e.value = worst;
+  c->e.error = data_err;
+  snprintf(c->method, sizeof c->method,
+           "maximum relative error of the closed form Omega = lambda / "
+           "(1 + 2 s), s = a lambda^p (1 + (lambda/lc)^w)^((2/3 - p)/w), "
+           "a = lc^(2/3 - p) / (2 K_third), with p = %.6f, w = %.6f, "
+           "lc = %.6f, K_third = %.7f, fitted (least squares in ln Omega, "
+           "GSL Nelder-Mead, %d iterations) to %zu torque-free solves, "
+           "lambda = %.3g..%.3g; both limits hold for any p, w, lc",
+           q[0], exp(q[1]), exp(q[2]), K, iter, d.m, d.lam[0],
+           d.lam[d.m - 1]);
+done:
+  gsl_multimin_fminimizer_free(mz);
+  gsl_vector_free(x);
+  gsl_vector_free(step);
+}
+
 static void print_json(const constant *c, size_t n)
 {
   int first = 1;
@@ -293,7 +384,8 @@ static void print_text(const constant *c, size_t n, double wall)
   printf("wall time %.1f s\n", wall);
 }
 
-enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, TLC0, THSTAR, TROLL, TK7, NC };
+enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, OFIT, TLC0, THSTAR, TROLL, TK7,
+       NC };
 
 int cli_run_constants(const cli_args *a, const ehl_options *o)
 {
@@ -304,12 +396,13 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
     [OFFSET] = {"outlet_offset", 0, {0, 0}, 0, 0, ""},
     [K3] = {"K_third", 0, {0, 0}, 0, 0, ""},
     [TBACK] = {"T_back_min", 0, {0, 0}, 0, 0, ""},
+    [OFIT] = {"omega_closed_form_max_error", 0, {0, 0}, 0, 0, ""},
     [TLC0] = {"thin_Lambda_c0", 0, {0, 0}, 0, 0, ""},
     [THSTAR] = {"thin_H_star", 0, {0, 0}, 1, 0, ""},
     [TROLL] = {"thin_rolling_ratio", 0, {0, 0}, 0, 0, ""},
     [TK7] = {"thin_K_seventh", 0, {0, 0}, 1, 0, ""},
   };
-  static series small, large, tsmall, tlarge;
+  static series small, mid, large, tsmall, tlarge;
   int thick = !a->substrate_given || a->substrate == EHL_THICK;
   int thin = !a->substrate_given || a->substrate == EHL_THIN;
   int failed = 0, v = a->verbose;
@@ -337,6 +430,10 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
       omega_limit(&c[K3], &large, 1.0 / 3, -2.0 / 3, "s = Lambda^(-2/3)",
                   "limit of Omega/lambda^(1/3) as lambda -> inf", 2, 3);
       back_spin(&c[TBACK], &small, NULL, &large);
+      if (c[K3].have && solve_series(&os, 1e-2, 1e2, 9, 0, &mid, v) == 0) {
+        const series *all[3] = {&small, &mid, &large};
+        omega_closed_form(&c[OFIT], c[K3].e.value, all, 3);
+      }
     }
   }
   if (thin) {
