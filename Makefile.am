@@ -32,6 +32,7 @@ lib_libehl_la_SOURCES = \
 	lib/influence.c \
 	lib/convolution.c \
 	lib/reynolds.c \
+	lib/grid.c \
 	lib/precond.c \
 	lib/dense.c \
 	lib/sweep.c \
@@ -124,6 +125,7 @@ check_PROGRAMS = \
 	tests/t-limits \
 	tests/t-thin \
 	tests/t-study \
+	tests/t-grid \
 	tests/t-dense \
 	tests/t-sweep \
 	tests/t-api \
@@ -140,6 +142,8 @@ tests_t_solver_SOURCES = tests/t-solver.c
 tests_t_limits_SOURCES = tests/t-limits.c
 tests_t_thin_SOURCES = tests/t-thin.c
 tests_t_dense_SOURCES = tests/t-dense.c
+# Issue 3: the clustered grid and its exact remap to the FFT grid.
+tests_t_grid_SOURCES = tests/t-grid.c
 tests_t_sweep_SOURCES = tests/t-sweep.c
 # Issue 5 (coupling): units, the sliding-speed form, table interpolation.
 tests_t_coupling_SOURCES = tests/t-coupling.c

@@ -14,7 +14,7 @@
 #include <string.h>
 
 typedef enum {
-  OPT_LAMBDA, OPT_TORQUE, OPT_SUBSTRATE, OPT_METHOD, OPT_N, OPT_TOL, OPT_FORMAT,
+  OPT_LAMBDA, OPT_TORQUE, OPT_SUBSTRATE, OPT_METHOD, OPT_GRID, OPT_N, OPT_TOL, OPT_FORMAT,
   OPT_PROFILE, OPT_CONVERGENCE, OPT_BOUNDARY_LAYER, OPT_LAMBDA_RANGE,
   OPT_LEVELS, OPT_OUTPUT, OPT_SLIDING, OPT_RADIUS, OPT_LOAD,
   OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
@@ -41,6 +41,11 @@ static const cli_option options[OPT_COUNT] = {
                      "thick: half-space; thin: coating", "thick"},
   [OPT_METHOD] = {"method", 0, "nk|dense",
                   "nk: Newton-Krylov; dense: dense-Jacobian baseline", "nk"},
+  [OPT_GRID] = {"grid", 0, "auto|uniform|clustered",
+                "nodes clustered in the edge layers (N: intervals of the "
+                "FFT grid) or uniform; auto: clustered for one Lambda "
+                "(solve, --convergence, --boundary-layer), uniform for "
+                "continuations across Lambda", "auto"},
   [OPT_N] = {"n", 'n', "N",
              "grid points, 32 to 2^24; 0: automatic", "0"},
   [OPT_TOL] = {"tol", 't', "TOL",
@@ -236,6 +241,19 @@ static int set_method(const char *arg, cli_args *a)
   return 0;
 }
 
+static int set_grid(const char *arg, cli_args *a)
+{
+  if (strcmp(arg, "auto") == 0)
+    a->grid = CLI_GRID_AUTO;
+  else if (strcmp(arg, "uniform") == 0)
+    a->grid = EHL_GRID_UNIFORM;
+  else if (strcmp(arg, "clustered") == 0)
+    a->grid = EHL_GRID_CLUSTERED;
+  else
+    return bad_value(OPT_GRID, arg, "is not one of auto, uniform, clustered");
+  return 0;
+}
+
 static int set_format(const char *arg, cli_args *a)
 {
   if (strcmp(arg, "text") == 0)
@@ -392,6 +410,7 @@ static int set_option(int id, const char *arg, cli_args *a)
     return 0;
   case OPT_SUBSTRATE: return set_substrate(arg, a);
   case OPT_METHOD: return set_method(arg, a);
+  case OPT_GRID: return set_grid(arg, a);
   case OPT_N: return set_n(arg, a);
   case OPT_TOL: return set_tol(arg, a);
   case OPT_FORMAT: return set_format(arg, a);

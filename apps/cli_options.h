@@ -47,11 +47,15 @@ typedef enum {
 #define CLI_MAX_CURVES 32
 
 /** What the command line asked for. */
+/* --grid auto: clustered where one grid serves one Lambda. */
+#define CLI_GRID_AUTO (-1)
+
 typedef struct {
   double Lambda;           /**< --lambda, required                        */
   double T;                /**< --torque, default 0                       */
   ehl_substrate substrate; /**< --substrate, default EHL_THICK            */
   ehl_method method;       /**< --method, default EHL_NEWTON_KRYLOV       */
+  int grid;                /**< --grid: an ehl_grid, or CLI_GRID_AUTO     */
   size_t n;                /**< --n, 0 = automatic                        */
   double tol;              /**< --tol, default 1e-6                       */
   cli_format format;       /**< --format, default text                    */

@@ -175,8 +175,13 @@ void cli_print_text(FILE *out, const ehl_result *r, int status)
   text_line(out, "Omega", &r->Omega, "rotation rate at torque T");
   text_line(out, "lambda", &r->lambda, "sliding speed Lambda - Omega");
   text_line(out, "D", &r->D, "horizontal force D R / (L a)");
-  fprintf(out, "  %-14s %zu points on [%.6g, %.6g]; errors from n/2, n/4\n",
-          "grid", r->n, r->x_min, r->x_max);
+  if (r->nodes && r->nodes != r->n)
+    fprintf(out, "  %-14s %zu clustered nodes of %zu intervals on [%.6g, %.6g], "
+            "finest spacing %.3g; errors from n/2, n/4\n", "grid", r->nodes,
+            r->n, r->x_min, r->x_max, r->dx_min);
+  else
+    fprintf(out, "  %-14s %zu points on [%.6g, %.6g]; errors from n/2, n/4\n",
+            "grid", r->n, r->x_min, r->x_max);
   fprintf(out, "  %-14s %d Newton, %d Krylov, %d continuation steps\n",
           "iterations", r->newton_iterations, r->krylov_iterations,
           r->continuation_steps);
@@ -308,6 +313,8 @@ void cli_print_json(FILE *out, const ehl_result *r, int status)
   json_errors(out, r);
   json_key(&o, "n");
   fprintf(out, "%zu", r->n);
+  json_key(&o, "nodes");
+  fprintf(out, "%zu", r->nodes ? r->nodes : r->n);
   json_number(&o, "x_min", r->x_min);
   json_number(&o, "x_max", r->x_max);
   json_key(&o, "newton_iterations");

@@ -101,7 +101,7 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     for (int k = 0; k < ok_rows; k++) {
       const ehl_result *r = &rows[k];
       fprintf(out, "%s\n  {\"n\": %zu, ", k ? "," : "", r->n);
-      json_num(out, "dx", (r->x_max - r->x_min) / (double)(r->n - 1), 1);
+      json_num(out, "dx", r->dx_min, 1);
       for (int q = 0; q < CONV_QUANTITIES; q++)
         json_num(out, conv_names[q], conv_value(r, q), 1);
       json_num(out, "h0", r->h0.value, 1);
@@ -134,7 +134,7 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
       const ehl_result *r = &rows[k];
       fprintf(out, "%9zu %10.3e %18.12g %18.12g %18.12g %14.8g %10.2e %10.2e "
                    "%10.2e %7.3f %7.3f %7.3f %7.3f %8.3f\n", r->n,
-              (r->x_max - r->x_min) / (double)(r->n - 1), r->c.value,
+              r->dx_min, r->c.value,
               r->A.value, r->B.value, r->h_min.value, diff[k][0], diff[k][1],
               diff[k][2], ord[k][0], ord[k][1], ord[k][2], ord[k][3],
               r->wall_s);
@@ -148,7 +148,7 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     for (int k = 0; k < ok_rows; k++) {
       const ehl_result *r = &rows[k];
       fprintf(csv->file, "%zu,%.17g", r->n,
-              (r->x_max - r->x_min) / (double)(r->n - 1));
+              r->dx_min);
       for (int q = 0; q < CONV_QUANTITIES; q++)
         fprintf(csv->file, ",%.17g", conv_value(r, q));
       fprintf(csv->file, ",%.17g", r->h0.value);

@@ -597,6 +597,82 @@ static void plot(const wp_set *sets, int nsets)
   }
 }
 
+/* ---- clustered against uniform grid (issue 3) -------------------------- */
+
+/* Cold ehl_compute (levels n, n/2, n/4) on each grid kind and n, errors of
+ * c and B against a clustered Richardson value of a grid 2x finer than any
+ * row; the first n of each kind reaching TARGET_ERR in c gives the ratio. */
+static void grid_comparison(void)
+{
+  static const char *const cols[] = {
+      "Lambda", "grid", "n", "nodes", "wall_s", "err_c", "err_B",
+      "est_c", "newton", "krylov", "conv", "s_per_newton", "s_per_conv"};
+  const double lambdas[3] = {1e-2, 1e-3, 1e-4};
+  bench_table t;
+  table_begin(&t, cfg.csv, "grids", cfg.md, 13, cols);
+  for (int l = 0; l < 3; l++) {
+    double L = lambdas[l], first[2] = {0, 0};
+    size_t n_lo = 8192, n_hi = L < 5e-4 ? 262144 : L < 5e-3 ? 131072 : 65536;
+    ehl_options o;
+    ehl_result ref;
+    if (cfg.quick)
+      n_hi /= 4;
+    ehl_options_default(&o);
+    o.grid = EHL_GRID_CLUSTERED;
+    o.n = 2 * n_hi;
+    if (ehl_compute(&o, L, 0.0, &ref, NULL) != EHL_SUCCESS) {
+      printf("# Lambda = %g: the reference grid n = %zu failed: %s\n", L,
+             o.n, ref.message);
+      continue;
+    }
+    for (int g = 0; g < 2; g++)
+      for (size_t n = n_lo; n <= n_hi; n *= 2) {
+        ehl_result r;
+        double t0 = bench_now(), wall, ec, eB;
+        o.grid = g ? EHL_GRID_CLUSTERED : EHL_GRID_UNIFORM;
+        o.n = n;
+        int rc = ehl_compute(&o, L, 0.0, &r, NULL);
+        wall = bench_now() - t0;
+        ec = fabs(r.c.value - ref.c.value) / fabs(ref.c.value);
+        eB = fabs(r.B.value - ref.B.value) / fabs(ref.B.value);
+        table_cell(&t, "%g", L);
+        table_cell(&t, "%s", g ? "clustered" : "uniform");
+        table_cell(&t, "%zu", n);
+        table_cell(&t, "%zu", r.nodes);
+        table_cell(&t, "%.3f", wall);
+        if (rc != EHL_SUCCESS) {
+          for (int k = 0; k < 8; k++)
+            table_cell(&t, "%s", k ? "-" : "failed");
+          table_end_row(&t);
+          continue;
+        }
+        table_cell(&t, "%.2e", ec);
+        table_cell(&t, "%.2e", eB);
+        table_cell(&t, "%.2e", r.c.error / fabs(r.c.value));
+        table_cell(&t, "%d", r.newton_iterations);
+        table_cell(&t, "%d", r.krylov_iterations);
+        table_cell(&t, "%ld", r.convolutions);
+        table_cell(&t, "%.2e", r.wall_s / fmax(1, r.newton_iterations));
+        table_cell(&t, "%.2e", r.wall_s / fmax(1, (double)r.convolutions));
+        table_end_row(&t);
+        if (first[g] == 0 && ec <= TARGET_ERR)
+          first[g] = wall;
+      }
+    printf("# Lambda = %g: first grid with error <= %.0e in c: uniform %.3f "
+           "s, clustered %.3f s (ratio %.2f; 0 = not reached)\n", L,
+           TARGET_ERR, first[0], first[1],
+           first[1] > 0 ? first[0] / first[1] : 0.0);
+    if (cfg.md)
+      fprintf(cfg.md, "- Lambda = %g: first grid with error <= %.0e in c: "
+              "uniform %.3f s, clustered %.3f s (ratio %.2f; 0 = not "
+              "reached).\n", L, TARGET_ERR, first[0], first[1],
+              first[1] > 0 ? first[0] / first[1] : 0.0);
+  }
+  if (cfg.md)
+    fputs("\n", cfg.md);
+  table_close(&t);
+}
+
 static void header(const bench_machine *m)
 {
   ehl_options o;
@@ -685,6 +761,18 @@ int main(int argc, char **argv)
   wp_table(sets, 4);
   plot(sets, 4);
   equal_error(&sets[1]);
+
+  printf("# clustered against uniform grid: ehl_compute (n, n/2, n/4) from a "
+         "cold start, one process\n");
+  if (cfg.md)
+    fprintf(cfg.md,
+            "## Clustered against uniform grid\n\n`ehl_compute` on grids "
+            "n, n/2, n/4 from a cold start (wall = the whole call, all "
+            "levels; Newton, Krylov, convolutions, s per Newton step and "
+            "per convolution of the finest level). Errors of c and B are "
+            "relative, against the clustered Richardson value on 2x the "
+            "largest n; est_c is the call's own estimate.\n\n");
+  grid_comparison();
 
   printf("# scaling with n at Lambda = 1e-2 (cold = continuation from the "
          "guess; warm = a 5%% step)\n");

@@ -75,6 +75,20 @@ typedef enum {
   EHL_UPWIND1 = 2  /**< first-order upwind: stable, O(dx) biased       */
 } ehl_scheme;
 
+/** Grid of the unknowns (the convolution always runs on a uniform grid). */
+typedef enum {
+  EHL_GRID_UNIFORM = 0,  /**< n equally spaced nodes                     */
+  EHL_GRID_CLUSTERED = 1 /**< nodes taken from a uniform grid of n
+                              intervals: every one in the two edge
+                              boundary layers (width ~ Lambda^(2/5)),
+                              spacing doubling away from them (every 2nd,
+                              4th, ... node), capped in the contact and
+                              in the far field.  The pressure is
+                              piecewise linear on these nodes, so its
+                              remap to the uniform grid and the
+                              deflection's remap back are exact         */
+} ehl_grid;
+
 /** Nonlinear solver. */
 typedef enum {
   EHL_NEWTON_KRYLOV = 0, /**< KINSOL GMRES, FFT J*v, banded preconditioner
@@ -104,6 +118,14 @@ typedef struct {
                                 c, A and B; default 1e-6                  */
   ehl_method method;       /**< default EHL_NEWTON_KRYLOV                  */
   ehl_scheme scheme;       /**< Couette flux scheme; default EHL_UPWIND2  */
+  ehl_grid grid;           /**< node placement; default EHL_GRID_UNIFORM  */
+  size_t grid_ref_n;       /**< EHL_GRID_CLUSTERED: intervals of the
+                                reference grid whose spacing caps the
+                                coarsening (the coarsest grid of a
+                                refinement family, so that its grids
+                                share one node pattern); 0 (default):
+                                n / 4, the coarsest of ehl_compute()'s
+                                n, n/2, n/4                               */
   int farfield;            /**< 1 (default): the pressure tails beyond the
                                 domain, p ~ -+Lambda/(3 x^3), enter the
                                 boundary values, the deflection and the
@@ -166,7 +188,12 @@ typedef struct {
   double load_error;       /**< |Int p - load| / load                    */
   double flux_error;       /**< max |h^3 p' - Lambda (h - h_s)| / Lambda h_s */
   double x_min, x_max;     /**< domain used                              */
-  size_t n;                /**< grid points of the (finest) solve        */
+  size_t n;                /**< grid points of the (finest) solve; for
+                                EHL_GRID_CLUSTERED the intervals of its
+                                uniform convolution grid               */
+  size_t nodes;            /**< unknown pressures of that grid (= n for
+                                the uniform grid)                      */
+  double dx_min;           /**< its finest spacing (in the edge layers) */
   int newton_iterations;   /**< total over the finest grid's solves      */
   int krylov_iterations;   /**< total over the finest grid's solves      */
   int continuation_steps;  /**< Lambda steps taken on the finest grid     */

@@ -102,7 +102,7 @@ static int cold_start_from_coarse(ehl_solver *s, double Lambda, double T,
   ehl_options o = s->opt;
   ehl_solver *coarse = NULL;
   int rc;
-  o.n = s->n / 4;
+  o.n = s->opt.n / 4; /* the clustered grid: a quarter of its intervals */
   o.x_min = s->x_min;
   o.x_max = s->x_max;
   rc = ehl_solver_create(&o, Lambda, &coarse);
@@ -133,7 +133,7 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
   long newton = 0, krylov = 0, failed_newton = 0;
   if (!s || !res || !ehl_inputs_valid(Lambda, T))
     return EHL_EINVAL;
-  if (!s->have_solution && s->n > COARSE_START_N &&
+  if (!s->have_solution && s->opt.n > COARSE_START_N &&
       cold_start_from_coarse(s, Lambda, T, res) == EHL_SUCCESS) {
     res->wall_s = now_s() - t0;
     return EHL_SUCCESS;

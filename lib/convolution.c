@@ -1,12 +1,14 @@
 /* convolution.c -- the Toeplitz product delta = K p by a zero-padded FFT.
  *
  * The symmetric Toeplitz matrix K[|i-j|] (n x n) is embedded in a circulant
- * of length m >= 2n - 1 with first column
+ * of length m >= 2n - 2 with first column
  *
  *     c = (K[0], K[1], ..., K[n-1], 0, ..., 0, K[n-1], ..., K[1]),
  *
  * so that (c * [p, 0]) restricted to 0..n-1 is K p: a lag d in
- * [-(n-1), n-1] taken mod m meets no other lag exactly when m >= 2n - 1.
+ * [-(n-1), n-1] taken mod m meets no other lag when m >= 2n - 1, and at
+ * m = 2n - 2 only the lags +-(n-1) share a slot, which both need K[n-1]
+ * (K is even).  So a grid of 2^k + 1 points transforms at length 2^(k+1).
  * c is real and even, so its DFT is real; we store only that real part,
  * times 1/m, and the product costs one r2c, m/2+1 real scalings, one c2r.
  *
@@ -30,7 +32,7 @@
 
 struct ehl_conv {
   size_t n;            /* points */
-  size_t m;            /* FFT length, 5-smooth, >= 2n - 1 */
+  size_t m;            /* FFT length, 5-smooth, >= 2n - 2 */
   double *K;           /* n influence coefficients */
   double *khat;        /* m/2 + 1: real DFT of the circulant, times 1/m */
   double *buf;         /* m reals (fftw_malloc) */
@@ -118,7 +120,7 @@ int ehl_conv_create(size_t n, double dx, unsigned fftw_flags, ehl_conv **out)
   if (!c)
     return EHL_ENOMEM;
   c->n = n;
-  c->m = fast_size(2 * n - 1);
+  c->m = fast_size(n > 1 ? 2 * n - 2 : 1);
   if (c->m > (size_t)INT_MAX) {
     status = EHL_EINVAL;
     goto fail;

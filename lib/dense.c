@@ -25,7 +25,7 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
 {
   size_t n = s->n, N = n + 1;
   const double *h = s->hj;
-  double pL, pR, dL, dR, w = s->dx / s->load;
+  double pL, pR, dL, dR;
   int thick = s->conv != NULL;
 
   ehl_film(s, u, u[n], s->deltaj, s->hj);
@@ -48,6 +48,11 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
         row[m] += Fh[k]; /* dh/dp = +I (W) */
         continue;
       }
+      if (s->iu) { /* clustered: the remapped coefficients (grid.c) */
+        for (size_t j = 0; j < n; j++)
+          row[j] -= Fh[k] * ehl_kernel_entry(s, m, j);
+        continue;
+      }
       /* dh_m/dp_j = -K[|m - j|] for every j (E): split at j = m so the
        * inner loops have no branch */
       for (size_t j = 0; j < m; j++)
@@ -57,7 +62,7 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
     }
   }
   for (size_t j = 0; j < n; j++) /* load row: trapezoid weights / load */
-    J[n * N + j] = (j == 0 || j == n - 1 ? 0.5 : 1.0) * w;
+    J[n * N + j] = s->wcell[j] / s->load;
 }
 
 /* Row weights that make F relative, as in ehl_relative_residual: far-field
@@ -74,7 +79,7 @@ static void row_weights(ehl_solver *s, const double *u, double *w)
     ehl_face_terms(s, u, s->h, i, &pois, &cou);
     mag = fabs(pois) + fabs(cou);
     if (i >= 1)
-      w[i] = s->Lambda * s->dx / fmax(mag + prev, 1e-300);
+      w[i] = s->Lambda * s->wcell[i] / fmax(mag + prev, 1e-300);
     prev = mag;
   }
   w[0] = w[n - 1] = 1.0 / pmax;

@@ -169,6 +169,8 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   automatic = o.n == 0;
   n = automatic ? starting_size(&o, Lambda) : o.n;
   levels = n / 4 >= 16 ? 3 : 2; /* every level has >= 16 points */
+  if (o.grid_ref_n == 0) /* one node pattern for the whole refinement */
+    o.grid_ref_n = n >> (levels - 1);
 
   /* coarsest first: each finer grid starts from the coarser solution.  A
    * coarse level that does not converge (too few points for the boundary

@@ -13,7 +13,7 @@
  * ln k - sum_{m even} 2 / (m (m+1) (m+2)) k^-m (lib/influence.c: switch
  * at k = 5, nine terms, K within a few ulp for all k).
  * The Toeplitz product is evaluated by a zero-padded real FFT of length
- * m = smallest 2^a 3^b 5^c >= 2n - 1 (no wrap-around), and by a direct
+ * m = smallest 2^a 3^b 5^c >= 2n - 2 (no wrap-around: convolution.c), and by a direct
  * O(n^2) sum kept as the reference. */
 #ifndef EHL_KERNEL_H
 #define EHL_KERNEL_H

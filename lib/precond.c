@@ -40,6 +40,7 @@ void ehl_precond_free(ehl_precond *pc)
   free(pc->ab);
   free(pc->ipiv);
   free(pc->col_c);
+  free(pc->kband);
   memset(pc, 0, sizeof *pc);
 }
 
@@ -60,24 +61,25 @@ void ehl_row_derivatives(const ehl_solver *s, const double *p,
                          const double *h, size_t i, double Fp[3],
                          double Fh[4])
 {
-  double dx = s->dx, Lam = s->Lambda, scale = 1.0 / (Lam * dx);
+  double dxR = s->dxf[i], dxL = s->dxf[i - 1], Lam = s->Lambda;
+  double scale = 1.0 / (Lam * s->wcell[i]);
   double a[3], b[3], gR, gL, H3R, H3L;
-  gR = (p[i + 1] - p[i]) / dx;
-  gL = (p[i] - p[i - 1]) / dx;
+  gR = (p[i + 1] - p[i]) / dxR;
+  gL = (p[i] - p[i - 1]) / dxL;
   H3R = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
   H3L = 0.5 * (h[i - 1] * h[i - 1] * h[i - 1] + h[i] * h[i] * h[i]);
   /* Poiseuille part: direct p dependence (tridiagonal) */
-  Fp[0] = H3L / dx * scale;
-  Fp[1] = -(H3R + H3L) / dx * scale;
-  Fp[2] = H3R / dx * scale;
+  Fp[0] = H3L / dxL * scale;
+  Fp[1] = -(H3R / dxR + H3L / dxL) * scale;
+  Fp[2] = H3R / dxR * scale;
   /* ... and through h^3 */
   Fh[0] = 0.0;
   Fh[3] = 1.5 * h[i + 1] * h[i + 1] * gR * scale;
   Fh[2] = 1.5 * h[i] * h[i] * (gR - gL) * scale;
   Fh[1] = -1.5 * h[i - 1] * h[i - 1] * gL * scale;
   /* Couette part: -Lambda (hc_i - hc_{i-1}) scale */
-  ehl_face_weights(s->opt.scheme, i, a);
-  ehl_face_weights(s->opt.scheme, i - 1, b);
+  ehl_face_weights(s, i, a);
+  ehl_face_weights(s, i - 1, b);
   for (int k = 0; k < 3; k++) {
     Fh[1 + k] -= Lam * a[k] * scale; /* face i touches nodes i-1..i+1 */
     Fh[k] += Lam * b[k] * scale;     /* face i-1 touches i-2..i      */
@@ -86,12 +88,21 @@ void ehl_row_derivatives(const ehl_solver *s, const double *p,
     Fh[0] = 0.0; /* node i-2 does not exist (its weight is zero) */
 }
 
+/* The load row of J applied to v: trapezoid weights / load. */
+static double load_row(const ehl_solver *s, const double *v)
+{
+  double sum = 0.0;
+  for (size_t i = 0; i < s->n; i++)
+    sum += s->wcell[i] * v[i];
+  return sum / s->load;
+}
+
 int ehl_precond_setup(ehl_solver *s, const double *u)
 {
   ehl_precond *pc = &s->pc;
   size_t n = s->n;
   const double *p = u;
-  double dx = s->dx, Lam = s->Lambda;
+  double Lam = s->Lambda;
   int band = pc->ku - 1, thick = s->conv != NULL;
   lapack_int info;
 
@@ -100,6 +111,20 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
     s->hj_valid = 1;
   }
   const double *h = s->hj;
+  if (thick && s->iu && !pc->kband) {
+    /* the clustered grid's near-field coefficients depend on the grid
+     * alone: computed once (each is a sum over a hat's uniform points) */
+    size_t w = 2 * (size_t)band + 1;
+    pc->kband = calloc(n * w, sizeof(double));
+    if (!pc->kband)
+      return -1;
+    for (size_t m = 0; m < n; m++)
+      for (size_t q = 0; q < w; q++) {
+        long j = (long)m - band + (long)q;
+        if (j >= 0 && j < (long)n)
+          pc->kband[m * w + q] = ehl_kernel_entry(s, m, (size_t)j);
+      }
+  }
   memset(pc->ab, 0, sizeof(double) * (size_t)pc->ldab * n);
   memset(pc->col_c, 0, sizeof(double) * n);
   add_entry(pc, n, 0, 0, 1.0);
@@ -131,7 +156,10 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
       long jlo = m - band > 0 ? m - band : 0;
       long jhi = m + band < (long)n - 1 ? m + band : (long)n - 1;
       for (long j = jlo; j <= jhi; j++)
-        *band_at(pc, i, (size_t)j) -= Fh[k] * s->K[labs(m - j)];
+        *band_at(pc, i, (size_t)j) -=
+            Fh[k] * (pc->kband ? pc->kband[(size_t)m * (2 * band + 1) +
+                                           (size_t)(j - m + band)]
+                               : s->K[labs(m - j)]);
     }
   }
   /* the _work variants skip LAPACKE's NaN scan of the whole band, which
@@ -147,10 +175,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
                              pc->ku, 1, pc->ab, pc->ldab, pc->ipiv, pc->col_c,
                              (lapack_int)n);
   /* Schur pivot of the load row: w . A^{-1} b / load */
-  double sum = 0.5 * (pc->col_c[0] + pc->col_c[n - 1]);
-  for (size_t i = 1; i + 1 < n; i++)
-    sum += pc->col_c[i];
-  pc->schur = sum * dx / s->load;
+  pc->schur = load_row(s, pc->col_c);
   pc->factored = info == 0 && pc->schur != 0 && isfinite(pc->schur);
   s->pc_setups++;
   return pc->factored ? 0 : 1;
@@ -166,10 +191,7 @@ int ehl_precond_solve(ehl_solver *s, double *v)
   if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
                           1, pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
     return -1;
-  wz = 0.5 * (v[0] + v[n - 1]);
-  for (size_t i = 1; i + 1 < n; i++)
-    wz += v[i];
-  wz *= s->dx / s->load;
+  wz = load_row(s, v);
   yc = (wz - rc) / pc->schur;
   for (size_t i = 0; i < n; i++)
     v[i] -= pc->col_c[i] * yc;

@@ -2,16 +2,18 @@
  * (W), load (L); its exact Jacobian-vector product; the integrals of
  * FORMULATION.md section 3.
  *
- * Unknowns u = (p_0 .. p_{n-1}, c) on a uniform grid.  The flux through
- * face i (between nodes i and i+1) is
+ * Unknowns u = (p_0 .. p_{n-1}, c) on the nodes x_i (uniform, or
+ * clustered: grid.c), face widths dx_i = x_{i+1} - x_i and cell widths
+ * w_i = (dx_{i-1} + dx_i) / 2.  The flux through face i (between nodes i
+ * and i+1) is
  *
- *     Q_i = H3_i (p_{i+1} - p_i) / dx - Lambda hc_i,
+ *     Q_i = H3_i (p_{i+1} - p_i) / dx_i - Lambda hc_i,
  *     H3_i = (h_i^3 + h_{i+1}^3) / 2,   hc_i = Couette face value,
  *
  * and the residual rows are
  *
  *     F_0 = p_0 - p_L,  F_{n-1} = p_{n-1} - p_R          (far field)
- *     F_i = (Q_i - Q_{i-1}) / (Lambda dx),  0 < i < n-1   (R)
+ *     F_i = (Q_i - Q_{i-1}) / (Lambda w_i),  0 < i < n-1  (R)
  *     F_n = (Int p dx - load) / load                      (L)
  *
  * Far field (opts.farfield): beyond the domain h ~ x^2, so the first
@@ -26,8 +28,9 @@
 
 #include "solver_impl.h"
 
-void ehl_face_weights(ehl_scheme scheme, size_t i, double a[3])
+void ehl_face_weights(const ehl_solver *s, size_t i, double a[3])
 {
+  ehl_scheme scheme = s->opt.scheme;
   a[0] = 0.0;
   a[1] = 0.5; /* central; also the first face, which has one upstream node */
   a[2] = 0.5;
@@ -35,9 +38,12 @@ void ehl_face_weights(ehl_scheme scheme, size_t i, double a[3])
     a[1] = 1.0;
     a[2] = 0.0;
   } else if (scheme == EHL_UPWIND2 && i >= 1) {
-    /* linear extrapolation from upstream: (3 h_i - h_{i-1}) / 2 */
-    a[0] = -0.5;
-    a[1] = 1.5;
+    /* linear extrapolation from upstream to the face's midpoint:
+     * h_i + (h_i - h_{i-1}) r, r = dx_i / (2 dx_{i-1}); (3 h_i - h_{i-1}) / 2
+     * on the uniform grid */
+    double r = s->iu ? 0.5 * s->dxf[i] / s->dxf[i - 1] : 0.5;
+    a[0] = -r;
+    a[1] = 1.0 + r;
     a[2] = 0.0;
   }
 }
@@ -45,7 +51,7 @@ void ehl_face_weights(ehl_scheme scheme, size_t i, double a[3])
 static double face_couette(const ehl_solver *s, const double *h, size_t i)
 {
   double a[3];
-  ehl_face_weights(s->opt.scheme, i, a);
+  ehl_face_weights(s, i, a);
   return (i >= 1 ? a[0] * h[i - 1] : 0.0) + a[1] * h[i] + a[2] * h[i + 1];
 }
 
@@ -121,12 +127,19 @@ static double tail_load(const ehl_solver *s, double Lambda)
   return Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
 }
 
+/* Trapezoid rule: the exact integral of the piecewise-linear pressure. */
 static double load_integral(const ehl_solver *s, const double *p)
 {
-  double sum = 0.5 * (p[0] + p[s->n - 1]);
-  for (size_t i = 1; i + 1 < s->n; i++)
-    sum += p[i];
-  return sum * s->dx;
+  double sum = 0.0;
+  if (!s->iu) {
+    sum = 0.5 * (p[0] + p[s->n - 1]);
+    for (size_t i = 1; i + 1 < s->n; i++)
+      sum += p[i];
+    return sum * s->dx;
+  }
+  for (size_t i = 0; i < s->n; i++)
+    sum += s->wcell[i] * p[i];
+  return sum;
 }
 
 void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
@@ -134,7 +147,7 @@ void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
 {
   size_t n = s->n;
   if (s->conv) {
-    ehl_conv_apply(s->conv, p, delta);
+    ehl_deflection(s, p, delta);
     if (s->opt.farfield)
       for (size_t i = 0; i < n; i++)
         delta[i] += s->Lambda * s->tail_shape[i];
@@ -150,7 +163,7 @@ void ehl_face_terms(const ehl_solver *s, const double *p, const double *h,
                     size_t i, double *poiseuille, double *couette)
 {
   double H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
-  *poiseuille = H3 * (p[i + 1] - p[i]) / s->dx;
+  *poiseuille = H3 * (p[i + 1] - p[i]) / s->dxf[i];
   *couette = s->Lambda * face_couette(s, h, i);
 }
 
@@ -166,7 +179,7 @@ int ehl_residual(ehl_solver *s, const double *u, double *F)
 {
   size_t n = s->n;
   const double *p = u;
-  double pL, pR, Qprev, scale = 1.0 / (s->Lambda * s->dx);
+  double pL, pR, Qprev;
   ehl_film(s, p, u[n], s->delta, s->h);
   for (size_t i = 0; i < n; i++)
     if (!(s->h[i] > 0))
@@ -177,7 +190,8 @@ int ehl_residual(ehl_solver *s, const double *u, double *F)
   Qprev = face_flux(s, p, s->h, 0);
   for (size_t i = 1; i + 1 < n; i++) {
     double Q = face_flux(s, p, s->h, i);
-    F[i] = (Q - Qprev) * scale - (s->source ? s->source[i] : 0.0);
+    F[i] = (Q - Qprev) / (s->Lambda * s->wcell[i]) -
+           (s->source ? s->source[i] : 0.0);
     Qprev = Q;
   }
   F[n] = (load_integral(s, p) + tail_load(s, s->Lambda) - s->load) / s->load;
@@ -189,14 +203,14 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
 {
   size_t n = s->n;
   const double *p = u, *h = s->hj;
-  double *dh = s->dh, scale = 1.0 / (s->Lambda * s->dx), dQprev = 0.0;
+  double *dh = s->dh, dQprev = 0.0;
   if (!s->hj_valid) {
     ehl_film(s, p, u[n], s->deltaj, s->hj);
     s->hj_valid = 1;
   }
   /* dh = -dc - d(delta) */
   if (s->conv) {
-    ehl_conv_apply(s->conv, v, s->dtmp);
+    ehl_deflection(s, v, s->dtmp);
     for (size_t i = 0; i < n; i++)
       dh[i] = -v[n] - s->dtmp[i];
   } else {
@@ -213,12 +227,12 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
     double a[3], H3, dH3, g, dQ, dhc;
     H3 = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
     dH3 = 1.5 * (h[i] * h[i] * dh[i] + h[i + 1] * h[i + 1] * dh[i + 1]);
-    g = (p[i + 1] - p[i]) / s->dx;
-    ehl_face_weights(s->opt.scheme, i, a);
+    g = (p[i + 1] - p[i]) / s->dxf[i];
+    ehl_face_weights(s, i, a);
     dhc = (i >= 1 ? a[0] * dh[i - 1] : 0.0) + a[1] * dh[i] + a[2] * dh[i + 1];
-    dQ = dH3 * g + H3 * (v[i + 1] - v[i]) / s->dx - s->Lambda * dhc;
+    dQ = dH3 * g + H3 * (v[i + 1] - v[i]) / s->dxf[i] - s->Lambda * dhc;
     if (i >= 1)
-      Jv[i] = (dQ - dQprev) * scale;
+      Jv[i] = (dQ - dQprev) / (s->Lambda * s->wcell[i]);
     dQprev = dQ;
   }
   Jv[n] = load_integral(s, v) / s->load;
@@ -245,7 +259,7 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
     Q = pois - cou;
     mag = fabs(pois) + fabs(cou);
     if (i >= 1) {
-      double src = s->source ? s->source[i] * s->Lambda * s->dx : 0.0;
+      double src = s->source ? s->source[i] * s->Lambda * s->wcell[i] : 0.0;
       worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag));
     }
     prev_Q = Q;
@@ -256,31 +270,52 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
   return isfinite(worst) ? worst : INFINITY;
 }
 
+/* The parabola through (x_{i-1..i+1}, f) as f[i] + b t + a t^2, t = x - x_i. */
+static void parabola(const double *x, const double *f, size_t i, double *a,
+                     double *b)
+{
+  double hl = x[i] - x[i - 1], hr = x[i + 1] - x[i];
+  double sl = (f[i] - f[i - 1]) / hl, sr = (f[i + 1] - f[i]) / hr;
+  *a = (sr - sl) / (hl + hr);
+  *b = (sr * hl + sl * hr) / (hl + hr);
+}
+
 /* Vertex of the parabola through (x_{i-1..i+1}, f); returns f there. */
 static double parabola_vertex(const double *x, const double *f, size_t i,
-                              double dx, double *xv)
+                              double *xv)
 {
-  double a = 0.5 * (f[i + 1] - 2 * f[i] + f[i - 1]) / (dx * dx);
-  double b = 0.5 * (f[i + 1] - f[i - 1]) / dx;
-  double t = a != 0 ? -b / (2 * a) : 0.0;
-  if (fabs(t) > dx)
+  double a, b, t;
+  parabola(x, f, i, &a, &b);
+  t = a != 0 ? -b / (2 * a) : 0.0;
+  if (t < x[i - 1] - x[i] || t > x[i + 1] - x[i])
     t = 0.0;
   *xv = x[i] + t;
   return f[i] + b * t + a * t * t;
 }
 
+/* Index of the node nearest x0, in [1, n-2]. */
+static size_t nearest_node(const ehl_solver *s, double x0)
+{
+  size_t lo = 0, hi = s->n - 1;
+  while (hi - lo > 1) { /* x[lo] <= x0 < x[hi] */
+    size_t mid = lo + (hi - lo) / 2;
+    if (s->x[mid] <= x0)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  if (x0 - s->x[lo] > s->x[hi] - x0)
+    lo = hi;
+  return lo < 1 ? 1 : lo > s->n - 2 ? s->n - 2 : lo;
+}
+
 /* Quadratic interpolation of f at x0 from the nearest three nodes. */
 static double interp_at(const ehl_solver *s, const double *f, double x0)
 {
-  double t = (x0 - s->x_min) / s->dx;
-  size_t i = (size_t)floor(t + 0.5);
-  if (i < 1)
-    i = 1;
-  if (i > s->n - 2)
-    i = s->n - 2;
-  t -= (double)i;
-  return f[i] + 0.5 * t * (f[i + 1] - f[i - 1]) +
-         0.5 * t * t * (f[i + 1] - 2 * f[i] + f[i - 1]);
+  size_t i = nearest_node(s, x0);
+  double a, b, t = x0 - s->x[i];
+  parabola(s->x, f, i, &a, &b);
+  return f[i] + b * t + a * t * t;
 }
 
 /* The tails of A, B and E beyond distance X (FORMULATION.md sec. 4): in
@@ -326,18 +361,21 @@ static void far_tails(const ehl_solver *s, double c, double hs, double X,
  * side (no contact layer, e.g. large Lambda). */
 static double inlet_width(const ehl_solver *s, const double *p)
 {
-  double t = (-1.0 - s->x_min) / s->dx, half;
-  size_t i = (size_t)floor(t);
-  if (s->x_min >= -1.0 || i + 1 >= s->n)
+  double t, half;
+  size_t i;
+  if (s->x_min >= -1.0 || s->x_max <= -1.0)
     return NAN;
-  t -= (double)i;
+  i = nearest_node(s, -1.0);
+  if (s->x[i] > -1.0)
+    i--; /* x[i] <= -1 < x[i + 1] */
+  t = (-1.0 - s->x[i]) / s->dxf[i];
   half = 0.5 * ((1 - t) * p[i] + t * p[i + 1]);
   if (!(half > 0))
     return NAN;
   for (; i > 0; i--)
     if (p[i - 1] <= half && p[i] > half) {
       double w = (p[i] - half) / (p[i] - p[i - 1]);
-      return -1.0 - (s->x[i] - w * s->dx);
+      return -1.0 - (s->x[i] - w * s->dxf[i - 1]);
     }
   return NAN;
 }
@@ -346,11 +384,11 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
 {
   size_t n = s->n, imin = 1, imax = 1;
   const double *p = u, *x = s->x;
-  double *h = s->h, A = 0, B = 0, E = 0, Lam = s->Lambda, dx = s->dx;
+  double *h = s->h, A = 0, B = 0, E = 0, Lam = s->Lambda;
   double XL = -s->x_min, XR = s->x_max, Qmin = INFINITY, Qmax = -INFINITY;
   ehl_film(s, p, u[n], s->delta, h);
   for (size_t i = 0; i + 1 < n; i++) {
-    double Q = face_flux(s, p, h, i);
+    double Q = face_flux(s, p, h, i), dx = s->dxf[i];
     A += 0.5 * (h[i] + h[i + 1]) * (p[i + 1] - p[i]);
     B += 0.5 * dx * Lam * (1 / h[i] + 1 / h[i + 1]);
     E += dx * (x[i] * (2 * p[i] + p[i + 1]) + x[i + 1] * (p[i] + 2 * p[i + 1])) /
@@ -383,8 +421,8 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->A.value = A;
   res->B.value = B;
   res->E.value = E;
-  res->h_min.value = parabola_vertex(x, h, imin, dx, &res->x_h_min.value);
-  res->p_max.value = parabola_vertex(x, p, imax, dx, &res->x_p_max.value);
+  res->h_min.value = parabola_vertex(x, h, imin, &res->x_h_min.value);
+  res->p_max.value = parabola_vertex(x, p, imax, &res->x_p_max.value);
   res->h0.value = interp_at(s, h, 0.0);
   /* the thin film falls monotonically across the contact: no outlet
    * constriction, and its minimum does not converge with n */
@@ -395,5 +433,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->flux_error = (Qmax - Qmin) / fmax(fabs(Qmax), fabs(Qmin));
   res->x_min = s->x_min;
   res->x_max = s->x_max;
-  res->n = n;
+  res->n = s->iu ? s->nu - 1 : n;
+  res->nodes = n;
+  res->dx_min = s->dx;
 }

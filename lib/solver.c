@@ -86,7 +86,7 @@ static void kin_errhandler(int error_code, const char *module,
 /* The horizontal length max(1, sqrt|c|), with c estimated from the
  * large-Lambda laws of FORMULATION.md sec. 4 (they overestimate |c| below
  * Lambda ~ 10, where the length is 1 anyway). */
-static double horizontal_length(ehl_substrate sub, double Lambda)
+double ehl_horizontal_length(ehl_substrate sub, double Lambda)
 {
   double c = sub == EHL_THICK ? pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3)
                               : pow(M_PI / 128, 2.0 / 7) * pow(Lambda, 4.0 / 7);
@@ -109,7 +109,7 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
              : Lambda < 0.05         ? 8
              : Lambda < 0.5          ? 16
                                      : 32;
-  return f * horizontal_length(o->substrate, Lambda);
+  return f * ehl_horizontal_length(o->substrate, Lambda);
 }
 
 static int options_valid(const ehl_options *o)
@@ -123,6 +123,7 @@ static int options_valid(const ehl_options *o)
          o->krylov_dim <= 1000 && o->precond_band >= -1 &&
          o->precond_band <= 1000 &&
          (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
+         (o->grid == EHL_GRID_UNIFORM || o->grid == EHL_GRID_CLUSTERED) &&
          (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
           o->scheme == EHL_UPWIND1);
 }
@@ -157,7 +158,6 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
   if (!s)
     return EHL_ENOMEM;
   s->opt = o;
-  n = s->n = o.n;
   thick = o.substrate == EHL_THICK;
   s->load = thick ? M_PI / 2 : 4.0 / 3;
   if (o.x_min == 0 && o.x_max == 0) {
@@ -168,8 +168,28 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
     s->x_min = o.x_min;
     s->x_max = o.x_max;
   }
-  s->dx = (s->x_max - s->x_min) / (double)(n - 1);
   s->Lambda = Lambda_hint;
+  if (o.grid == EHL_GRID_CLUSTERED) {
+    /* nodes on a uniform grid of n intervals (grid.c) */
+    s->nu = o.n + 1;
+    s->dx = (s->x_max - s->x_min) / (double)o.n;
+    ehl_grid_spec g = {Lambda_hint,
+                       ehl_horizontal_length(o.substrate, Lambda_hint),
+                       !thick,
+                       s->x_min,
+                       s->x_max,
+                       o.n,
+                       o.grid_ref_n ? o.grid_ref_n : o.n / 4};
+    n = s->n = ehl_grid_cluster(&g, NULL);
+    s->iu = malloc(n * sizeof(size_t));
+    s->pu = malloc(s->nu * sizeof(double));
+    CHECK(s->iu && s->pu, EHL_ENOMEM, "cannot allocate a %zu-point grid",
+          s->nu);
+    ehl_grid_cluster(&g, s->iu);
+  } else {
+    n = s->n = s->nu = o.n;
+    s->dx = (s->x_max - s->x_min) / (double)(n - 1);
+  }
 
   s->x = malloc(n * sizeof(double));
   s->x2 = malloc(n * sizeof(double));
@@ -180,19 +200,29 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
   s->hj = malloc(n * sizeof(double));
   s->dh = malloc(n * sizeof(double));
   s->dtmp = malloc(n * sizeof(double));
+  s->dxf = malloc(n * sizeof(double));
+  s->wcell = malloc(n * sizeof(double));
   CHECK(s->x && s->x2 && s->tail_shape && s->delta && s->h && s->deltaj &&
-            s->hj && s->dh && s->dtmp,
+            s->hj && s->dh && s->dtmp && s->dxf && s->wcell,
         EHL_ENOMEM, "cannot allocate %zu-point grid", n);
-  for (size_t i = 0; i < n; i++) {
-    s->x[i] = s->x_min + (double)i * s->dx;
-    s->x2[i] = s->x[i] * s->x[i];
-  }
+  for (size_t i = 0; i < n; i++)
+    s->x[i] = s->x_min + (double)(s->iu ? s->iu[i] : i) * s->dx;
   s->x[n - 1] = s->x_max;
+  for (size_t i = 0; i < n; i++) {
+    s->x2[i] = s->x[i] * s->x[i];
+    /* the uniform grid keeps dx itself: no rounding of differences */
+    s->dxf[i] = i + 1 >= n ? 0.0 : s->iu ? s->x[i + 1] - s->x[i] : s->dx;
+  }
+  for (size_t i = 0; i < n; i++)
+    s->wcell[i] = 0.5 * ((i > 0 ? s->dxf[i - 1] : 0.0) + s->dxf[i]);
+  if (!s->iu)
+    for (size_t i = 1; i + 1 < n; i++)
+      s->wcell[i] = s->dx;
   ehl_tail_shape(n, s->x, s->x_min, s->x_max, s->tail_shape);
 
   if (thick) {
-    rc = ehl_conv_create(n, s->dx, o.fftw_flags, &s->conv);
-    CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", n);
+    rc = ehl_conv_create(s->nu, s->dx, o.fftw_flags, &s->conv);
+    CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", s->nu);
     s->K = ehl_conv_coefficients(s->conv);
   }
   rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
@@ -270,6 +300,10 @@ void ehl_solver_free(ehl_solver *s)
   free(s->hj);
   free(s->dh);
   free(s->dtmp);
+  free(s->iu);
+  free(s->pu);
+  free(s->dxf);
+  free(s->wcell);
   free(s->source);
   free(s);
 }
@@ -295,7 +329,7 @@ static int set_scaling(ehl_solver *s)
     ehl_face_terms(s, u, h, i, &pois, &cou);
     mag = fabs(pois) + fabs(cou);
     if (i >= 1)
-      fs[i] = s->Lambda * s->dx / (mag + prev);
+      fs[i] = s->Lambda * s->wcell[i] / (mag + prev);
     prev = mag;
   }
   fs[0] = fs[n - 1] = 1.0 / pmax;
@@ -356,7 +390,8 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
     res->residual = isfinite(resid) ? resid : 1.0; /* 1: undefined */
     res->newton_iterations = (int)nni;
     res->krylov_iterations = (int)nli;
-    res->n = s->n;
+    res->n = s->iu ? s->nu - 1 : s->n;
+    res->nodes = s->n;
     res->wall_s = now_s() - t0;
     ehl_fail(s, rc,
              "no convergence at Lambda = %g on n = %zu: residual %.2e > %.1e "

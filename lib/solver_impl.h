@@ -20,13 +20,22 @@ typedef struct {
   int *ipiv;
   double *col_c;      /* A^{-1} (dF/dc) for the bordered solve       */
   double schur;       /* w . A^{-1} (dF/dc): the bordered pivot      */
+  double *kband;      /* clustered thick: K(m, m - band .. m + band) */
   int factored;
 } ehl_precond;
 
 struct ehl_solver {
   ehl_options opt;
-  size_t n;            /* grid points; unknowns are p[0..n-1] and c   */
-  double x_min, x_max, dx;
+  size_t n;            /* nodes; unknowns are p[0..n-1] and c         */
+  double x_min, x_max;
+  double dx;           /* spacing of the uniform (convolution) grid   */
+  size_t nu;           /* points of the uniform grid                  */
+  size_t *iu;          /* clustered: node i is uniform point iu[i];
+                          NULL for the uniform grid (iu[i] = i)       */
+  double *pu;          /* clustered: nu work values for the remap     */
+  double *dxf;         /* face widths x[i+1] - x[i], n - 1            */
+  double *wcell;       /* cell widths (x[i+1] - x[i-1]) / 2; the ends
+                          get half cells (trapezoid weights of (L))  */
   double load;         /* pi/2 (thick) or 4/3 (thin), eq. L           */
   double *x;           /* nodes                                        */
   double *x2;          /* x^2                                          */
@@ -92,7 +101,7 @@ void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
               double *h);
 /* Couette face weights: face i (between nodes i and i+1) carries
  * Lambda * (a[0] h[i-1] + a[1] h[i] + a[2] h[i+1]). */
-void ehl_face_weights(ehl_scheme scheme, size_t i, double a[3]);
+void ehl_face_weights(const ehl_solver *s, size_t i, double a[3]);
 /* The two parts of the flux through face i: h^3 p' and Lambda hc. */
 void ehl_face_terms(const ehl_solver *s, const double *p, const double *h,
                     size_t i, double *poiseuille, double *couette);
@@ -108,6 +117,25 @@ int ehl_solver_set_source(ehl_solver *s, const double *source);
 /* Tests only: the state vector (n + 1 values: p, c), to read or to write a
  * starting state (the next ehl_solve starts from it). */
 double *ehl_solver_state(ehl_solver *s);
+
+/* grid.c: the clustered nodes as indices iu[0..count-1] into a uniform
+ * grid of N intervals on [x_min, x_max] (iu NULL: count only), with the
+ * level caps of the reference grid of N_ref intervals. */
+typedef struct {
+  double Lambda;        /* the grid's target Lambda                  */
+  double Lh;            /* horizontal length max(1, sqrt|c|)         */
+  int thin;             /* Winkler: layers ~ Lambda^(1/2)            */
+  double x_min, x_max;
+  size_t N, N_ref;
+} ehl_grid_spec;
+size_t ehl_grid_cluster(const ehl_grid_spec *g, size_t *iu);
+/* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
+double ehl_horizontal_length(ehl_substrate sub, double Lambda);
+/* delta = K p at the nodes (thick): the FFT convolution, through the exact
+ * remap to the uniform grid for the clustered grid. */
+void ehl_deflection(ehl_solver *s, const double *p, double *delta);
+/* d delta_m / d p_j (thick). */
+double ehl_kernel_entry(const ehl_solver *s, size_t m, size_t j);
 
 /* precond.c */
 int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick);

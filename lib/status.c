@@ -56,6 +56,8 @@ void ehl_options_default(ehl_options *opts)
   opts->tol = 1e-6;
   opts->method = EHL_NEWTON_KRYLOV;
   opts->scheme = EHL_UPWIND2;
+  opts->grid = EHL_GRID_UNIFORM;
+  opts->grid_ref_n = 0;
   opts->farfield = 1;
   opts->rtol = 1e-10;
   opts->max_newton = 30;

@@ -24,6 +24,8 @@ int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,
   else
     ehl_options_default(&o);
   memset(rows, 0, (size_t)levels * sizeof *rows);
+  if (o.grid_ref_n == 0) /* the clustered grids: one node pattern */
+    o.grid_ref_n = n0;
   for (int k = 0; k < levels; k++) {
     ehl_solver *s = NULL;
     o.n = n0 << k;

@@ -160,7 +160,13 @@ ok $rc "--profile: exit $rc, want 0"
 [ "$(head -n 1 "$tmp/prof/out.csv" 2>/dev/null)" = "x,p,h,delta" ]
 ok $? "profile header is x,p,h,delta"
 rows=$(awk 'END { print NR - 1 }' "$tmp/prof/out.csv" 2>/dev/null)
-ok_if "profile has $rows data rows, want n = 512" [ "$rows" = 512 ]
+nodes=$(sed -n 's/^ *"nodes": *\([0-9]*\),*$/\1/p' "$tmp/prof.out")
+ok_if "profile has $rows data rows, want the JSON's nodes = $nodes (< n)" \
+  [ "${nodes:-0}" -gt 0 -a "$rows" = "${nodes:-x}" -a "${nodes:-0}" -lt 512 ]
+run profu --lambda 1 --n 512 --grid uniform --profile "$tmp/u.csv"
+rows=$(awk 'END { print NR - 1 }' "$tmp/u.csv" 2>/dev/null)
+ok_if "--grid uniform profile has $rows data rows, want n = 512" \
+  [ "$rows" = 512 ]
 awk -F, 'NR > 1 && (NF != 4 || $0 !~ /^[-+0-9.eE,]+$/) { bad++ }
          END { exit bad ? 1 : 0 }' "$tmp/prof/out.csv" 2>/dev/null
 ok $? "every profile row is four finite numbers"

@@ -5,6 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <float.h>
+#include <lapacke.h>
+
+#include "jacobian.h"
 #include "solver_impl.h"
 #include "tap.h"
 
@@ -101,7 +105,12 @@ static double randu(unsigned *state)
 }
 
 /* ||F(u + e v) - F(u) - e J v|| must fall like e^2: ratio 4 per halving. */
-static void taylor_test(ehl_substrate sub, double Lambda)
+static const char *grid_name(ehl_grid g)
+{
+  return g == EHL_GRID_CLUSTERED ? "clustered" : "uniform";
+}
+
+static void taylor_test(ehl_substrate sub, double Lambda, ehl_grid grid)
 {
   ehl_options o;
   ehl_solver *s;
@@ -111,8 +120,10 @@ static void taylor_test(ehl_substrate sub, double Lambda)
   ehl_options_default(&o);
   o.substrate = sub;
   o.n = n;
+  o.grid = grid;
   ehl_solver_create(&o, Lambda, &s);
   ehl_solve_continuation(s, Lambda, 0.0, &r);
+  n = ehl_solver_size(s);
   double *u = malloc((n + 1) * sizeof(double)), *v = malloc((n + 1) * sizeof(double));
   double *F0 = malloc((n + 1) * sizeof(double)), *F1 = malloc((n + 1) * sizeof(double));
   double *Jv = malloc((n + 1) * sizeof(double)), rem[8], best = 0.0;
@@ -135,13 +146,14 @@ static void taylor_test(ehl_substrate sub, double Lambda)
     if (k > 0)
       best = fmax(best, rem[k - 1] / rem[k]);
   }
-  diag("%s Lambda=%g Taylor remainders: %.2e %.2e %.2e %.2e %.2e",
-       sub == EHL_THICK ? "thick" : "thin", Lambda, rem[0], rem[1], rem[2],
-       rem[3], rem[4]);
+  diag("%s %s Lambda=%g Taylor remainders: %.2e %.2e %.2e %.2e %.2e",
+       sub == EHL_THICK ? "thick" : "thin", grid_name(grid), Lambda, rem[0],
+       rem[1], rem[2], rem[3], rem[4]);
   ok(best > 3.6 && best < 4.4 && rem[4] < rem[0] / 200,
-     "%s Lambda=%g: J*v Taylor remainder falls as e^2 (best ratio %.3f in "
-     "[3.6, 4.4]; 4 halvings cut it by %.1e < 1/200)",
-     sub == EHL_THICK ? "thick" : "thin", Lambda, best, rem[4] / rem[0]);
+     "%s %s grid (%zu nodes) Lambda=%g: J*v Taylor remainder falls as e^2 "
+     "(best ratio %.3f in [3.6, 4.4]; 4 halvings cut it by %.1e < 1/200)",
+     sub == EHL_THICK ? "thick" : "thin", grid_name(grid), n, Lambda, best,
+     rem[4] / rem[0]);
   free(u);
   free(v);
   free(F0);
@@ -152,25 +164,29 @@ static void taylor_test(ehl_substrate sub, double Lambda)
 
 /* With a band that covers the whole kernel (thick) or with the local kernel
  * (thin) the preconditioner is the exact Jacobian: P^{-1} J v = v. */
-static void precond_exact(ehl_substrate sub)
+static void precond_exact(ehl_substrate sub, ehl_grid grid, double Lambda)
 {
   ehl_options o;
   ehl_solver *s;
   ehl_result r;
-  size_t n = 128;
+  size_t n = grid == EHL_GRID_CLUSTERED ? 512 : 128;
   unsigned seed = 77;
   int rc;
   ehl_options_default(&o);
   o.substrate = sub;
   o.n = n;
+  o.grid = grid;
   o.x_min = -3;
   o.x_max = 3;
   o.precond_band = (int)n;
-  ehl_solver_create(&o, 0.7, &s);
-  rc = ehl_solve_continuation(s, 0.7, 0.0, &r);
-  ok(rc == EHL_SUCCESS, "%s n=%zu: solve for the preconditioner test",
-     sub == EHL_THICK ? "thick" : "thin", n);
-  double *u = ehl_solver_state(s), v[129], Jv[129], err = 0.0, vmax = 0.0;
+  ehl_solver_create(&o, Lambda, &s);
+  rc = ehl_solve_continuation(s, Lambda, 0.0, &r);
+  n = ehl_solver_size(s);
+  ok(rc == EHL_SUCCESS, "%s %s n=%zu: solve for the preconditioner test",
+     sub == EHL_THICK ? "thick" : "thin", grid_name(grid), n);
+  double *u = ehl_solver_state(s), err = 0.0, vmax = 0.0;
+  double *v = malloc((n + 1) * sizeof(double));
+  double *Jv = malloc((n + 1) * sizeof(double));
   for (size_t i = 0; i <= n; i++)
     v[i] = randu(&seed);
   s->hj_valid = 0;
@@ -181,21 +197,67 @@ static void precond_exact(ehl_substrate sub)
     err = fmax(err, fabs(Jv[i] - v[i]));
     vmax = fmax(vmax, fabs(v[i]));
   }
-  ok(err <= 1e-9 * vmax,
-     "%s: full-band preconditioner inverts the exact J: |P^-1 J v - v| = "
-     "%.2e <= 1e-9 (condition number x eps)",
-     sub == EHL_THICK ? "thick" : "thin", err / vmax);
+  /* the bound: 100 eps times the condition number of J (LAPACK's 1-norm
+   * estimate from the dense LU) */
+  double kappa = INFINITY, rcond = 0.0, anorm = 0.0, dense_err = 0.0;
+  {
+    size_t N = n + 1;
+    double *J = malloc(N * N * sizeof(double));
+    lapack_int *ipiv = malloc(N * sizeof(lapack_int));
+    ehl_dense_jacobian(s, u, J);
+    /* the dense Jacobian (the --method dense baseline) times v against
+     * the FFT J*v, relative to sum |J_ij v_j| */
+    s->hj_valid = 0;
+    ehl_jtimes(s, u, v, Jv);
+    for (size_t i = 0; i < N; i++) {
+      double sum = 0.0, mag = 0.0;
+      for (size_t j = 0; j < N; j++) {
+        sum += J[i * N + j] * v[j];
+        mag += fabs(J[i * N + j] * v[j]);
+      }
+      dense_err = fmax(dense_err, fabs(sum - Jv[i]) / fmax(mag, 1e-300));
+    }
+    for (size_t j = 0; j < N; j++) {
+      double col = 0.0;
+      for (size_t i = 0; i < N; i++)
+        col += fabs(J[i * N + j]);
+      anorm = fmax(anorm, col);
+    }
+    if (LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)N, (lapack_int)N, J,
+                       (lapack_int)N, ipiv) == 0 &&
+        LAPACKE_dgecon(LAPACK_ROW_MAJOR, '1', (lapack_int)N, J, (lapack_int)N,
+                       anorm, &rcond) == 0 && rcond > 0)
+      kappa = 1 / rcond;
+    free(J);
+    free(ipiv);
+  }
+  ok(dense_err <= 2.0 * (double)(n + 1) * DBL_EPSILON,
+     "%s %s Lambda=%g: dense J v = J*v to %.1e <= 2 (n+1) eps relative to "
+     "sum |J v|", sub == EHL_THICK ? "thick" : "thin", grid_name(grid),
+     Lambda, dense_err);
+  ok(err <= 100 * DBL_EPSILON * kappa * vmax,
+     "%s %s Lambda=%g: full-band preconditioner inverts the exact J: "
+     "|P^-1 J v - v| = %.2e <= 100 eps cond(J) = %.2e",
+     sub == EHL_THICK ? "thick" : "thin", grid_name(grid), Lambda,
+     err / vmax, 100 * DBL_EPSILON * kappa);
+  free(v);
+  free(Jv);
   ehl_solver_free(s);
 }
 
 int main(void)
 {
   test_mms_residual_and_solve();
-  taylor_test(EHL_THICK, 1.0);
-  taylor_test(EHL_THICK, 0.01);
-  taylor_test(EHL_THIN, 1.0);
-  taylor_test(EHL_THIN, 100.0);
-  precond_exact(EHL_THIN);
-  precond_exact(EHL_THICK);
+  for (int g = 0; g < 2; g++) {
+    ehl_grid grid = g ? EHL_GRID_CLUSTERED : EHL_GRID_UNIFORM;
+    taylor_test(EHL_THICK, 1.0, grid);
+    taylor_test(EHL_THICK, 0.01, grid);
+    taylor_test(EHL_THIN, 1.0, grid);
+    taylor_test(EHL_THIN, 100.0, grid);
+    precond_exact(EHL_THIN, grid, 0.7);
+    precond_exact(EHL_THICK, grid, 0.7);
+  }
+  precond_exact(EHL_THICK, EHL_GRID_CLUSTERED, 1e-3);
+  precond_exact(EHL_THIN, EHL_GRID_CLUSTERED, 1e-3);
   return tap_done();
 }
