@@ -41,7 +41,7 @@ void ehl_face_weights(const ehl_solver *s, size_t i, double a[3])
     /* linear extrapolation from upstream to the face's midpoint:
      * h_i + (h_i - h_{i-1}) r, r = dx_i / (2 dx_{i-1}); (3 h_i - h_{i-1}) / 2
      * on the uniform grid */
-    double r = s->iu ? 0.5 * s->dxf[i] / s->dxf[i - 1] : 0.5;
+    double r = 0.5 * s->dxf[i] / s->dxf[i - 1]; /* exactly 1/2: uniform */
     a[0] = -r;
     a[1] = 1.0 + r;
     a[2] = 0.0;
@@ -131,12 +131,6 @@ static double tail_load(const ehl_solver *s, double Lambda)
 static double load_integral(const ehl_solver *s, const double *p)
 {
   double sum = 0.0;
-  if (!s->iu) {
-    sum = 0.5 * (p[0] + p[s->n - 1]);
-    for (size_t i = 1; i + 1 < s->n; i++)
-      sum += p[i];
-    return sum * s->dx;
-  }
   for (size_t i = 0; i < s->n; i++)
     sum += s->wcell[i] * p[i];
   return sum;
