@@ -325,6 +325,8 @@ void cli_print_json(FILE *out, const ehl_result *r, int status)
   fprintf(out, "%d", r->continuation_steps);
   json_key(&o, "convolutions");
   fprintf(out, "%ld", r->convolutions);
+  json_key(&o, "total_convolutions");
+  fprintf(out, "%ld", r->total_convolutions);
   json_number(&o, "residual", r->residual);
   json_number(&o, "observed_order", r->observed_order);
   json_number(&o, "load_error", r->load_error);

@@ -60,6 +60,9 @@ const char *ehl_version(void);
 #define EHL_LAMBDA_MAX 1e12
 #define EHL_TORQUE_MAX 1e6
 
+/** The default work budget of one call (ehl_options.max_convolutions). */
+#define EHL_DEFAULT_MAX_CONVOLUTIONS 200000L
+
 /** Substrate model. */
 typedef enum {
   EHL_THICK = 0,   /**< elastic half-space, log kernel (E), load pi/2 */
@@ -151,6 +154,15 @@ typedef struct {
                                 automatic refinement; default 1 << 19 (a
                                 thick solve there takes seconds; beyond,
                                 refinement reports EHL_EACCURACY)         */
+  long max_convolutions;   /**< work budget of one call of ehl_solve(),
+                                ehl_solve_continuation() or ehl_compute():
+                                residual evaluations plus J*v products
+                                (each one FFT convolution on the thick
+                                substrate), summed over all its grids and
+                                continuation steps.  Once it is spent the
+                                call ends with EHL_ENOCONV and says so, so
+                                that no input runs unbounded; 0 (default):
+                                EHL_DEFAULT_MAX_CONVOLUTIONS              */
   unsigned fftw_flags;     /**< FFTW planner flags; default FFTW_ESTIMATE
                                 (deterministic)                           */
   int verbose;             /**< 0 silent (default); 1 one line per Newton
@@ -200,6 +212,9 @@ typedef struct {
   long convolutions;       /**< residual evaluations plus J*v products of
                                 the finest grid's last solve (each one FFT
                                 convolution on the thick substrate)       */
+  long total_convolutions; /**< the same, over the whole call: all its
+                                grids and continuation steps (what
+                                max_convolutions bounds)                  */
   double residual;         /**< final relative residual (max norm); 1 if
                                 it is undefined (a film h <= 0)           */
   double observed_order;   /**< grid-refinement order of c (0: unknown)   */

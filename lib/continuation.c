@@ -106,8 +106,11 @@ static int cold_start_from_coarse(ehl_solver *s, double Lambda, double T,
   o.x_min = s->x_min;
   o.x_max = s->x_max;
   rc = ehl_solver_create(&o, Lambda, &coarse);
-  if (rc == EHL_SUCCESS)
+  if (rc == EHL_SUCCESS) {
+    coarse->budget = s->budget; /* one budget for the call */
     rc = ehl_solve_continuation(coarse, Lambda, T, res);
+    s->budget_hit = coarse->budget_hit;
+  }
   if (rc == EHL_SUCCESS)
     rc = ehl_solver_guess_from(s, coarse);
   if (rc == EHL_SUCCESS)
@@ -124,19 +127,19 @@ static void predict(N_Vector u, N_Vector u0, double t)
   N_VLinearSum(1.0 + t, u, -t, u0, u);
 }
 
-int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
-                           ehl_result *res)
+static int continuation(ehl_solver *s, double Lambda, double T,
+                        ehl_result *res)
 {
   N_Vector keep;
   double step = M_LN2, min_step = 0.01, t0 = now_s();
   int rc, steps = 0;
   long newton = 0, krylov = 0, failed_newton = 0;
-  if (!s || !res || !ehl_inputs_valid(Lambda, T))
-    return EHL_EINVAL;
-  if (!s->have_solution && s->opt.n > COARSE_START_N &&
-      cold_start_from_coarse(s, Lambda, T, res) == EHL_SUCCESS) {
-    res->wall_s = now_s() - t0;
-    return EHL_SUCCESS;
+  if (!s->have_solution && s->opt.n > COARSE_START_N) {
+    rc = cold_start_from_coarse(s, Lambda, T, res);
+    if (rc == EHL_SUCCESS || s->budget_hit) {
+      res->wall_s = now_s() - t0;
+      return rc;
+    }
   }
   if (!s->have_solution) {
     double start = fmin(fmax(Lambda, START_MIN), START_MAX);
@@ -152,7 +155,7 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
       newton += res->newton_iterations;
       krylov += res->krylov_iterations;
       steps++;
-      if (rc > 0)
+      if (rc > 0 || s->budget_hit)
         return rc;
     }
     if (!s->have_solution) {
@@ -177,7 +180,8 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
     if (s->have_prev && s->prev_Lambda != L1)
       predict(s->u, s->uprev, dl / log(L1 / s->prev_Lambda));
     rc = ehl_solve(s, next, T, res);
-    if (rc != EHL_SUCCESS && s->have_prev) { /* retry without predictor */
+    if (rc != EHL_SUCCESS && s->have_prev && !s->budget_hit) {
+      /* retry without the predictor */
       N_VScale(1.0, keep, s->u);
       rc = ehl_solve(s, next, T, res);
     }
@@ -188,7 +192,7 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
       N_VScale(1.0, keep, s->u);
       s->Lambda = L1;
       step *= 0.5;
-      if (step < min_step || rc > 0)
+      if (step < min_step || rc > 0 || s->budget_hit)
         break;
       /* a path that keeps failing is not worth unbounded work */
       failed_newton += res->newton_iterations;
@@ -222,4 +226,10 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
   res->continuation_steps = steps;
   res->wall_s = now_s() - t0; /* the whole path, not its last step */
   return rc;
+}
+
+int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
+                           ehl_result *res)
+{
+  return ehl_budgeted_call(s, continuation, Lambda, T, res);
 }

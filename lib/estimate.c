@@ -144,6 +144,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   double t0 = now_s();
   int rc = EHL_SUCCESS, levels, automatic, steps = 0;
   size_t n;
+  long budget, limit;
 
   if (finest)
     *finest = NULL;
@@ -160,12 +161,14 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
                       : !(o.tol > 0) || !(o.tol < 1)   ? "tol must be in (0, 1)"
                       : o.n != 0 && o.n < 32           ? "n must be 0 or >= 32"
                       : o.max_n < 64                   ? "max_n must be >= 64"
+                      : o.max_convolutions < 0 ? "max_convolutions must be >= 0"
                                                        : NULL;
     if (bad) {
       snprintf(res->message, sizeof res->message, "%s", bad);
       return EHL_EINVAL;
     }
   }
+  budget = limit = ehl_work_limit(&o); /* one budget for every grid */
   automatic = o.n == 0;
   n = automatic ? starting_size(&o, Lambda) : o.n;
   levels = n / 4 >= 16 ? 3 : 2; /* every level has >= 16 points */
@@ -182,9 +185,10 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
     rc = ehl_solver_create(&ok, Lambda, &s[k]);
     if (rc != EHL_SUCCESS)
       goto fail;
+    s[k]->budget = &budget;
     rc = solve_level(s[k], k + 1 < levels ? s[k + 1] : NULL, Lambda, T, &lv[k]);
     steps += lv[k].continuation_steps;
-    if (rc != EHL_SUCCESS && k > 0 && rc < 0) {
+    if (rc != EHL_SUCCESS && k > 0 && rc < 0 && !s[k]->budget_hit) {
       for (int j = k; j < levels; j++) {
         ehl_solver_free(s[j]);
         s[j] = NULL;
@@ -232,6 +236,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
       rc = ehl_solver_create(&ok, Lambda, &s[0]);
       if (rc != EHL_SUCCESS)
         goto fail;
+      s[0]->budget = &budget;
       rc = solve_level(s[0], s[1], Lambda, T, &lv[0]);
       steps += lv[0].continuation_steps;
       if (rc != EHL_SUCCESS) {
@@ -245,7 +250,9 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   res->continuation_steps = steps;
   res->n = n;
   res->wall_s = now_s() - t0;
+  res->total_convolutions = limit - budget;
   if (finest) {
+    s[0]->budget = NULL; /* the call's budget ends with it */
     *finest = s[0];
     s[0] = NULL;
   }
@@ -255,6 +262,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
 fail:
   res->converged = 0;
   res->wall_s = now_s() - t0;
+  res->total_convolutions = limit - budget;
   if (!res->message[0])
     snprintf(res->message, sizeof res->message, "%s", ehl_strerror(rc));
   for (int k = 0; k < levels; k++)

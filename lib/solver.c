@@ -35,6 +35,8 @@ static double now_s(void)
 
 static int kin_func(N_Vector u, N_Vector F, void *data)
 {
+  if (ehl_budget_spend(data))
+    return -1; /* unrecoverable: KINSol returns at once */
   return ehl_residual(data, N_VGetArrayPointer(u), N_VGetArrayPointer(F));
 }
 
@@ -42,6 +44,8 @@ static int kin_jtimes(N_Vector v, N_Vector Jv, N_Vector u, booleantype *new_u,
                       void *data)
 {
   ehl_solver *s = data;
+  if (ehl_budget_spend(s))
+    return -1; /* GMRES fails unrecoverably */
   if (*new_u) {
     s->hj_valid = 0;
     *new_u = SUNFALSE;
@@ -112,6 +116,12 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
   return f * ehl_horizontal_length(o->substrate, Lambda);
 }
 
+long ehl_work_limit(const ehl_options *o)
+{
+  return o->max_convolutions > 0 ? o->max_convolutions
+                                 : EHL_DEFAULT_MAX_CONVOLUTIONS;
+}
+
 static int options_valid(const ehl_options *o)
 {
   return (o->substrate == EHL_THICK || o->substrate == EHL_THIN) &&
@@ -120,6 +130,7 @@ static int options_valid(const ehl_options *o)
          (o->domain_factor == 0 || o->domain_factor >= 2) &&
          o->domain_factor <= 1e3 && o->rtol > 0 && o->rtol < 1 &&
          o->max_newton > 0 && o->max_newton <= 10000 && o->krylov_dim > 0 &&
+         o->max_convolutions >= 0 &&
          o->krylov_dim <= 1000 && o->precond_band >= -1 &&
          o->precond_band <= 1000 &&
          (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
@@ -340,13 +351,11 @@ static int set_scaling(ehl_solver *s)
   return 0;
 }
 
-int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
+static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
   double t0 = now_s(), resid = INFINITY;
   long nni = 0, nli = 0, evals0 = s ? s->residual_evals + s->jv_evals : 0;
   int flag = 0, dense_rc = 0, rc;
-  if (!s || !res || !ehl_inputs_valid(Lambda, T))
-    return EHL_EINVAL;
   s->errmsg[0] = '\0';
   N_VScale(1.0, s->u, s->usave);
   s->Lambda = Lambda;
@@ -393,6 +402,12 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
     res->n = s->iu ? s->nu - 1 : s->n;
     res->nodes = s->n;
     res->wall_s = now_s() - t0;
+    if (s->budget_hit)
+      ehl_fail(s, rc = EHL_ENOCONV,
+               "work limit reached at Lambda = %g on n = %zu: %ld "
+               "convolutions (max_convolutions) spent, residual %.2e > %.1e",
+               Lambda, s->n, ehl_work_limit(&s->opt), resid, s->opt.rtol);
+    else
     ehl_fail(s, rc,
              "no convergence at Lambda = %g on n = %zu: residual %.2e > %.1e "
              "after %ld Newton steps (%s %d%s%.120s)",
@@ -421,6 +436,32 @@ int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
             "residual %.1e\n",
             Lambda, s->n, res->c.value, nni, nli, resid);
   return EHL_SUCCESS;
+}
+
+int ehl_budgeted_call(ehl_solver *s, ehl_call f, double Lambda, double T,
+                      ehl_result *res)
+{
+  long budget, left;
+  int rc, outer;
+  if (!s || !res || !ehl_inputs_valid(Lambda, T))
+    return EHL_EINVAL;
+  outer = !s->budget; /* not inside a call that has one already */
+  if (outer) {
+    budget = ehl_work_limit(&s->opt);
+    s->budget = &budget;
+    s->budget_hit = 0;
+  }
+  left = *s->budget;
+  rc = f(s, Lambda, T, res);
+  res->total_convolutions = left - *s->budget;
+  if (outer)
+    s->budget = NULL;
+  return rc;
+}
+
+int ehl_solve(ehl_solver *s, double Lambda, double T, ehl_result *res)
+{
+  return ehl_budgeted_call(s, solve_at, Lambda, T, res);
 }
 
 int ehl_solver_profile(const ehl_solver *s, double *x, double *p, double *h,

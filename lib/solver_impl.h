@@ -68,6 +68,12 @@ struct ehl_solver {
 
   /* counts since creation; a solve reports its share in ehl_result */
   long residual_evals, jv_evals, pc_setups;
+  /* The work budget of the current public call (ehl_solve,
+   * ehl_solve_continuation, ehl_compute): convolutions it may still spend,
+   * shared by all the grids of that call; NULL outside a call.  KINSOL's
+   * residual and J*v callbacks spend it and fail once it is gone. */
+  long *budget;
+  int budget_hit;      /* the current call ran out of it               */
   char errmsg[256];
 };
 
@@ -80,6 +86,30 @@ static inline int ehl_inputs_valid(double Lambda, double T)
 
 /* solver.c: half-width of the automatic domain, f max(1, sqrt|c|). */
 double ehl_domain_halfwidth(const ehl_options *o, double Lambda);
+
+/* solver.c: options.max_convolutions, or its default. */
+long ehl_work_limit(const ehl_options *o);
+/* 1 (and budget_hit set) if the current call's budget is spent, else
+ * spend one convolution of it and return 0. */
+static inline int ehl_budget_spend(ehl_solver *s)
+{
+  if (!s->budget)
+    return 0;
+  if (*s->budget <= 0) {
+    s->budget_hit = 1;
+    return 1;
+  }
+  --*s->budget;
+  return 0;
+}
+
+/* solver.c: f(s, Lambda, T, res) within the work budget of s's options,
+ * unless it runs inside a call that has set one (continuation steps, the
+ * grids of ehl_compute); res->total_convolutions is what f spent. */
+typedef int (*ehl_call)(ehl_solver *s, double Lambda, double T,
+                        ehl_result *res);
+int ehl_budgeted_call(ehl_solver *s, ehl_call f, double Lambda, double T,
+                      ehl_result *res);
 
 /* status.c */
 int ehl_fail(ehl_solver *s, int status, const char *fmt, ...)

@@ -65,6 +65,7 @@ void ehl_options_default(ehl_options *opts)
   opts->precond_band = 8;
   opts->exact_jv = 1;
   opts->max_n = (size_t)1 << 19;
+  opts->max_convolutions = 0;
   opts->fftw_flags = FFTW_ESTIMATE;
   opts->verbose = 0;
 }

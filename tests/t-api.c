@@ -281,6 +281,8 @@ static void bad_options(void)
   BAD(max_newton, -1, "max_newton = -1");
   BAD(krylov_dim, 0, "krylov_dim = 0");
   BAD(krylov_dim, INT_MIN, "krylov_dim = INT_MIN");
+  BAD(max_convolutions, -1, "max_convolutions = -1");
+  BAD(max_convolutions, LONG_MIN, "max_convolutions = LONG_MIN");
   BAD(precond_band, -2, "precond_band = -2");
   BAD(precond_band, INT_MIN, "precond_band = INT_MIN");
   /* invalid enums */
@@ -448,6 +450,88 @@ static void extreme_values(void)
   }
 }
 
+/* The work budget (ehl_options.max_convolutions) bounds every call: the
+ * count a call reports is exactly what it needs (one convolution less and
+ * it stops, with the same numbers otherwise), and a path that would run
+ * long stops at the budget with a clean failure. */
+static void work_budget(void)
+{
+  ehl_options o;
+  ehl_result r, r1;
+  ehl_solver *s = NULL, *fin = NULL;
+  long need;
+  int rc;
+  ehl_options_default(&o);
+  o.n = N;
+  /* a solve that converges: exactly its reported count suffices */
+  rc = ehl_solver_create(&o, 1.0, &s);
+  rc = rc ? rc : ehl_solve_continuation(s, 1.0, 0.0, &r);
+  ehl_solver_free(s);
+  need = r.total_convolutions;
+  ok(rc == EHL_SUCCESS && need >= r.convolutions && need > 0,
+     "continuation to Lambda = 1 on n = %d: %ld convolutions in all, %ld in "
+     "its last solve", N, need, r.convolutions);
+  o.max_convolutions = need;
+  s = NULL;
+  rc = ehl_solver_create(&o, 1.0, &s);
+  rc = rc ? rc : ehl_solve_continuation(s, 1.0, 0.0, &r1);
+  ok(rc == EHL_SUCCESS && r1.total_convolutions == need &&
+         r1.c.value == r.c.value && r1.B.value == r.B.value,
+     "max_convolutions = %ld (its count): the same solve, bit for bit", need);
+  ehl_solver_free(s);
+  /* half of it: KINSOL's callbacks refuse to go on */
+  o.max_convolutions = need / 2;
+  s = NULL;
+  rc = ehl_solver_create(&o, 1.0, &s);
+  rc = rc ? rc : ehl_solve_continuation(s, 1.0, 0.0, &r1);
+  ok(rc == EHL_ENOCONV && !r1.converged &&
+         r1.total_convolutions == need / 2 && all_finite(&r1) &&
+         strstr(r1.message, "work limit") != NULL,
+     "max_convolutions = %ld: EHL_ENOCONV after exactly that many, '%.80s'",
+     need / 2, r1.message);
+  ehl_solver_free(s);
+
+  /* ehl_compute: one budget for all its grids */
+  o.max_convolutions = 0;
+  o.n = 512;
+  rc = ehl_compute(&o, 1.0, 0.0, &r, NULL);
+  need = r.total_convolutions;
+  o.max_convolutions = need / 2;
+  rc = rc ? rc : ehl_compute(&o, 1.0, 0.0, &r1, &fin);
+  ok(rc == EHL_ENOCONV && fin == NULL && !r1.converged &&
+         r1.total_convolutions == need / 2 && all_finite(&r1) &&
+         strstr(r1.message, "work limit") != NULL,
+     "ehl_compute(n = 512, max_convolutions = %ld, half the %ld it needs): "
+     "EHL_ENOCONV, '%.60s'", need / 2, need, r1.message);
+  o.max_convolutions = need;
+  rc = ehl_compute(&o, 1.0, 0.0, &r1, &fin);
+  ok(rc == EHL_SUCCESS && r1.c.value == r.c.value &&
+         r1.c.error == r.c.error && r1.total_convolutions == need,
+     "ehl_compute with max_convolutions = %ld: the same c = %.12g +- %.1e",
+     need, r1.c.value, r1.c.error);
+  ehl_solver_free(fin);
+
+  /* an under-resolved path (n = 1024 cannot resolve Lambda = 1e-5; without
+   * a budget the continuation spends about 4000 convolutions before it
+   * gives up): it stops at the budget */
+  o.n = 1024;
+  o.max_convolutions = 1000;
+  s = NULL;
+  rc = ehl_solver_create(&o, 1e-5, &s);
+  rc = rc ? rc : ehl_solve_continuation(s, 1e-5, 0.0, &r1);
+  ok(rc == EHL_ENOCONV && r1.total_convolutions == 1000 &&
+         strstr(r1.message, "work limit") != NULL && all_finite(&r1),
+     "continuation to Lambda = 1e-5 on n = 1024 with max_convolutions = "
+     "1000: stops after %ld, '%.70s'", r1.total_convolutions, r1.message);
+  /* the budget is per call: the next call has all of it again */
+  rc = ehl_solve_continuation(s, 1e-5, 0.0, &r1);
+  ok(rc == EHL_ENOCONV && r1.total_convolutions == 1000 &&
+         strstr(r1.message, "work limit") != NULL,
+     "the same call again: a fresh budget, spent again (%ld)",
+     r1.total_convolutions);
+  ehl_solver_free(s);
+}
+
 int main(void)
 {
   ehl_options o;
@@ -471,6 +555,7 @@ int main(void)
   bad_numbers();
   bad_options();
   extreme_values();
+  work_budget();
   ehl_solver_free(S);
   free(saved);
   return tap_done();

@@ -1,8 +1,9 @@
 /* t-stress.c -- random cases on reused solver objects (issue 7).
  *
- * Each group makes one solver with random options (substrate, grid size
- * 64..8192, powers of two and odd sizes, rtol, scheme, far field, domain,
- * preconditioner band, Krylov and Newton limits) for a random Lambda hint,
+ * Each group makes one solver with random options (substrate, uniform or
+ * clustered grid, grid size 64..8192, powers of two and odd sizes, rtol,
+ * scheme, far field, domain, preconditioner band, Krylov and Newton limits,
+ * work budget max_convolutions) for a random Lambda hint,
  * then runs a random sequence of ehl_solve, ehl_solve_continuation and
  * ehl_compute calls at random Lambda (log-uniform in [1e-6, 1e6], or near
  * the current one) and torques T in [-1, 1].  Every case must end either
@@ -28,9 +29,11 @@
  * a hung or crashed case is counted and the run goes on.
  *
  * Usage: t-stress [CASES [SEED]], or the environment EHL_STRESS_CASES,
- * EHL_STRESS_SEED; EHL_STRESS_SLOW (seconds; a slower case fails the
- * "slow" assertion; default 10) and EHL_STRESS_HANG (seconds; the group's
- * process is killed and the case counted as hung; default 30).  Replay one
+ * EHL_STRESS_SEED; EHL_STRESS_SLOW (seconds; slower cases are printed and
+ * counted, default 10) and EHL_STRESS_HANG (seconds; the group's process is
+ * killed and the case counted as hung, which fails; default 30).  Work is
+ * bounded deterministically: each call must stay within its
+ * max_convolutions.  Replay one
  * group: EHL_STRESS_GROUP=G runs only group G (each group draws from its own
  * seed, so its options and operations are the same as in the full run).
  * Default: 150 cases (the short run of make check, some seconds); make
@@ -99,9 +102,11 @@ typedef struct {
   long failed[2][DECADES];             /* clean failures                 */
   long by_status[2][NSTATUS];          /* failures by status code        */
   long by_op[4][2];                    /* op kind x (verified, failed)   */
+  long by_grid[2][2];                  /* uniform, clustered x (v, f)    */
   long unverified, dirty, nonfinite_conv, nonfinite_fail, not_restored;
   long no_recovery, recoveries, cases, groups, create_failed, slow, hung;
-  long crashed, wall_short;
+  long crashed, wall_short, over_budget, budget_stops;
+  double max_budget_share;
   long worst_newton, reported, reported_wall;
   double max_wall, sum_wall, max_film_rel, max_resid_ratio;
   char max_wall_case[512];
@@ -111,6 +116,7 @@ typedef struct {
 /* In shared memory: each group runs in a child process (a hung or crashed
  * group is then counted, and the run goes on). */
 static counts *cnt;
+static int cur_grid; /* the current group's node placement */
 static long slow_limit = 10, hang_limit = 30; /* seconds */
 #define MAX_REPORTS 20
 
@@ -156,23 +162,40 @@ static const char *nonfinite_field(const ehl_result *r)
 static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
                         size_t whylen)
 {
-  const size_t n = s->n;
+  const size_t n = s->n, nu = s->nu; /* nodes; points of the FFT grid */
   const double *u = N_VGetArrayPointer(s->u), *p = u, c = u[n];
   const int thick = s->opt.substrate == EHL_THICK;
   const double eps = DBL_EPSILON, dx = s->dx;
   const double load = thick ? M_PI / 2 : 4.0 / 3; /* eq. (L) */
-  double *K = malloc(n * sizeof *K), *dd = malloc(n * sizeof *dd);
+  double *K = malloc(nu * sizeof *K), *dd = malloc(nu * sizeof *dd);
+  double *pu = malloc(nu * sizeof *pu), *dxf = malloc(n * sizeof *dxf);
   double *hd = malloc(n * sizeof *hd), *hf = malloc(n * sizeof *hf);
   double *b = malloc(n * sizeof *b);
+  size_t *iu = malloc(n * sizeof *iu);
   double pmax = 0, ksum = 0, film_rel = 0, worst_ratio = 0, hmin = INFINITY;
   double pL = 0, pR = 0, sum, Qprev = 0, magprev = 0, dQprev = 0;
   int rc = 1;
 
   why[0] = '\0';
-  if (!K || !dd || !hd || !hf || !b) {
+  if (!K || !dd || !pu || !dxf || !hd || !hf || !b || !iu) {
     snprintf(why, whylen, "out of memory in the test");
     goto done;
   }
+  /* the nodes' places on the uniform grid (all of it for EHL_GRID_UNIFORM;
+   * a subset of its n_u points for EHL_GRID_CLUSTERED), and the face widths */
+  for (size_t i = 0; i < n; i++) {
+    double k = nearbyint((s->x[i] - s->x_min) / dx);
+    iu[i] = (size_t)k;
+    if (!(k >= 0 && k < (double)nu && fabs(s->x_min + k * dx - s->x[i]) <=
+                                          1e-9 * dx) ||
+        (i > 0 && iu[i] <= iu[i - 1])) {
+      snprintf(why, whylen, "node %zu at x = %.17g is not on the uniform "
+               "grid of spacing %.17g", i, s->x[i], dx);
+      goto done;
+    }
+  }
+  for (size_t i = 0; i + 1 < n; i++)
+    dxf[i] = (double)(iu[i + 1] - iu[i]) * dx;
   for (size_t i = 0; i < n; i++) {
     if (!isfinite(p[i])) {
       snprintf(why, whylen, "p[%zu] = %g", i, p[i]);
@@ -190,19 +213,30 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
      * <= sum |K| over the circulant, ||p||_2 <= sqrt(n) max|p|); the direct
      * sum's is gamma_n = n eps times sum |K p|: so the two films agree to
      * (n + 5 sqrt(n) log2(2n)) eps sum|K| max|p| at every node. */
+    /* On the clustered grid the pressure is piecewise linear between the
+     * nodes: its values at every uniform point are summed directly, and
+     * the deflection at a node is that sum at its point.  Interpolation
+     * adds at most 2 eps max|p| per value. */
     double film_eps;
-    ehl_influence(n, dx, K);
-    ehl_conv_direct(n, K, p, dd);
+    for (size_t i = 0; i + 1 < n; i++)
+      for (size_t k = iu[i]; k < iu[i + 1]; k++) {
+        double t = (double)(k - iu[i]) / (double)(iu[i + 1] - iu[i]);
+        pu[k] = (1 - t) * p[i] + t * p[i + 1];
+      }
+    pu[iu[n - 1]] = p[n - 1];
+    ehl_influence(nu, dx, K);
+    ehl_conv_direct(nu, K, pu, dd);
     ksum = fabs(K[0]);
-    for (size_t k = 1; k < n; k++)
+    for (size_t k = 1; k < nu; k++)
       ksum += 2 * fabs(K[k]);
-    film_eps = ((double)n + 5 * sqrt((double)n) * log2(2.0 * n)) * eps;
+    film_eps = ((double)nu + 5 * sqrt((double)nu) * log2(2.0 * nu) +
+                (n < nu ? 2 : 0)) * eps;
     for (size_t i = 0; i < n; i++) {
       double tail = s->opt.farfield ? Lambda * s->tail_shape[i] : 0.0;
-      dd[i] += tail;
-      hd[i] = s->x2[i] - c - dd[i];
+      double d = dd[iu[i]] + tail;
+      hd[i] = s->x2[i] - c - d;
       b[i] = film_eps * ksum * pmax +
-             4 * eps * (s->x2[i] + fabs(c) + fabs(tail) + fabs(dd[i]));
+             4 * eps * (s->x2[i] + fabs(c) + fabs(tail) + fabs(d));
     }
   } else {
     for (size_t i = 0; i < n; i++) {
@@ -248,10 +282,13 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
     if (s->opt.scheme == EHL_UPWIND1) {
       a1 = 1, a2 = 0;
     } else if (s->opt.scheme == EHL_UPWIND2 && i >= 1) {
-      a0 = -0.5, a1 = 1.5, a2 = 0; /* (3 h_i - h_{i-1}) / 2 */
+      /* h extrapolated linearly from nodes i-1, i to the face's midpoint:
+       * (3 h_i - h_{i-1}) / 2 on the uniform grid */
+      double r = 0.5 * dxf[i] / dxf[i - 1];
+      a0 = -r, a1 = 1 + r, a2 = 0;
     }
     H3 = 0.5 * (hd[i] * hd[i] * hd[i] + hd[i + 1] * hd[i + 1] * hd[i + 1]);
-    g = (p[i + 1] - p[i]) / dx;
+    g = (p[i + 1] - p[i]) / dxf[i];
     hc = (i >= 1 ? a0 * hd[i - 1] : 0) + a1 * hd[i] + a2 * hd[i + 1];
     Q = H3 * g - Lambda * hc;
     mag = fabs(H3 * g) + fabs(Lambda * hc);
@@ -276,10 +313,9 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
   }
   /* load (L): trapezoid plus the tails' load Lambda/6 (1/XL^2 - 1/XR^2) of
    * p ~ -+Lambda/(3 x^3) beyond the domain (FORMULATION.md sec. 4) */
-  sum = 0.5 * (p[0] + p[n - 1]);
-  for (size_t i = 1; i + 1 < n; i++)
-    sum += p[i];
-  sum *= dx;
+  sum = 0.0;
+  for (size_t i = 0; i + 1 < n; i++)
+    sum += 0.5 * (p[i] + p[i + 1]) * dxf[i];
   if (s->opt.farfield)
     sum += Lambda / 6 *
            (1 / (s->x_min * s->x_min) - 1 / (s->x_max * s->x_max));
@@ -299,6 +335,9 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
 done:
   free(K);
   free(dd);
+  free(pu);
+  free(dxf);
+  free(iu);
   free(hd);
   free(hf);
   free(b);
@@ -352,24 +391,35 @@ static void random_options(group_plan *g)
     }
   }
   g->ops = rng_int(1, 6);
+  /* every call is bounded by its work budget (ehl.h): a case that cannot
+   * converge ends after at most this many convolutions.  At n = 8192 with a
+   * 40-vector Krylov basis one costs up to 1.6 ms here (measured, Gram-
+   * Schmidt dominating), so 1e4 of them stay well inside EHL_STRESS_HANG */
+  o->max_convolutions = (long)rng_logunif(1e3, 1e4);
+  /* n is then the intervals of the FFT grid; the nodes are fewer */
+  if (rng_unif() < 0.3)
+    o->grid = EHL_GRID_CLUSTERED;
 }
 
 static void describe(char *buf, size_t len, long group, int k, int op,
                      const ehl_options *o, double Lambda, double T)
 {
   snprintf(buf, len,
-           "group %ld op %d %s %s n=%zu Lambda=%.17g T=%.17g rtol=%.3g "
+           "group %ld op %d %s %s %s n=%zu Lambda=%.17g T=%.17g rtol=%.3g "
            "scheme=%d farfield=%d band=%d krylov=%d max_newton=%d "
-           "domain_factor=%.17g x=[%.17g, %.17g] tol=%.3g",
+           "domain_factor=%.17g x=[%.17g, %.17g] tol=%.3g max_n=%zu "
+           "max_convolutions=%ld",
            group, k, op_name[op], o->substrate == EHL_THICK ? "thick" : "thin",
-           o->n, Lambda, T, o->rtol, (int)o->scheme, o->farfield,
-           o->precond_band, o->krylov_dim, o->max_newton, o->domain_factor,
-           o->x_min, o->x_max, o->tol);
+           o->grid == EHL_GRID_CLUSTERED ? "clustered" : "uniform", o->n,
+           Lambda, T, o->rtol, (int)o->scheme, o->farfield, o->precond_band,
+           o->krylov_dim, o->max_newton, o->domain_factor, o->x_min, o->x_max,
+           o->tol, o->max_n, o->max_convolutions);
 }
 
 /* Tally one finished case; returns 1 if it was verified or cleanly failed. */
 static int tally(int op, int rc, const ehl_result *r, ehl_solver *state,
-                 double Lambda, double rtol, int substrate, double wall)
+                 double Lambda, double rtol, long budget, int substrate,
+                 double wall)
 {
   char why[512];
   const char *bad = nonfinite_field(r);
@@ -382,6 +432,18 @@ static int tally(int op, int rc, const ehl_result *r, ehl_solver *state,
   }
   if (r->newton_iterations > cnt->worst_newton)
     cnt->worst_newton = r->newton_iterations;
+  if (!(r->total_convolutions >= 0 && r->total_convolutions <= budget)) {
+    char msg[96];
+    snprintf(msg, sizeof msg, "%ld convolutions, max_convolutions %ld",
+             r->total_convolutions, budget);
+    report("over its work budget", msg);
+    cnt->over_budget++;
+  } else if ((double)r->total_convolutions / (double)budget >
+             cnt->max_budget_share) {
+    cnt->max_budget_share = (double)r->total_convolutions / (double)budget;
+  }
+  if (strstr(r->message, "work limit"))
+    cnt->budget_stops++;
   if (wall > (double)slow_limit) {
     char msg[64];
     snprintf(msg, sizeof msg, "%.1f s > %ld s", wall, slow_limit);
@@ -428,6 +490,7 @@ static int tally(int op, int rc, const ehl_result *r, ehl_solver *state,
     }
     if (good && rc == EHL_SUCCESS) {
       cnt->verified[substrate][d]++;
+      cnt->by_grid[cur_grid][0]++;
       cnt->by_op[op][0]++;
       return 1;
     }
@@ -445,6 +508,7 @@ static int tally(int op, int rc, const ehl_result *r, ehl_solver *state,
   }
   if (rc + 5 >= 0 && rc + 5 < NSTATUS)
     cnt->by_status[substrate][rc + 5]++;
+  cnt->by_grid[cur_grid][1]++;
   cnt->failed[substrate][d]++;
   cnt->by_op[op][1]++;
   return good;
@@ -458,6 +522,7 @@ static void run_group(long group, group_plan *g)
   int rc, have_good = 0, thick = g->o.substrate == EHL_THICK;
   size_t n;
 
+  cur_grid = g->o.grid == EHL_GRID_CLUSTERED;
   describe(cnt->current_case, sizeof cnt->current_case, group, 0, OP_CONTINUATION, &g->o,
            g->hint, 0.0);
   rc = ehl_solver_create(&g->o, g->hint, &s);
@@ -520,7 +585,7 @@ static void run_group(long group, group_plan *g)
     tally(op, rc, &r, rc == EHL_SUCCESS || (rc == EHL_EACCURACY && r.converged)
                          ? state
                          : NULL,
-          Lambda, rtol, thick ? 0 : 1, wall);
+          Lambda, rtol, g->o.max_convolutions, thick ? 0 : 1, wall);
     ehl_solver_free(finest);
     if (op == OP_COMPUTE) {
       continue; /* s untouched */
@@ -550,8 +615,9 @@ static void run_group(long group, group_plan *g)
     wall = now_s() - t0;
     alarm(0);
     cnt->recoveries++;
-    if (rc != EHL_SUCCESS || !tally(OP_RECOVER, rc, &r, s, Lambda, g->o.rtol,
-                                    thick ? 0 : 1, wall)) {
+    if (rc != EHL_SUCCESS ||
+        !tally(OP_RECOVER, rc, &r, s, Lambda, g->o.rtol,
+               g->o.max_convolutions, thick ? 0 : 1, wall)) {
       char why[300];
       snprintf(why, sizeof why, "status %d: %s", rc, r.message);
       report("no recovery after a failure", why);
@@ -654,6 +720,9 @@ int main(int argc, char **argv)
                         ehl_strerror(k - 5), cnt->by_status[sub][k]);
     diag("%s", line);
   }
+  diag("uniform grid: verified %ld, clean failures %ld; clustered grid: "
+       "verified %ld, clean failures %ld", cnt->by_grid[0][0],
+       cnt->by_grid[0][1], cnt->by_grid[1][0], cnt->by_grid[1][1]);
   for (int op = 0; op < 4; op++)
     diag("%-24s verified %ld, clean failures %ld", op_name[op],
          cnt->by_op[op][0], cnt->by_op[op][1]);
@@ -665,6 +734,8 @@ int main(int argc, char **argv)
        "largest recomputed residual: %.3f of rtol + round-off; most Newton "
        "steps in one call: %ld", cnt->max_film_rel, cnt->max_resid_ratio,
        cnt->worst_newton);
+  diag("work budgets: %ld calls stopped by theirs; the largest share of its "
+       "budget a call spent: %.3f", cnt->budget_stops, cnt->max_budget_share);
 
   ok(cnt->unverified == 0, "%ld 'converged' results failed the independent "
      "check (direct-sum film, residual, load, h > 0)", cnt->unverified);
@@ -686,7 +757,11 @@ int main(int argc, char **argv)
      "ehl_solver_create", cnt->create_failed);
   ok(cnt->wall_short == 0, "%ld results whose wall_s is not within [t/2 - 5 "
      "ms, t + 1 ms] of the call's measured time t", cnt->wall_short);
-  ok(cnt->slow == 0, "%ld cases slower than EHL_STRESS_SLOW = %ld s (slowest "
-     "%.3f s)", cnt->slow, slow_limit, cnt->max_wall);
+  ok(cnt->over_budget == 0, "%ld calls spent more convolutions than their "
+     "max_convolutions (or reported a negative count)", cnt->over_budget);
+  /* not an assertion: the bound on work is the budget's (deterministic);
+   * wall time on a shared machine is only reported */
+  diag("%ld cases slower than EHL_STRESS_SLOW = %ld s (slowest %.3f s)",
+       cnt->slow, slow_limit, cnt->max_wall);
   return tap_done();
 }
