@@ -130,7 +130,7 @@ static void predict(N_Vector u, N_Vector u0, double t)
 static int continuation(ehl_solver *s, double Lambda, double T,
                         ehl_result *res)
 {
-  N_Vector keep;
+  N_Vector keep = NULL;
   double step = M_LN2, min_step = 0.01, t0 = now_s();
   int rc, steps = 0;
   long newton = 0, krylov = 0, failed_newton = 0;
@@ -156,7 +156,7 @@ static int continuation(ehl_solver *s, double Lambda, double T,
       krylov += res->krylov_iterations;
       steps++;
       if (rc > 0 || s->budget_hit)
-        return rc;
+        goto done;
     }
     if (!s->have_solution) {
       rc = ehl_solve(s, start, T, res);
@@ -164,12 +164,14 @@ static int continuation(ehl_solver *s, double Lambda, double T,
       krylov += res->krylov_iterations;
       steps++;
       if (rc != EHL_SUCCESS)
-        return rc;
+        goto done;
     }
   }
   keep = N_VClone(s->u);
-  if (!keep)
-    return EHL_ENOMEM;
+  if (!keep) {
+    rc = EHL_ENOMEM;
+    goto done;
+  }
   rc = EHL_SUCCESS;
   while (s->sol_Lambda != Lambda) {
     double L1 = s->sol_Lambda, dl = log(Lambda / L1), next;
@@ -214,13 +216,15 @@ static int continuation(ehl_solver *s, double Lambda, double T,
       step = fmin(2 * step, log(10.0));
     rc = EHL_SUCCESS;
   }
-  N_VDestroy(keep);
   if (rc == EHL_SUCCESS && s->sol_Lambda == Lambda && steps == 0) {
     N_VScale(1.0, s->u, s->usave);
     rc = ehl_solve(s, Lambda, T, res); /* already there: report it */
     newton += res->newton_iterations;
     krylov += res->krylov_iterations;
   }
+done: /* every outcome reports the whole path */
+  if (keep)
+    N_VDestroy(keep);
   res->newton_iterations = (int)newton;
   res->krylov_iterations = (int)krylov;
   res->continuation_steps = steps;

@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "solver_impl.h"
@@ -450,6 +451,35 @@ static void extreme_values(void)
   }
 }
 
+/* A failed continuation reports its whole path (ehl.h: wall_s is the time
+ * of the whole call): here the thin coating's attempt at the target and the
+ * cold start at Lambda = 0.1 both stop at max_newton = 6. */
+static void failed_path_totals(void)
+{
+  ehl_options o;
+  ehl_result r;
+  ehl_solver *s = NULL;
+  double Lambda = 8.2e-4, t0, t1;
+  struct timespec ts;
+  int rc;
+  ehl_options_default(&o);
+  o.substrate = EHL_THIN;
+  o.n = 8192;
+  o.max_newton = 6;
+  rc = ehl_solver_create(&o, Lambda, &s);
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  t0 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+  rc = rc ? rc : ehl_solve_continuation(s, Lambda, 0.0, &r);
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  t1 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+  ok(rc < 0 && r.continuation_steps == 2 && r.newton_iterations > 6 &&
+         r.wall_s >= 0.5 * (t1 - t0) && r.wall_s <= t1 - t0,
+     "failed thin continuation, max_newton = 6: %d attempts, %d Newton "
+     "steps, wall_s %.3f s of the call's %.3f s (status %d)",
+     r.continuation_steps, r.newton_iterations, r.wall_s, t1 - t0, rc);
+  ehl_solver_free(s);
+}
+
 /* The work budget (ehl_options.max_convolutions) bounds every call: the
  * count a call reports is exactly what it needs (one convolution less and
  * it stops, with the same numbers otherwise), and a path that would run
@@ -556,6 +586,7 @@ int main(void)
   bad_options();
   extreme_values();
   work_budget();
+  failed_path_totals();
   ehl_solver_free(S);
   free(saved);
   return tap_done();
