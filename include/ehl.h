@@ -121,7 +121,15 @@ typedef struct {
                                 c, A and B; default 1e-6                  */
   ehl_method method;       /**< default EHL_NEWTON_KRYLOV                  */
   ehl_scheme scheme;       /**< Couette flux scheme; default EHL_UPWIND2  */
-  ehl_grid grid;           /**< node placement; default EHL_GRID_UNIFORM  */
+  ehl_grid grid;           /**< node placement; default EHL_GRID_UNIFORM.
+                                EHL_GRID_CLUSTERED, thick, Lambda < 1/2:
+                                if the grid of max(n, max_n) intervals
+                                keeps at most 5000 nodes with a coarse
+                                contact, every grid of these options gets
+                                one and the dense preconditioner (the
+                                whole Jacobian, LAPACK dgetrf); otherwise
+                                the contact spacing is capped at
+                                2 Lambda^(4/5) for the band               */
   size_t grid_ref_n;       /**< EHL_GRID_CLUSTERED: intervals of the
                                 reference grid whose spacing caps the
                                 coarsening (the coarsest grid of a
@@ -137,7 +145,11 @@ typedef struct {
   double rtol;             /**< Newton: target of the relative residual
                                 (each cell's flux imbalance over the size
                                 of its flux terms, and the load); default
-                                1e-10                                     */
+                                1e-10.  Near dry the round-off of the film
+                                h = x^2 - c - delta alone can exceed it
+                                (about 5e-10 at Lambda = 1e-8): the test
+                                is then residual <= rtol plus that
+                                round-off level (at most 1e-8)            */
   int max_newton;          /**< Newton steps per KINSOL call, at most
                                 10000; default 30.  A continuation gives
                                 up after 5 max_newton steps in failed

@@ -171,6 +171,8 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   budget = limit = ehl_work_limit(&o); /* one budget for every grid */
   automatic = o.n == 0;
   n = automatic ? starting_size(&o, Lambda) : o.n;
+  if (!automatic)
+    o.max_n = n; /* the finest grid of the call: its solvers plan for it */
   levels = n / 4 >= 16 ? 3 : 2; /* every level has >= 16 points */
   if (o.grid_ref_n == 0) /* one node pattern for the whole refinement */
     o.grid_ref_n = n >> (levels - 1);

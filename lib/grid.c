@@ -20,15 +20,23 @@
  *
  * In the contact the pressure is Hertzian and smooth, and the spacing there
  * barely changes the answer (measured at Lambda = 1e-4, n = 2^18: c equal
- * to 1e-10 with contact spacing 4 d or 8 d).  What limits it is Newton:
- * the Couette-dominated film there has the scale h^3 / Lambda ~
- * Lambda^(4/5), and with contact spacing above about 5 Lambda^(4/5) the
- * continuation stalls (measured at 1e-4: converges at 2.0e-3 and 2.4e-3,
- * fails at 3.9e-3 and 7.8e-3).  So M_in is the largest level whose spacing
- * on the reference grid (the coarsest of a refinement family, N_ref
- * intervals) is at most 2 Lambda^(4/5).  The far-field cap keeps at least
- * 64 cells on the reference grid.  Both depend on N_ref, never on N, so
- * the levels of one family share one level function.
+ * to 1e-10 with contact spacing 4 d or 8 d).  What limits it is the
+ * preconditioner: once h^3 / (Lambda dx^2) falls below a few, a contact
+ * row is ruled by the elastic coupling to the whole contact, which the
+ * near-field band of precond.c misses; GMRES then fails on every Newton
+ * step (measured at 1e-4: contact spacing 2.4e-4 and 9.8e-4 converge,
+ * 3.9e-3 and 1.6e-2 stall, while the dense method converges on all).  Two
+ * remedies, chosen by solver.c:
+ *   - free_contact: the level keeps growing into the contact (M_in =
+ *     M_out), and the preconditioner is the whole Jacobian block (dense
+ *     LU), affordable because so few nodes remain (1037 at Lambda = 1e-6,
+ *     n = 2^17, against 16999 with the cap);
+ *   - otherwise M_in is the largest level whose spacing on the reference
+ *     grid (the coarsest of a refinement family, N_ref intervals) is at
+ *     most 2 Lambda^(4/5), where the band works.
+ * The far-field cap keeps at least 64 cells on the reference grid.  Both
+ * caps depend on N_ref, never on N, so the levels of one family share one
+ * level function.
  *
  * Because the pressure is piecewise linear on the nodes and every node lies
  * on the uniform grid, linear interpolation to the uniform grid reproduces
@@ -59,8 +67,9 @@ static cluster_params cluster_for(const ehl_grid_spec *g)
   c.M_out = 0;
   while (c.M_out < M_OUT && ((size_t)128 << c.M_out) <= N_ref)
     c.M_out++;
-  c.M_in = 0;
-  while (c.M_in < c.M_out && ldexp(d_ref, c.M_in + 1) <= contact)
+  c.M_in = 0; /* the contact cap (free_contact: none) */
+  while (c.M_in < c.M_out &&
+         (g->free_contact || ldexp(d_ref, c.M_in + 1) <= contact))
     c.M_in++;
   return c;
 }

@@ -8,7 +8,13 @@
  * left to GMRES), factorizes the banded block with LAPACKE's dgbtrf, and
  * eliminates the bordering row and column of c and the load constraint by a
  * Schur complement.  For the thin coating the band is exact, so GMRES
- * converges in one iteration: Newton with a banded direct solve. */
+ * converges in one iteration: Newton with a banded direct solve.
+ *
+ * On a clustered grid with a coarse contact (grid.c, free_contact) the band
+ * misses the coupling that rules the contact rows, so the preconditioner
+ * there is the whole Jacobian block with every K(m, j), LU-factorized by
+ * dgetrf: again exact, one GMRES iteration per Newton step, at O(n^3) per
+ * setup for the few thousand nodes such grids have. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -17,9 +23,23 @@
 #include "jacobian.h"
 #include "solver_impl.h"
 
-int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick)
+int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick,
+                      int dense)
 {
   memset(pc, 0, sizeof *pc);
+  if (dense && thick) {
+    pc->dense = 1;
+    pc->ku = 1 + band; /* unused by the dense path */
+    pc->a = malloc(n * n * sizeof(double));
+    pc->fh = malloc(4 * n * sizeof(double));
+    pc->ipiv = calloc(n, sizeof(int));
+    pc->col_c = calloc(n, sizeof(double));
+    if (!pc->a || !pc->fh || !pc->ipiv || !pc->col_c) {
+      ehl_precond_free(pc);
+      return EHL_ENOMEM;
+    }
+    return EHL_SUCCESS;
+  }
   if (!thick)
     band = 0;
   pc->kl = 2 + band;
@@ -41,6 +61,9 @@ void ehl_precond_free(ehl_precond *pc)
   free(pc->ipiv);
   free(pc->col_c);
   free(pc->kband);
+  free(pc->a);
+  free(pc->kfull);
+  free(pc->fh);
   memset(pc, 0, sizeof *pc);
 }
 
@@ -97,6 +120,121 @@ static double load_row(const ehl_solver *s, const double *v)
   return sum / s->load;
 }
 
+/* K(m, j) for all nodes of the clustered grid: node j's hat is a linear
+ * combination of uniform-grid hats, so K(m, j) = sum_k w_jk K[|r_m - k|]
+ * (ehl_kernel_entry), here in O(1) per entry from prefix sums over the
+ * offset t = k - r of K[|t|] and t K[|t|] (long double: the sums of t K
+ * reach ~ n_u^2 max K and are differenced). */
+static int kernel_matrix(const ehl_solver *s, double *kf)
+{
+  size_t n = s->n, nu = s->nu, len = 2 * nu;
+  long double *g0 = malloc(len * sizeof *g0), *g1 = malloc(len * sizeof *g1);
+  long double a0 = 0, a1 = 0;
+  if (!g0 || !g1) {
+    free(g0);
+    free(g1);
+    return -1;
+  }
+  /* g[t + nu] = sum over t' < t, t' from -(nu - 1) */
+  g0[0] = g1[0] = 0;
+  for (size_t q = 0; q + 1 < len; q++) {
+    long tt = (long)q - (long)(nu - 1);
+    long double kv = s->K[labs(tt)];
+    a0 += kv;
+    a1 += (long double)tt * kv;
+    g0[q + 1] = a0;
+    g1[q + 1] = a1;
+  }
+  for (size_t j = 0; j < n; j++) {
+    long b = (long)s->iu[j];
+    long a = j > 0 ? (long)s->iu[j - 1] : b;
+    long c = j + 1 < n ? (long)s->iu[j + 1] : b;
+    for (size_t m = 0; m < n; m++) {
+      long r = (long)s->iu[m];
+      long double v = 0;
+      /* sum_{k = k1..k2} (al + be k) K[|k - r|] */
+#define SEG(k1, k2, al, be)                                                  \
+  do {                                                                       \
+    long t1 = (k1) - r + (long)nu - 1, t2 = (k2) - r + (long)nu;             \
+    v += ((al) + (be) * (long double)r) * (g0[t2] - g0[t1]) +                \
+         (be) * (g1[t2] - g1[t1]);                                           \
+  } while (0)
+      if (a < b) /* rising: (k - a) / (b - a) on a..b-1 */
+        SEG(a, b - 1, -(long double)a / (long double)(b - a),
+            1.0L / (long double)(b - a));
+      if (c > b) /* falling: (c - k) / (c - b) on b+1..c */
+        SEG(b + 1, c, (long double)c / (long double)(c - b),
+            -1.0L / (long double)(c - b));
+      SEG(b, b, 1.0L, 0.0L);
+#undef SEG
+      kf[m + j * n] = (double)v;
+    }
+  }
+  free(g0);
+  free(g1);
+  return 0;
+}
+
+/* The whole Jacobian block, [Fp + Fh (-K)] p, with the c column and the
+ * far-field rows as in the band; dgetrf. */
+static int setup_dense(ehl_solver *s, const double *u, const double *h)
+{
+  ehl_precond *pc = &s->pc;
+  size_t n = s->n;
+  double *A = pc->a, pL, pR, dL, dR;
+  lapack_int info;
+  if (!pc->kfull) {
+    pc->kfull = malloc(n * n * sizeof(double));
+    if (!pc->kfull || kernel_matrix(s, pc->kfull)) {
+      free(pc->kfull);
+      pc->kfull = NULL;
+      return -1;
+    }
+  }
+  memset(A, 0, n * n * sizeof(double));
+  memset(pc->col_c, 0, n * sizeof(double));
+  memset(pc->fh, 0, 4 * n * sizeof(double));
+  A[0] = 1.0;
+  A[(n - 1) + (n - 1) * n] = 1.0;
+  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, &dL, &dR);
+  pc->col_c[0] = -dL;
+  pc->col_c[n - 1] = -dR;
+  for (size_t i = 1; i + 1 < n; i++) {
+    double Fp[3], *Fh = pc->fh + 4 * i;
+    ehl_row_derivatives(s, u, h, i, Fp, Fh);
+    A[i + (i - 1) * n] += Fp[0];
+    A[i + i * n] += Fp[1];
+    A[i + (i + 1) * n] += Fp[2];
+    for (int k = 0; k < 4; k++)
+      pc->col_c[i] -= Fh[k]; /* dh/dc = -1 */
+  }
+  /* dh/dp = -K: column by column, contiguous in A and in K */
+  for (size_t j = 0; j < n; j++) {
+    double *Aj = A + j * n;
+    const double *Kj = pc->kfull + j * n;
+    for (size_t i = 1; i + 1 < n; i++) {
+      const double *Fh = pc->fh + 4 * i;
+      double sum = Fh[1] * Kj[i - 1] + Fh[2] * Kj[i] + Fh[3] * Kj[i + 1];
+      if (i >= 2)
+        sum += Fh[0] * Kj[i - 2];
+      Aj[i] -= sum;
+    }
+  }
+  info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n,
+                             A, (lapack_int)n, pc->ipiv);
+  if (info != 0) {
+    pc->factored = 0;
+    return 1;
+  }
+  info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, A,
+                             (lapack_int)n, pc->ipiv, pc->col_c,
+                             (lapack_int)n);
+  pc->schur = load_row(s, pc->col_c);
+  pc->factored = info == 0 && pc->schur != 0 && isfinite(pc->schur);
+  s->pc_setups++;
+  return pc->factored ? 0 : 1;
+}
+
 int ehl_precond_setup(ehl_solver *s, const double *u)
 {
   ehl_precond *pc = &s->pc;
@@ -111,6 +249,8 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
     s->hj_valid = 1;
   }
   const double *h = s->hj;
+  if (pc->dense)
+    return setup_dense(s, u, h);
   if (thick && s->iu && !pc->kband) {
     /* the clustered grid's near-field coefficients depend on the grid
      * alone: computed once (each is a sum over a hat's uniform points) */
@@ -188,7 +328,11 @@ int ehl_precond_solve(ehl_solver *s, double *v)
   double rc = v[n], wz = 0.0, yc;
   if (!pc->factored)
     return 1;
-  if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
+  if (pc->dense) {
+    if (LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, pc->a,
+                            (lapack_int)n, pc->ipiv, v, (lapack_int)n) != 0)
+      return -1;
+  } else if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
                           1, pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
     return -1;
   wz = load_row(s, v);

@@ -20,6 +20,7 @@
  * integral gives p' ~ Lambda / x^4 and p ~ -+Lambda / (3 x^3) (FORMULATION.md
  * sec. 4).  These tails set the boundary values, add their deflection to
  * (E) and their parts of the load and of A, B, E. */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -262,6 +263,40 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
   worst = fmax(worst, fabs(load_integral(s, p) + tail_load(s, s->Lambda) -
                            s->load) / s->load);
   return isfinite(worst) ? worst : INFINITY;
+}
+
+/* The round-off level of ehl_relative_residual at the film of its last
+ * call: h = x^2 - c - delta is known to b = 4 eps (x^2 + |c| + |delta|)
+ * plus the FFT's eps log2(2 n_u) max|delta|, which moves face i's flux by
+ * dQ = 1.5 (h_i^2 b_i + h_{i+1}^2 b_{i+1}) |p'| + Lambda sum |a_k| b_k.
+ * Near-dry films (h ~ Lambda^(3/5) against x^2 ~ 1) make this exceed a
+ * small rtol: at Lambda = 1e-8 it is ~5e-10. */
+double ehl_residual_floor(const ehl_solver *s, const double *u)
+{
+  size_t n = s->n;
+  const double *h = s->h, *d = s->delta, *p = u;
+  double eps = DBL_EPSILON, dmax = 0.0, fft, worst = 0.0, prev_dq = 0.0,
+         prev_mag = 0.0, c = fabs(u[n]);
+  for (size_t i = 0; i < n; i++)
+    dmax = fmax(dmax, fabs(d[i]));
+  fft = eps * log2(2.0 * (double)s->nu) * dmax;
+#define B(k) (4 * eps * (s->x2[k] + c + fabs(d[k])) + fft)
+  for (size_t i = 0; i + 1 < n; i++) {
+    double pois, cou, a[3], dq, mag;
+    ehl_face_terms(s, p, h, i, &pois, &cou);
+    ehl_face_weights(s, i, a);
+    dq = 1.5 * (h[i] * h[i] * B(i) + h[i + 1] * h[i + 1] * B(i + 1)) *
+             fabs(p[i + 1] - p[i]) / s->dxf[i] +
+         s->Lambda * ((i >= 1 ? fabs(a[0]) * B(i - 1) : 0.0) +
+                      fabs(a[1]) * B(i) + fabs(a[2]) * B(i + 1));
+    mag = fabs(pois) + fabs(cou);
+    if (i >= 1 && mag + prev_mag > 0)
+      worst = fmax(worst, (dq + prev_dq) / (mag + prev_mag));
+    prev_dq = dq;
+    prev_mag = mag;
+  }
+#undef B
+  return isfinite(worst) ? worst : 0.0;
 }
 
 /* The parabola through (x_{i-1..i+1}, f) as f[i] + b t + a t^2, t = x - x_i. */

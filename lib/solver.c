@@ -141,12 +141,16 @@ static int options_valid(const ehl_options *o)
 
 /* ---- create / free ------------------------------------------------------ */
 
+/* Above this many nodes the dense preconditioner's LU (2/3 n^3 flops, two
+ * n x n matrices) costs more than the band's extra Krylov iterations. */
+#define DENSE_PC_NODES 5000
+
 int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
                       ehl_solver **out)
 {
   ehl_options o;
   ehl_solver *s = NULL;
-  int rc = EHL_SUCCESS, thick, retval;
+  int rc = EHL_SUCCESS, thick, retval, dense_pc = 0;
   size_t n;
 
   if (!out)
@@ -190,7 +194,19 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
                        s->x_min,
                        s->x_max,
                        o.n,
-                       o.grid_ref_n ? o.grid_ref_n : o.n / 4};
+                       o.grid_ref_n ? o.grid_ref_n : o.n / 4,
+                       0};
+    if (thick && o.precond_band >= 0 && Lambda_hint < 0.5) {
+      /* A coarse contact, with the whole Jacobian as preconditioner, when
+       * even the finest grid these options allow (max_n, or n) keeps at
+       * most DENSE_PC_NODES nodes so: every grid of a refinement family
+       * then makes the same choice, and the LU stays affordable. */
+      ehl_grid_spec f = g;
+      f.free_contact = 1;
+      f.N = o.n > o.max_n ? o.n : o.max_n;
+      if (ehl_grid_cluster(&f, NULL) <= DENSE_PC_NODES)
+        g.free_contact = dense_pc = 1;
+    }
     n = s->n = ehl_grid_cluster(&g, NULL);
     s->iu = malloc(n * sizeof(size_t));
     s->pu = malloc(s->nu * sizeof(double));
@@ -237,7 +253,7 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
     s->K = ehl_conv_coefficients(s->conv);
   }
   rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
-                         thick);
+                         thick, dense_pc);
   CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the preconditioner");
 
 #if SUNDIALS_VERSION_MAJOR >= 7
@@ -321,6 +337,11 @@ void ehl_solver_free(ehl_solver *s)
 
 /* ---- solve -------------------------------------------------------------- */
 
+/* The stopping test is residual <= rtol + its round-off level
+ * (ehl_residual_floor), which near-dry films raise above small rtol; a
+ * level above this is not accepted (the state is round-off dominated). */
+#define ROUNDOFF_MAX 1e-8
+
 /* KINSOL's scaling: each flux row by the size of its flux terms at the
  * starting point, so that ||fscale F||_inf is a relative flux imbalance. */
 static int set_scaling(ehl_solver *s)
@@ -353,7 +374,7 @@ static int set_scaling(ehl_solver *s)
 
 static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
-  double t0 = now_s(), resid = INFINITY;
+  double t0 = now_s(), resid = INFINITY, target = s->opt.rtol;
   long nni = 0, nli = 0, evals0 = s ? s->residual_evals + s->jv_evals : 0;
   int flag = 0, dense_rc = 0, rc;
   s->errmsg[0] = '\0';
@@ -378,10 +399,15 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     nni += it;
     nli += li;
     resid = ehl_relative_residual(s, N_VGetArrayPointer(s->u));
-    if (resid <= s->opt.rtol || flag < 0)
+    /* what round-off lets the residual show, at most ROUNDOFF_MAX */
+    if (isfinite(resid))
+      target = s->opt.rtol +
+               fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
+                    ROUNDOFF_MAX);
+    if (resid <= target || flag < 0)
       break;
   }
-  if (!(resid <= s->opt.rtol)) {
+  if (!(resid <= target)) {
     char kin[sizeof s->errmsg];
     memcpy(kin, s->errmsg, sizeof kin);
     N_VScale(1.0, s->usave, s->u); /* restore the previous state */
@@ -411,7 +437,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     ehl_fail(s, rc,
              "no convergence at Lambda = %g on n = %zu: residual %.2e > %.1e "
              "after %ld Newton steps (%s %d%s%.120s)",
-             Lambda, s->n, resid, s->opt.rtol, nni,
+             Lambda, s->n, resid, target, nni,
              dense_rc ? "dense Newton status" : "KINSOL flag",
              dense_rc ? dense_rc : flag, kin[0] ? "; " : "",
              kin);

@@ -22,6 +22,12 @@ typedef struct {
   double schur;       /* w . A^{-1} (dF/dc): the bordered pivot      */
   double *kband;      /* clustered thick: K(m, m - band .. m + band) */
   int factored;
+  /* dense variant (clustered grids with a coarse contact): the whole
+   * Jacobian block, LU-factorized by dgetrf */
+  int dense;
+  double *a;          /* n x n, column major                         */
+  double *kfull;      /* K(m, j), n x n column major, once per grid  */
+  double *fh;         /* Fh of every flux row, n x 4                 */
 } ehl_precond;
 
 struct ehl_solver {
@@ -137,6 +143,9 @@ void ehl_face_terms(const ehl_solver *s, const double *p, const double *h,
                     size_t i, double *poiseuille, double *couette);
 /* Relative residual per cell and load, max norm (the convergence test). */
 double ehl_relative_residual(ehl_solver *s, const double *u);
+/* Its round-off level at the film of its last call (the stopping test is
+ * residual <= rtol + this). */
+double ehl_residual_floor(const ehl_solver *s, const double *u);
 /* Fill the quantities of res from the state u (no error bars). */
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res);
 
@@ -157,6 +166,8 @@ typedef struct {
   int thin;             /* Winkler: layers ~ Lambda^(1/2)            */
   double x_min, x_max;
   size_t N, N_ref;
+  int free_contact;     /* 1: the spacing keeps growing into the
+                           contact (no cap there; dense preconditioner) */
 } ehl_grid_spec;
 size_t ehl_grid_cluster(const ehl_grid_spec *g, size_t *iu);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
@@ -167,8 +178,9 @@ void ehl_deflection(ehl_solver *s, const double *p, double *delta);
 /* d delta_m / d p_j (thick). */
 double ehl_kernel_entry(const ehl_solver *s, size_t m, size_t j);
 
-/* precond.c */
-int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick);
+/* precond.c; dense: the whole Jacobian block (thick clustered only) */
+int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick,
+                      int dense);
 void ehl_precond_free(ehl_precond *pc);
 int ehl_precond_setup(ehl_solver *s, const double *u);
 int ehl_precond_solve(ehl_solver *s, double *v);

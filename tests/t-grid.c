@@ -169,6 +169,8 @@ static void estimate_covers(double Lambda, size_t n)
      fine.c.value, fine.B.value);
 }
 
+static double c_1e4 = NAN; /* c(1e-4) of near_dry */
+
 static void near_dry(void)
 {
   ehl_options o;
@@ -195,9 +197,43 @@ static void near_dry(void)
   ok(r.load_error < 1e-12 && r.flux_error < 1e-6,
      "Lambda=1e-4: load balance %.1e < 1e-12, first integral %.1e < 1e-6",
      r.load_error, r.flux_error);
+  c_1e4 = r.c.value;
   ok(r3.c.value < r.c.value && r.c.value < 0.5 + M_LN2,
      "c(1e-3) = %.8f < c(1e-4) = %.8f < c_dry = %.8f", r3.c.value, r.c.value,
      0.5 + M_LN2);
+  ehl_solver_free(s);
+}
+
+/* Lambda = 1e-6 on a coarse contact (the dense preconditioner): about a
+ * thousand nodes; the error bar of n covers the value of 2n, h > 0, and c
+ * lies below c_dry and above c(1e-4) (near_dry's). */
+static void coarse_contact(void)
+{
+  ehl_solver *s = NULL;
+  ehl_result r, r2;
+  ehl_options o;
+  double hmin = INFINITY;
+  ehl_options_default(&o);
+  o.grid = EHL_GRID_CLUSTERED;
+  o.n = 131072;
+  int rc = ehl_compute(&o, 1e-6, 0.0, &r, &s);
+  rc |= compute(1e-6, EHL_GRID_CLUSTERED, 262144, &r2);
+  ok(rc == EHL_SUCCESS && s && s->pc.dense && r.nodes < o.n / 100,
+     "Lambda=1e-6, n=%zu: converges on %zu nodes with the dense "
+     "preconditioner (%d Krylov in %d Newton steps, %.2f s)", o.n, r.nodes,
+     r.krylov_iterations, r.newton_iterations, r.wall_s);
+  ok(fabs(r.c.value - r2.c.value) <= r.c.error,
+     "Lambda=1e-6: c = %.10f +- %.1e covers c = %.10f of n=262144 (%zu "
+     "nodes)", r.c.value, r.c.error, r2.c.value, r2.nodes);
+  if (s) {
+    double *u = ehl_solver_state(s);
+    ehl_film(s, u, u[s->n], s->delta, s->h);
+    for (size_t i = 0; i < s->n; i++)
+      hmin = fmin(hmin, s->h[i]);
+  }
+  ok(hmin > 0 && r.c.value > c_1e4 && r.c.value < 0.5 + M_LN2,
+     "Lambda=1e-6: h > 0 (min %.2e); c(1e-4) = %.8f < c = %.8f < c_dry",
+     hmin, c_1e4, r.c.value);
   ehl_solver_free(s);
 }
 
@@ -212,5 +248,6 @@ int main(void)
   agrees_with_uniform(1e-2, 16384);
   estimate_covers(1e-3, 16384);
   near_dry();
+  coarse_contact();
   return tap_done();
 }

@@ -163,13 +163,18 @@ static void taylor_test(ehl_substrate sub, double Lambda, ehl_grid grid)
 }
 
 /* With a band that covers the whole kernel (thick) or with the local kernel
- * (thin) the preconditioner is the exact Jacobian: P^{-1} J v = v. */
-static void precond_exact(ehl_substrate sub, ehl_grid grid, double Lambda)
+ * (thin) the preconditioner is the exact Jacobian: P^{-1} J v = v.  So is
+ * the dense preconditioner of a clustered grid with a coarse contact
+ * (dense = 1: max_n = n makes the solver choose it; its kernel matrix
+ * comes from prefix sums, the dense J here from ehl_kernel_entry's direct
+ * sums over the hats). */
+static void precond_exact_kind(ehl_substrate sub, ehl_grid grid,
+                               double Lambda, int dense, size_t n_dense)
 {
   ehl_options o;
   ehl_solver *s;
   ehl_result r;
-  size_t n = grid == EHL_GRID_CLUSTERED ? 512 : 128;
+  size_t n = dense ? n_dense : grid == EHL_GRID_CLUSTERED ? 512 : 128;
   unsigned seed = 77;
   int rc;
   ehl_options_default(&o);
@@ -178,12 +183,16 @@ static void precond_exact(ehl_substrate sub, ehl_grid grid, double Lambda)
   o.grid = grid;
   o.x_min = -3;
   o.x_max = 3;
-  o.precond_band = (int)n;
+  o.precond_band = dense ? 8 : (int)n;
+  if (dense)
+    o.max_n = n;
   ehl_solver_create(&o, Lambda, &s);
   rc = ehl_solve_continuation(s, Lambda, 0.0, &r);
   n = ehl_solver_size(s);
-  ok(rc == EHL_SUCCESS, "%s %s n=%zu: solve for the preconditioner test",
-     sub == EHL_THICK ? "thick" : "thin", grid_name(grid), n);
+  ok(rc == EHL_SUCCESS && s->pc.dense == dense,
+     "%s %s n=%zu: solve for the %s preconditioner test",
+     sub == EHL_THICK ? "thick" : "thin", grid_name(grid), n,
+     dense ? "dense" : "full-band");
   double *u = ehl_solver_state(s), err = 0.0, vmax = 0.0;
   double *v = malloc((n + 1) * sizeof(double));
   double *Jv = malloc((n + 1) * sizeof(double));
@@ -236,13 +245,22 @@ static void precond_exact(ehl_substrate sub, ehl_grid grid, double Lambda)
      "sum |J v|", sub == EHL_THICK ? "thick" : "thin", grid_name(grid),
      Lambda, dense_err);
   ok(err <= 100 * DBL_EPSILON * kappa * vmax,
-     "%s %s Lambda=%g: full-band preconditioner inverts the exact J: "
+     "%s %s Lambda=%g: %s preconditioner inverts the exact J: "
      "|P^-1 J v - v| = %.2e <= 100 eps cond(J) = %.2e",
      sub == EHL_THICK ? "thick" : "thin", grid_name(grid), Lambda,
-     err / vmax, 100 * DBL_EPSILON * kappa);
+     dense ? "dense" : "full-band", err / vmax, 100 * DBL_EPSILON * kappa);
+  if (dense)
+    ok(r.krylov_iterations <= r.newton_iterations + 2,
+       "dense preconditioner: %d Krylov iterations in %d Newton steps",
+       r.krylov_iterations, r.newton_iterations);
   free(v);
   free(Jv);
   ehl_solver_free(s);
+}
+
+static void precond_exact(ehl_substrate sub, ehl_grid grid, double Lambda)
+{
+  precond_exact_kind(sub, grid, Lambda, 0, 0);
 }
 
 int main(void)
@@ -259,5 +277,7 @@ int main(void)
   }
   precond_exact(EHL_THICK, EHL_GRID_CLUSTERED, 1e-3);
   precond_exact(EHL_THIN, EHL_GRID_CLUSTERED, 1e-3);
+  precond_exact_kind(EHL_THICK, EHL_GRID_CLUSTERED, 1e-3, 1, 512);
+  precond_exact_kind(EHL_THICK, EHL_GRID_CLUSTERED, 1e-6, 1, 16384);
   return tap_done();
 }

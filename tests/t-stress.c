@@ -160,7 +160,7 @@ static const char *nonfinite_field(const ehl_result *r)
 /* Check the converged state of s at Lambda with rtol; 0 if verified, else
  * why in *why.  Work arrays are allocated per call (n <= 8192). */
 static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
-                        size_t whylen)
+                        size_t whylen, double *roundoff)
 {
   const size_t n = s->n, nu = s->nu; /* nodes; points of the FFT grid */
   const double *u = N_VGetArrayPointer(s->u), *p = u, c = u[n];
@@ -177,6 +177,7 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
   int rc = 1;
 
   why[0] = '\0';
+  *roundoff = 0.0; /* the largest round-off allowance of a row */
   if (!K || !dd || !pu || !dxf || !hd || !hf || !b || !iu) {
     snprintf(why, whylen, "out of memory in the test");
     goto done;
@@ -306,6 +307,7 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
         goto done;
       }
       worst_ratio = fmax(worst_ratio, r / allow);
+      *roundoff = fmax(*roundoff, allow - rtol);
     }
     Qprev = Q;
     magprev = mag;
@@ -424,6 +426,7 @@ static int tally(int op, int rc, const ehl_result *r, ehl_solver *state,
   char why[512];
   const char *bad = nonfinite_field(r);
   int d = decade_of(Lambda), good = 1;
+  double roundoff = 0.0;
   cnt->cases++;
   cnt->sum_wall += wall;
   if (wall > cnt->max_wall) {
@@ -477,13 +480,15 @@ static int tally(int op, int rc, const ehl_result *r, ehl_solver *state,
       report("converged but no state to verify", "");
       cnt->unverified++;
       good = 0;
-    } else if (!(r->residual <= rtol)) {
-      snprintf(why, sizeof why, "reported residual %.3e > rtol %.1e",
-               r->residual, rtol);
+    } else if (verify_state(state, Lambda, rtol, why, sizeof why,
+                            &roundoff) != 0) {
       report("unverified converged result", why);
       cnt->unverified++;
       good = 0;
-    } else if (verify_state(state, Lambda, rtol, why, sizeof why) != 0) {
+    } else if (!(r->residual <= rtol + roundoff)) {
+      /* ehl.h: converged means residual <= rtol plus its round-off level */
+      snprintf(why, sizeof why, "reported residual %.3e > rtol %.1e + "
+               "round-off %.1e", r->residual, rtol, roundoff);
       report("unverified converged result", why);
       cnt->unverified++;
       good = 0;
