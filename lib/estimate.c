@@ -125,12 +125,29 @@ size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
 
 /* Solve on s: from the next coarser grid's state if given, else (or if that
  * fails) by continuation from a cold start. */
-static int solve_level(ehl_solver *s, const ehl_solver *coarse, double Lambda,
+static int solve_level(ehl_solver *s, ehl_solver *coarse, double Lambda,
                        double T, ehl_result *res)
 {
   if (coarse && ehl_solver_guess_from(s, coarse) == EHL_SUCCESS &&
       ehl_solve(s, Lambda, T, res) == EHL_SUCCESS)
     return EHL_SUCCESS;
+  /* Near dry the coarser grid's c can be off by more than the film itself
+   * (at Lambda = 1e-8: 2.8e-4 against 1.6e-5), so Newton from its state
+   * meets h <= 0.  Both grids resolve a thicker film: hand over at
+   * 10, 100, 1000 times Lambda and continue down on the finer grid, which
+   * costs a few steps instead of a whole continuation from Lambda = 0.1. */
+  for (double up = 10; coarse && up <= 1000 && Lambda * up < 0.1 &&
+                       !s->budget_hit && !coarse->budget_hit;
+       up *= 10) {
+    ehl_result tmp;
+    if (ehl_solve_continuation(coarse, Lambda * up, T, &tmp) != EHL_SUCCESS)
+      break;
+    if (ehl_solver_guess_from(s, coarse) == EHL_SUCCESS &&
+        ehl_solve(s, Lambda * up, T, &tmp) == EHL_SUCCESS)
+      return ehl_solve_continuation(s, Lambda, T, res);
+  }
+  if (s->budget_hit)
+    return EHL_ENOCONV; /* res holds the message of the spent budget */
   s->have_solution = 0;
   return ehl_solve_continuation(s, Lambda, T, res);
 }

@@ -46,6 +46,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include <gsl/gsl_cblas.h>
+
 #include "solver_impl.h"
 
 enum { M_OUT = 10 };
@@ -124,6 +126,11 @@ static void prolong(const ehl_solver *s, const double *p, double *pu)
 
 void ehl_deflection(ehl_solver *s, const double *p, double *delta)
 {
+  if (s->kmat_deflection) {
+    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)s->n, (int)s->n, 1.0,
+                s->kmat, (int)s->n, p, 1, 0.0, delta, 1);
+    return;
+  }
   if (!s->iu) {
     ehl_conv_apply(s->conv, p, delta);
     return;
@@ -152,4 +159,28 @@ double ehl_kernel_entry(const ehl_solver *s, size_t m, size_t j)
     sum += w * s->K[r > k ? r - k : k - r];
   }
   return sum;
+}
+
+void ehl_kernel_matrix(const ehl_solver *s, double *kmat)
+{
+  size_t n = s->n;
+  double *w = s->pu; /* hat weights, at most n_u of them */
+  for (size_t j = 0; j < n; j++) {
+    size_t b = s->iu[j], a = j > 0 ? s->iu[j - 1] : b;
+    size_t c = j + 1 < n ? s->iu[j + 1] : b, len = c - a + 1;
+    for (size_t k = a; k <= c; k++)
+      w[k - a] = k < b ? (double)(k - a) / (double)(b - a)
+                 : k > b ? (double)(c - k) / (double)(c - b)
+                         : 1.0;
+    for (size_t m = 0; m < n; m++) {
+      size_t r = s->iu[m];
+      double *out = &kmat[m + j * n];
+      if (r >= c) /* K[r - k], k = a..c: backwards from K[r - a] */
+        *out = cblas_ddot((int)len, w, 1, s->K + (r - c), -1);
+      else if (r <= a) /* K[k - r]: forwards from K[a - r] */
+        *out = cblas_ddot((int)len, w, 1, s->K + (a - r), 1);
+      else
+        *out = ehl_kernel_entry(s, m, j);
+    }
+  }
 }

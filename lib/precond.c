@@ -12,8 +12,8 @@
  *
  * On a clustered grid with a coarse contact (grid.c, free_contact) the band
  * misses the coupling that rules the contact rows, so the preconditioner
- * there is the whole Jacobian block with every K(m, j), LU-factorized by
- * dgetrf: again exact, one GMRES iteration per Newton step, at O(n^3) per
+ * there is the whole Jacobian block with every K(m, j) (s->kmat),
+ * LU-factorized by dgetrf: again exact, one GMRES iteration per Newton step, at O(n^3) per
  * setup for the few thousand nodes such grids have. */
 #include <lapacke.h>
 #include <math.h>
@@ -62,7 +62,6 @@ void ehl_precond_free(ehl_precond *pc)
   free(pc->col_c);
   free(pc->kband);
   free(pc->a);
-  free(pc->kfull);
   free(pc->fh);
   memset(pc, 0, sizeof *pc);
 }
@@ -120,61 +119,6 @@ static double load_row(const ehl_solver *s, const double *v)
   return sum / s->load;
 }
 
-/* K(m, j) for all nodes of the clustered grid: node j's hat is a linear
- * combination of uniform-grid hats, so K(m, j) = sum_k w_jk K[|r_m - k|]
- * (ehl_kernel_entry), here in O(1) per entry from prefix sums over the
- * offset t = k - r of K[|t|] and t K[|t|] (long double: the sums of t K
- * reach ~ n_u^2 max K and are differenced). */
-static int kernel_matrix(const ehl_solver *s, double *kf)
-{
-  size_t n = s->n, nu = s->nu, len = 2 * nu;
-  long double *g0 = malloc(len * sizeof *g0), *g1 = malloc(len * sizeof *g1);
-  long double a0 = 0, a1 = 0;
-  if (!g0 || !g1) {
-    free(g0);
-    free(g1);
-    return -1;
-  }
-  /* g[t + nu] = sum over t' < t, t' from -(nu - 1) */
-  g0[0] = g1[0] = 0;
-  for (size_t q = 0; q + 1 < len; q++) {
-    long tt = (long)q - (long)(nu - 1);
-    long double kv = s->K[labs(tt)];
-    a0 += kv;
-    a1 += (long double)tt * kv;
-    g0[q + 1] = a0;
-    g1[q + 1] = a1;
-  }
-  for (size_t j = 0; j < n; j++) {
-    long b = (long)s->iu[j];
-    long a = j > 0 ? (long)s->iu[j - 1] : b;
-    long c = j + 1 < n ? (long)s->iu[j + 1] : b;
-    for (size_t m = 0; m < n; m++) {
-      long r = (long)s->iu[m];
-      long double v = 0;
-      /* sum_{k = k1..k2} (al + be k) K[|k - r|] */
-#define SEG(k1, k2, al, be)                                                  \
-  do {                                                                       \
-    long t1 = (k1) - r + (long)nu - 1, t2 = (k2) - r + (long)nu;             \
-    v += ((al) + (be) * (long double)r) * (g0[t2] - g0[t1]) +                \
-         (be) * (g1[t2] - g1[t1]);                                           \
-  } while (0)
-      if (a < b) /* rising: (k - a) / (b - a) on a..b-1 */
-        SEG(a, b - 1, -(long double)a / (long double)(b - a),
-            1.0L / (long double)(b - a));
-      if (c > b) /* falling: (c - k) / (c - b) on b+1..c */
-        SEG(b + 1, c, (long double)c / (long double)(c - b),
-            -1.0L / (long double)(c - b));
-      SEG(b, b, 1.0L, 0.0L);
-#undef SEG
-      kf[m + j * n] = (double)v;
-    }
-  }
-  free(g0);
-  free(g1);
-  return 0;
-}
-
 /* The whole Jacobian block, [Fp + Fh (-K)] p, with the c column and the
  * far-field rows as in the band; dgetrf. */
 static int setup_dense(ehl_solver *s, const double *u, const double *h)
@@ -183,14 +127,8 @@ static int setup_dense(ehl_solver *s, const double *u, const double *h)
   size_t n = s->n;
   double *A = pc->a, pL, pR, dL, dR;
   lapack_int info;
-  if (!pc->kfull) {
-    pc->kfull = malloc(n * n * sizeof(double));
-    if (!pc->kfull || kernel_matrix(s, pc->kfull)) {
-      free(pc->kfull);
-      pc->kfull = NULL;
-      return -1;
-    }
-  }
+  if (!s->kmat)
+    return -1; /* made with the solver (solver.c) */
   memset(A, 0, n * n * sizeof(double));
   memset(pc->col_c, 0, n * sizeof(double));
   memset(pc->fh, 0, 4 * n * sizeof(double));
@@ -211,7 +149,7 @@ static int setup_dense(ehl_solver *s, const double *u, const double *h)
   /* dh/dp = -K: column by column, contiguous in A and in K */
   for (size_t j = 0; j < n; j++) {
     double *Aj = A + j * n;
-    const double *Kj = pc->kfull + j * n;
+    const double *Kj = s->kmat + j * n;
     for (size_t i = 1; i + 1 < n; i++) {
       const double *Fh = pc->fh + 4 * i;
       double sum = Fh[1] * Kj[i - 1] + Fh[2] * Kj[i] + Fh[3] * Kj[i + 1];

@@ -252,6 +252,17 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
     CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", s->nu);
     s->K = ehl_conv_coefficients(s->conv);
   }
+  if (dense_pc) {
+    /* every K(m, j), each a sum over node j's hat on the uniform grid
+     * (2 n n_u operations in all, once per grid): the dense
+     * preconditioner's kernel, and the deflection itself where the n x n
+     * product is cheaper than the FFT (n^2 <= 2 n_u log2 n_u) */
+    s->kmat = malloc(n * n * sizeof(double));
+    CHECK(s->kmat, EHL_ENOMEM, "cannot allocate the %zu x %zu kernel", n, n);
+    ehl_kernel_matrix(s, s->kmat);
+    s->kmat_deflection = (double)n * (double)n <=
+                         2.0 * (double)s->nu * log2((double)s->nu);
+  }
   rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
                          thick, dense_pc);
   CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the preconditioner");
@@ -317,6 +328,7 @@ void ehl_solver_free(ehl_solver *s)
   if (s->ctx)
     SUNContext_Free(&s->ctx);
   ehl_conv_free(s->conv);
+  free(s->kmat);
   ehl_precond_free(&s->pc);
   free(s->x);
   free(s->x2);

@@ -26,7 +26,6 @@ typedef struct {
    * Jacobian block, LU-factorized by dgetrf */
   int dense;
   double *a;          /* n x n, column major                         */
-  double *kfull;      /* K(m, j), n x n column major, once per grid  */
   double *fh;         /* Fh of every flux row, n x 4                 */
 } ehl_precond;
 
@@ -55,6 +54,11 @@ struct ehl_solver {
   double *source;      /* manufactured source of (R), NULL normally   */
 
   ehl_conv *conv;      /* NULL for the thin coating                    */
+  double *kmat;        /* clustered with a coarse contact: every K(m, j)
+                          (ehl_kernel_entry), n x n column major, for the
+                          dense preconditioner                         */
+  int kmat_deflection; /* 1: delta = kmat p (BLAS dgemv) is cheaper than
+                          the FFT convolution on the n_u-point grid    */
   const double *K;     /* influence coefficients (thick)               */
 
   double Lambda;       /* Lambda of the current residual               */
@@ -177,6 +181,9 @@ double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 void ehl_deflection(ehl_solver *s, const double *p, double *delta);
 /* d delta_m / d p_j (thick). */
 double ehl_kernel_entry(const ehl_solver *s, size_t m, size_t j);
+/* Every ehl_kernel_entry of a clustered grid, n x n column major (BLAS
+ * dot products over each hat; uses s->pu as work). */
+void ehl_kernel_matrix(const ehl_solver *s, double *kmat);
 
 /* precond.c; dense: the whole Jacobian block (thick clustered only) */
 int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick,

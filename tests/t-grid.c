@@ -4,6 +4,7 @@
  * FFT path), agreement with the uniform grid within the error bars, the
  * observed order, the error estimate against a much finer grid, and the
  * near-dry state at Lambda = 1e-4. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,7 +77,10 @@ static double hat_influence(const double *X, size_t n, size_t j, double x)
   return 2 / M_PI * v;
 }
 
-static void remap_exact(double Lambda)
+/* coarse_contact = 1: max_n = n, so that the solver takes the coarse
+ * contact, its kernel matrix and (where cheaper) the deflection as the
+ * product with it; that product must agree with the FFT's to round-off. */
+static void remap_exact_kind(double Lambda, int coarse_contact)
 {
   ehl_options o;
   ehl_solver *s;
@@ -88,6 +92,8 @@ static void remap_exact(double Lambda)
   o.n = 2048;
   o.x_min = -3;
   o.x_max = 3;
+  if (coarse_contact) /* enough points that the product is the cheaper */
+    o.max_n = o.n = 16384;
   if (ehl_solver_create(&o, Lambda, &s) != EHL_SUCCESS) {
     ok(0, "clustered solver for the remap test");
     return;
@@ -111,9 +117,24 @@ static void remap_exact(double Lambda)
     scale = fmax(scale, fabs(ref));
   }
   ok(worst <= 1e-10 * scale,
-     "Lambda=%g, %zu clustered nodes: FFT deflection through the remap = "
-     "closed-form non-uniform hat influence to %.1e (relative, <= 1e-10)",
-     Lambda, n, worst / scale);
+     "Lambda=%g, %zu clustered nodes: %s = closed-form non-uniform hat "
+     "influence to %.1e (relative, <= 1e-10)", Lambda, n,
+     s->kmat_deflection ? "kernel-matrix deflection"
+                        : "FFT deflection through the remap",
+     worst / scale);
+  if (coarse_contact) {
+    double *df = malloc(n * sizeof *df), diff = 0.0;
+    int used = s->kmat_deflection;
+    s->kmat_deflection = 0; /* the FFT through the remap */
+    ehl_deflection(s, p, df);
+    for (size_t i = 0; i < n; i++)
+      diff = fmax(diff, fabs(d[i] - df[i]));
+    ok(used && diff <= 1e3 * DBL_EPSILON * scale,
+       "Lambda=%g, %zu nodes, coarse contact: kernel-matrix deflection "
+       "(dgemv) = FFT deflection to %.1e (relative, <= 1e3 eps)", Lambda, n,
+       diff / scale);
+    free(df);
+  }
   free(p);
   free(d);
   ehl_solver_free(s);
@@ -237,6 +258,8 @@ static void coarse_contact(void)
   ehl_solver_free(s);
 }
 
+static void remap_exact(double Lambda) { remap_exact_kind(Lambda, 0); }
+
 int main(void)
 {
   node_pattern(1e-4);
@@ -244,6 +267,7 @@ int main(void)
   node_pattern(100);
   remap_exact(1e-3);
   remap_exact(1e-6);
+  remap_exact_kind(1e-6, 1);
   agrees_with_uniform(1e-3, 32768);
   agrees_with_uniform(1e-2, 16384);
   estimate_covers(1e-3, 16384);

@@ -102,7 +102,9 @@ typedef struct {
   long failed[2][DECADES];             /* clean failures                 */
   long by_status[2][NSTATUS];          /* failures by status code        */
   long by_op[4][2];                    /* op kind x (verified, failed)   */
-  long by_grid[2][2];                  /* uniform, clustered x (v, f)    */
+  long by_grid[3][2];                  /* uniform, clustered, clustered
+                                          with the dense preconditioner
+                                          x (verified, failed)           */
   long unverified, dirty, nonfinite_conv, nonfinite_fail, not_restored;
   long no_recovery, recoveries, cases, groups, create_failed, slow, hung;
   long crashed, wall_short, over_budget, budget_stops;
@@ -399,8 +401,13 @@ static void random_options(group_plan *g)
    * Schmidt dominating), so 1e4 of them stay well inside EHL_STRESS_HANG */
   o->max_convolutions = (long)rng_logunif(1e3, 1e4);
   /* n is then the intervals of the FFT grid; the nodes are fewer */
-  if (rng_unif() < 0.3)
+  if (rng_unif() < 0.3) {
     o->grid = EHL_GRID_CLUSTERED;
+    /* half of them plan for no finer grid: below Lambda = 1/2 (thick)
+     * that gives the coarse contact and the dense preconditioner */
+    if (rng_unif() < 0.5)
+      o->max_n = o->n;
+  }
 }
 
 static void describe(char *buf, size_t len, long group, int k, int op,
@@ -539,6 +546,8 @@ static void run_group(long group, group_plan *g)
     return;
   }
   n = ehl_solver_size(s);
+  if (s->pc.dense)
+    cur_grid = 2;
   saved = malloc((n + 1) * sizeof *saved);
   for (int k = 0; k < g->ops; k++) {
     int op;
@@ -726,8 +735,10 @@ int main(int argc, char **argv)
     diag("%s", line);
   }
   diag("uniform grid: verified %ld, clean failures %ld; clustered grid: "
-       "verified %ld, clean failures %ld", cnt->by_grid[0][0],
-       cnt->by_grid[0][1], cnt->by_grid[1][0], cnt->by_grid[1][1]);
+       "verified %ld, clean failures %ld; clustered with a coarse contact "
+       "(dense preconditioner): verified %ld, clean failures %ld",
+       cnt->by_grid[0][0], cnt->by_grid[0][1], cnt->by_grid[1][0],
+       cnt->by_grid[1][1], cnt->by_grid[2][0], cnt->by_grid[2][1]);
   for (int op = 0; op < 4; op++)
     diag("%-24s verified %ld, clean failures %ld", op_name[op],
          cnt->by_op[op][0], cnt->by_op[op][1]);
