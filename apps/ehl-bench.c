@@ -673,6 +673,82 @@ static void grid_comparison(void)
   table_close(&t);
 }
 
+/* ---- near dry: the issue-3 targets ------------------------------------- */
+
+/* Cold ehl_compute on the clustered grid at fixed n (levels n, n/2, n/4),
+ * errors of c against the Richardson value of 2x the largest n.  Below
+ * Lambda ~ 1e-5 these grids take the coarse contact with the dense
+ * preconditioner (ehl.h, grid).  Targets (issue 3): error <= 1e-6 in c in
+ * 1 s at 1e-4, 5 s at 1e-6, 30 s at 1e-8. */
+static void near_dry(void)
+{
+  static const char *const cols[] = {
+      "Lambda", "n", "nodes", "coarse_contact", "wall_s", "err_c", "est_c",
+      "newton", "krylov", "total_conv", "status"};
+  const double lambdas[3] = {1e-4, 1e-6, 1e-8}, targets[3] = {1, 5, 30};
+  const size_t lo[3] = {16384, 65536, 262144}, hi[3] = {131072, 262144, 524288};
+  size_t nodes_at[3] = {0, 0, 0};
+  char notes[3][320] = {"", "", ""}; /* after the table, in the markdown */
+  bench_table t;
+  table_begin(&t, cfg.csv, "near_dry", cfg.md, 11, cols);
+  for (int l = 0; l < 3; l++) {
+    double L = lambdas[l], first = 0;
+    ehl_options o;
+    ehl_result ref;
+    size_t n_hi = cfg.quick ? lo[l] : hi[l];
+    ehl_options_default(&o);
+    o.grid = EHL_GRID_CLUSTERED;
+    o.n = 2 * n_hi;
+    if (ehl_compute(&o, L, 0.0, &ref, NULL) != EHL_SUCCESS) {
+      printf("# Lambda = %g: the reference grid n = %zu failed: %s\n", L,
+             o.n, ref.message);
+      continue;
+    }
+    for (size_t n = lo[l]; n <= n_hi; n *= 2) {
+      ehl_result r;
+      ehl_solver *s = NULL;
+      double t0 = bench_now(), wall, ec;
+      o.n = n;
+      int rc = ehl_compute(&o, L, 0.0, &r, &s);
+      wall = bench_now() - t0;
+      ec = fabs(r.c.value - ref.c.value) / fabs(ref.c.value);
+      table_cell(&t, "%g", L);
+      table_cell(&t, "%zu", n);
+      table_cell(&t, "%zu", r.nodes);
+      table_cell(&t, "%s", s && s->pc.dense ? "yes" : "no");
+      table_cell(&t, "%.3f", wall);
+      table_cell(&t, "%.2e", rc == EHL_SUCCESS ? ec : NAN);
+      table_cell(&t, "%.2e", r.c.error / fabs(r.c.value));
+      table_cell(&t, "%d", r.newton_iterations);
+      table_cell(&t, "%d", r.krylov_iterations);
+      table_cell(&t, "%ld", r.total_convolutions);
+      table_cell(&t, "%s", rc == EHL_SUCCESS ? "success" : ehl_strerror(rc));
+      table_end_row(&t);
+      ehl_solver_free(s);
+      if (rc == EHL_SUCCESS && first == 0 && ec <= TARGET_ERR) {
+        first = wall;
+        nodes_at[l] = r.nodes;
+      }
+    }
+    printf("# Lambda = %g: first grid with error <= %.0e in c (against n = "
+           "%zu, its own estimate %.1e): %.3f s, %zu nodes (target %.0f s; "
+           "0 = not reached)\n", L, TARGET_ERR, 2 * n_hi,
+           ref.c.error / fabs(ref.c.value), first, nodes_at[l], targets[l]);
+    snprintf(notes[l], sizeof notes[l], "- Lambda = %g: first grid with "
+             "error <= %.0e in c (against n = %zu, whose own estimate is "
+             "%.1e): %.3f s, %zu nodes (target %.0f s; 0 = not reached).\n",
+             L, TARGET_ERR, 2 * n_hi, ref.c.error / fabs(ref.c.value), first,
+             nodes_at[l], targets[l]);
+  }
+  table_close(&t);
+  if (cfg.md) {
+    for (int l = 0; l < 3; l++)
+      fputs(notes[l], cfg.md);
+    fprintf(cfg.md, "- Nodes at 1e-8 / nodes at 1e-4 (those grids): %.2f\n\n",
+            nodes_at[0] ? (double)nodes_at[2] / (double)nodes_at[0] : 0.0);
+  }
+}
+
 static void header(const bench_machine *m)
 {
   ehl_options o;
@@ -773,6 +849,18 @@ int main(int argc, char **argv)
             "relative, against the clustered Richardson value on 2x the "
             "largest n; est_c is the call's own estimate.\n\n");
   grid_comparison();
+
+  printf("# near dry: clustered grid at 1e-4, 1e-6, 1e-8 against the "
+         "issue-3 targets\n");
+  if (cfg.md)
+    fprintf(cfg.md,
+            "## Near dry (Lambda = 1e-4, 1e-6, 1e-8)\n\nCold `ehl_compute` "
+            "on the clustered grid at fixed n (levels n, n/2, n/4; wall = "
+            "the whole call). err_c: relative, against the Richardson value "
+            "of 2x the largest n; est_c: the call's own estimate; "
+            "coarse_contact: the spacing grows into the contact and the "
+            "preconditioner is the dense Jacobian.\n\n");
+  near_dry();
 
   printf("# scaling with n at Lambda = 1e-2 (cold = continuation from the "
          "guess; warm = a 5%% step)\n");
