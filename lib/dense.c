@@ -48,6 +48,12 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
         row[m] += Fh[k]; /* dh/dp = +I (W) */
         continue;
       }
+      if (s->kmat) { /* clustered, coarse contact: the kernel matrix */
+        const double *Km = s->kmat + m * n;
+        for (size_t j = 0; j < n; j++)
+          row[j] -= Fh[k] * Km[j];
+        continue;
+      }
       if (s->iu) { /* clustered: the remapped coefficients (grid.c) */
         for (size_t j = 0; j < n; j++)
           row[j] -= Fh[k] * ehl_kernel_entry(s, m, j);

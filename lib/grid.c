@@ -127,7 +127,7 @@ static void prolong(const ehl_solver *s, const double *p, double *pu)
 void ehl_deflection(ehl_solver *s, const double *p, double *delta)
 {
   if (s->kmat_deflection) {
-    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)s->n, (int)s->n, 1.0,
+    cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)s->n, (int)s->n, 1.0,
                 s->kmat, (int)s->n, p, 1, 0.0, delta, 1);
     return;
   }
@@ -174,7 +174,7 @@ void ehl_kernel_matrix(const ehl_solver *s, double *kmat)
                          : 1.0;
     for (size_t m = 0; m < n; m++) {
       size_t r = s->iu[m];
-      double *out = &kmat[m + j * n];
+      double *out = &kmat[m * n + j];
       if (r >= c) /* K[r - k], k = a..c: backwards from K[r - a] */
         *out = cblas_ddot((int)len, w, 1, s->K + (r - c), -1);
       else if (r <= a) /* K[k - r]: forwards from K[a - r] */

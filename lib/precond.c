@@ -12,9 +12,9 @@
  *
  * On a clustered grid with a coarse contact (grid.c, free_contact) the band
  * misses the coupling that rules the contact rows, so the preconditioner
- * there is the whole Jacobian block with every K(m, j) (s->kmat),
- * LU-factorized by dgetrf: again exact, one GMRES iteration per Newton step, at O(n^3) per
- * setup for the few thousand nodes such grids have. */
+ * there is the whole Jacobian of dense.c (with the kernel matrix s->kmat),
+ * LU-factorized by dgetrf: exact, one GMRES iteration per Newton step, at
+ * O(n^3) per setup for the few thousand nodes such grids have. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -29,12 +29,9 @@ int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick,
   memset(pc, 0, sizeof *pc);
   if (dense && thick) {
     pc->dense = 1;
-    pc->ku = 1 + band; /* unused by the dense path */
-    pc->a = malloc(n * n * sizeof(double));
-    pc->fh = malloc(4 * n * sizeof(double));
-    pc->ipiv = calloc(n, sizeof(int));
-    pc->col_c = calloc(n, sizeof(double));
-    if (!pc->a || !pc->fh || !pc->ipiv || !pc->col_c) {
+    pc->a = malloc((n + 1) * (n + 1) * sizeof(double));
+    pc->ipiv = calloc(n + 1, sizeof(int));
+    if (!pc->a || !pc->ipiv) {
       ehl_precond_free(pc);
       return EHL_ENOMEM;
     }
@@ -62,7 +59,6 @@ void ehl_precond_free(ehl_precond *pc)
   free(pc->col_c);
   free(pc->kband);
   free(pc->a);
-  free(pc->fh);
   memset(pc, 0, sizeof *pc);
 }
 
@@ -119,56 +115,17 @@ static double load_row(const ehl_solver *s, const double *v)
   return sum / s->load;
 }
 
-/* The whole Jacobian block, [Fp + Fh (-K)] p, with the c column and the
- * far-field rows as in the band; dgetrf. */
-static int setup_dense(ehl_solver *s, const double *u, const double *h)
+/* The whole Jacobian (dense.c), c and the load row included, so no Schur
+ * complement: row major is the transpose in LAPACK's column-major view,
+ * factorized as such and solved with 'T'. */
+static int setup_dense(ehl_solver *s, const double *u)
 {
   ehl_precond *pc = &s->pc;
-  size_t n = s->n;
-  double *A = pc->a, pL, pR, dL, dR;
-  lapack_int info;
-  if (!s->kmat)
-    return -1; /* made with the solver (solver.c) */
-  memset(A, 0, n * n * sizeof(double));
-  memset(pc->col_c, 0, n * sizeof(double));
-  memset(pc->fh, 0, 4 * n * sizeof(double));
-  A[0] = 1.0;
-  A[(n - 1) + (n - 1) * n] = 1.0;
-  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, &dL, &dR);
-  pc->col_c[0] = -dL;
-  pc->col_c[n - 1] = -dR;
-  for (size_t i = 1; i + 1 < n; i++) {
-    double Fp[3], *Fh = pc->fh + 4 * i;
-    ehl_row_derivatives(s, u, h, i, Fp, Fh);
-    A[i + (i - 1) * n] += Fp[0];
-    A[i + i * n] += Fp[1];
-    A[i + (i + 1) * n] += Fp[2];
-    for (int k = 0; k < 4; k++)
-      pc->col_c[i] -= Fh[k]; /* dh/dc = -1 */
-  }
-  /* dh/dp = -K: column by column, contiguous in A and in K */
-  for (size_t j = 0; j < n; j++) {
-    double *Aj = A + j * n;
-    const double *Kj = s->kmat + j * n;
-    for (size_t i = 1; i + 1 < n; i++) {
-      const double *Fh = pc->fh + 4 * i;
-      double sum = Fh[1] * Kj[i - 1] + Fh[2] * Kj[i] + Fh[3] * Kj[i + 1];
-      if (i >= 2)
-        sum += Fh[0] * Kj[i - 2];
-      Aj[i] -= sum;
-    }
-  }
-  info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n,
-                             A, (lapack_int)n, pc->ipiv);
-  if (info != 0) {
-    pc->factored = 0;
-    return 1;
-  }
-  info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, A,
-                             (lapack_int)n, pc->ipiv, pc->col_c,
-                             (lapack_int)n);
-  pc->schur = load_row(s, pc->col_c);
-  pc->factored = info == 0 && pc->schur != 0 && isfinite(pc->schur);
+  lapack_int N = (lapack_int)s->n + 1;
+  ehl_dense_jacobian(s, u, pc->a);
+  s->hj_valid = 1; /* its film (deltaj, hj) is at u, the J*v point */
+  pc->factored =
+      LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, N, N, pc->a, N, pc->ipiv) == 0;
   s->pc_setups++;
   return pc->factored ? 0 : 1;
 }
@@ -182,13 +139,13 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   int band = pc->ku - 1, thick = s->conv != NULL;
   lapack_int info;
 
+  if (pc->dense)
+    return setup_dense(s, u);
   if (!s->hj_valid) {
     ehl_film(s, p, u[n], s->deltaj, s->hj);
     s->hj_valid = 1;
   }
   const double *h = s->hj;
-  if (pc->dense)
-    return setup_dense(s, u, h);
   if (thick && s->iu && !pc->kband) {
     /* the clustered grid's near-field coefficients depend on the grid
      * alone: computed once (each is a sum over a hat's uniform points) */
@@ -266,11 +223,13 @@ int ehl_precond_solve(ehl_solver *s, double *v)
   double rc = v[n], wz = 0.0, yc;
   if (!pc->factored)
     return 1;
-  if (pc->dense) {
-    if (LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, pc->a,
-                            (lapack_int)n, pc->ipiv, v, (lapack_int)n) != 0)
-      return -1;
-  } else if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
+  if (pc->dense) /* v holds p and c: the whole system at once */
+    return LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)n + 1, 1,
+                               pc->a, (lapack_int)n + 1, pc->ipiv, v,
+                               (lapack_int)n + 1) == 0
+               ? 0
+               : -1;
+  if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
                           1, pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
     return -1;
   wz = load_row(s, v);

@@ -130,9 +130,8 @@ static int options_valid(const ehl_options *o)
          (o->domain_factor == 0 || o->domain_factor >= 2) &&
          o->domain_factor <= 1e3 && o->rtol > 0 && o->rtol < 1 &&
          o->max_newton > 0 && o->max_newton <= 10000 && o->krylov_dim > 0 &&
-         o->max_convolutions >= 0 &&
          o->krylov_dim <= 1000 && o->precond_band >= -1 &&
-         o->precond_band <= 1000 &&
+         o->precond_band <= 1000 && o->max_convolutions >= 0 &&
          (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
          (o->grid == EHL_GRID_UNIFORM || o->grid == EHL_GRID_CLUSTERED) &&
          (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||

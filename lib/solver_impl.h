@@ -23,10 +23,9 @@ typedef struct {
   double *kband;      /* clustered thick: K(m, m - band .. m + band) */
   int factored;
   /* dense variant (clustered grids with a coarse contact): the whole
-   * Jacobian block, LU-factorized by dgetrf */
+   * Jacobian of dense.c, LU-factorized by dgetrf */
   int dense;
-  double *a;          /* n x n, column major                         */
-  double *fh;         /* Fh of every flux row, n x 4                 */
+  double *a;          /* (n+1) x (n+1), row major                    */
 } ehl_precond;
 
 struct ehl_solver {
@@ -55,8 +54,8 @@ struct ehl_solver {
 
   ehl_conv *conv;      /* NULL for the thin coating                    */
   double *kmat;        /* clustered with a coarse contact: every K(m, j)
-                          (ehl_kernel_entry), n x n column major, for the
-                          dense preconditioner                         */
+                          (ehl_kernel_entry), n x n row major, for the
+                          dense Jacobian (dense.c) and preconditioner  */
   int kmat_deflection; /* 1: delta = kmat p (BLAS dgemv) is cheaper than
                           the FFT convolution on the n_u-point grid    */
   const double *K;     /* influence coefficients (thick)               */
@@ -181,8 +180,8 @@ double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 void ehl_deflection(ehl_solver *s, const double *p, double *delta);
 /* d delta_m / d p_j (thick). */
 double ehl_kernel_entry(const ehl_solver *s, size_t m, size_t j);
-/* Every ehl_kernel_entry of a clustered grid, n x n column major (BLAS
- * dot products over each hat; uses s->pu as work). */
+/* Every ehl_kernel_entry of a clustered grid, n x n row major (BLAS dot
+ * products over each hat; uses s->pu as work). */
 void ehl_kernel_matrix(const ehl_solver *s, double *kmat);
 
 /* precond.c; dense: the whole Jacobian block (thick clustered only) */
