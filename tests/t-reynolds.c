@@ -165,9 +165,10 @@ static void taylor_test(ehl_substrate sub, double Lambda, ehl_grid grid)
 /* With a band that covers the whole kernel (thick) or with the local kernel
  * (thin) the preconditioner is the exact Jacobian: P^{-1} J v = v.  So is
  * the dense preconditioner of a clustered grid with a coarse contact
- * (dense = 1: max_n = n makes the solver choose it; its kernel matrix
- * comes from prefix sums, the dense J here from ehl_kernel_entry's direct
- * sums over the hats). */
+ * (dense = 1: max_n = n makes the solver choose it).  It factorizes the
+ * dense Jacobian built from the kernel matrix (BLAS dot products over the
+ * hats, grid.c); the J here is built without it, from ehl_kernel_entry's
+ * own sums. */
 static void precond_exact_kind(ehl_substrate sub, ehl_grid grid,
                                double Lambda, int dense, size_t n_dense)
 {
@@ -213,7 +214,12 @@ static void precond_exact_kind(ehl_substrate sub, ehl_grid grid,
     size_t N = n + 1;
     double *J = malloc(N * N * sizeof(double));
     lapack_int *ipiv = malloc(N * sizeof(lapack_int));
-    ehl_dense_jacobian(s, u, J);
+    {
+      double *kmat = s->kmat; /* NULL: dense.c sums each entry itself */
+      s->kmat = NULL;
+      ehl_dense_jacobian(s, u, J);
+      s->kmat = kmat;
+    }
     /* the dense Jacobian (the --method dense baseline) times v against
      * the FFT J*v, relative to sum |J_ij v_j| */
     s->hj_valid = 0;
