@@ -214,16 +214,19 @@ static void precond_exact_kind(ehl_substrate sub, ehl_grid grid,
     size_t N = n + 1;
     double *J = malloc(N * N * sizeof(double));
     lapack_int *ipiv = malloc(N * sizeof(lapack_int));
-    {
-      double *kmat = s->kmat; /* NULL: dense.c sums each entry itself */
-      s->kmat = NULL;
-      ehl_dense_jacobian(s, u, J);
-      s->kmat = kmat;
-    }
+    /* without the kernel matrix: dense.c sums each entry itself, and the
+     * film of J and of J*v is the FFT's (kmat NULL and no dgemv) */
+    double *kmat = s->kmat;
+    int kdefl = s->kmat_deflection;
+    s->kmat = NULL;
+    s->kmat_deflection = 0;
+    ehl_dense_jacobian(s, u, J);
     /* the dense Jacobian (the --method dense baseline) times v against
      * the FFT J*v, relative to sum |J_ij v_j| */
     s->hj_valid = 0;
     ehl_jtimes(s, u, v, Jv);
+    s->kmat = kmat;
+    s->kmat_deflection = kdefl;
     for (size_t i = 0; i < N; i++) {
       double sum = 0.0, mag = 0.0;
       for (size_t j = 0; j < N; j++) {
