@@ -126,6 +126,7 @@ check_PROGRAMS = \
 	tests/t-thin \
 	tests/t-study \
 	tests/t-grid \
+	tests/t-estimate \
 	tests/t-dense \
 	tests/t-sweep \
 	tests/t-api \
@@ -144,6 +145,8 @@ tests_t_thin_SOURCES = tests/t-thin.c
 tests_t_dense_SOURCES = tests/t-dense.c
 # Issue 3: the clustered grid and its exact remap to the FFT grid.
 tests_t_grid_SOURCES = tests/t-grid.c
+# The error bars: the four-grid rule in closed form and against 8x finer grids.
+tests_t_estimate_SOURCES = tests/t-estimate.c
 tests_t_sweep_SOURCES = tests/t-sweep.c
 # Issue 5 (coupling): units, the sliding-speed form, table interpolation.
 tests_t_coupling_SOURCES = tests/t-coupling.c

@@ -123,6 +123,17 @@ static void format_error(char *buf, size_t len, double err)
     snprintf(buf, len, "?");
 }
 
+/* the grids behind the error bars (ehl_result.error_levels) */
+static const char *coarser_grids(const ehl_result *r)
+{
+  switch (r->error_levels) {
+  case 2: return "n/2";
+  case 3: return "n/2, n/4";
+  case 4: return "n/2, n/4, n/8";
+  default: return "no coarser grid";
+  }
+}
+
 static void text_line(FILE *out, const char *label, const ehl_estimate *e,
                       const char *meaning)
 {
@@ -177,11 +188,11 @@ void cli_print_text(FILE *out, const ehl_result *r, int status)
   text_line(out, "D", &r->D, "horizontal force D R / (L a)");
   if (r->nodes && r->nodes != r->n)
     fprintf(out, "  %-14s %zu clustered nodes of %zu intervals on [%.6g, %.6g], "
-            "finest spacing %.3g; errors from n/2, n/4\n", "grid", r->nodes,
-            r->n, r->x_min, r->x_max, r->dx_min);
+            "finest spacing %.3g; errors from %s\n", "grid", r->nodes,
+            r->n, r->x_min, r->x_max, r->dx_min, coarser_grids(r));
   else
-    fprintf(out, "  %-14s %zu points on [%.6g, %.6g]; errors from n/2, n/4\n",
-            "grid", r->n, r->x_min, r->x_max);
+    fprintf(out, "  %-14s %zu points on [%.6g, %.6g]; errors from %s\n",
+            "grid", r->n, r->x_min, r->x_max, coarser_grids(r));
   fprintf(out, "  %-14s %d Newton, %d Krylov, %d continuation steps\n",
           "iterations", r->newton_iterations, r->krylov_iterations,
           r->continuation_steps);
@@ -329,6 +340,8 @@ void cli_print_json(FILE *out, const ehl_result *r, int status)
   fprintf(out, "%ld", r->total_convolutions);
   json_number(&o, "residual", r->residual);
   json_number(&o, "observed_order", r->observed_order);
+  json_key(&o, "error_levels");
+  fprintf(out, "%d", r->error_levels);
   json_number(&o, "load_error", r->load_error);
   json_number(&o, "flux_error", r->flux_error);
   json_key(&o, "converged");

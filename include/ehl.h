@@ -135,8 +135,8 @@ typedef struct {
                                 coarsening (the coarsest grid of a
                                 refinement family, so that its grids
                                 share one node pattern); 0 (default):
-                                n / 4, the coarsest of ehl_compute()'s
-                                n, n/2, n/4                               */
+                                n / 4 (ehl_compute()'s n/8 level
+                                shares the pattern of n/4)                */
   int farfield;            /**< 1 (default): the pressure tails beyond the
                                 domain, p ~ -+Lambda/(3 x^3), enter the
                                 boundary values, the deflection and the
@@ -230,6 +230,9 @@ typedef struct {
   double residual;         /**< final relative residual (max norm); 1 if
                                 it is undefined (a film h <= 0)           */
   double observed_order;   /**< grid-refinement order of c (0: unknown)   */
+  int error_levels;        /**< grids behind the error estimates: n and
+                                the next coarser ones, n/2, n/4, n/8 (up
+                                to 4; 0: a single solve, no estimate)    */
   double wall_s;           /**< wall time of the whole call, seconds      */
   char message[256];       /**< why it failed, or "" on success          */
 } ehl_result;
@@ -273,10 +276,12 @@ void ehl_solver_free(ehl_solver *s);
 
 /** @brief Solve at Lambda with error estimates from grid refinement.
  *
- * Solves on grids of n, n/2 and n/4 points (n from opts, or, if opts->n
- * is 0, doubled from a starting size until the estimated relative error of
- * c, A and B is below opts->tol).  Reports the Richardson-extrapolated value
- * where the observed order supports it, with an error bar.
+ * Solves on grids of n, n/2, n/4 and n/8 points (n from opts, or, if
+ * opts->n is 0, doubled from a starting size until the estimated relative
+ * error of c, A and B is below opts->tol).  Reports the Richardson-
+ * extrapolated value where the observed order supports it, with an error
+ * bar from the convergence of the extrapolations (ehl-spectral(1),
+ * ACCURACY; res->error_levels says how many grids it rests on).
  * @param[out] finest  if not NULL, receives the finest grid's solver (for
  *                     profiles); the caller frees it.
  * @return EHL_SUCCESS, EHL_EINVAL, a negative code on failure

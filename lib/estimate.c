@@ -1,7 +1,7 @@
-/* estimate.c -- numbers with error bars: solves on grids n, n/2, n/4 of one
- * domain, the observed order, Richardson extrapolation, automatic refinement
- * to a requested tolerance, and the torque post-processing of FORMULATION.md
- * section 3. */
+/* estimate.c -- numbers with error bars: solves on grids n, n/2, n/4, n/8
+ * of one domain, the observed order, Richardson extrapolation, automatic
+ * refinement to a requested tolerance, and the torque post-processing of
+ * FORMULATION.md section 3. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -9,7 +9,7 @@
 
 #include "solver_impl.h"
 
-#define LEVELS 3
+#define LEVELS 4
 
 static double now_s(void)
 {
@@ -33,17 +33,63 @@ void ehl_apply_torque(ehl_result *r, double T)
   r->D.error = kE * r->E.error;
 }
 
-/* Combine a quantity from grids n (q[0]), n/2 (q[1]), n/4 (q[2]).  A
- * second-order scheme has error ~ C dx^2: with an observed order near 2 the
- * Richardson value q0 + (q0 - q1)/3 is reported; otherwise q0 with the full
- * difference |q0 - q1| as its error. */
-static double combine(const double *q, int levels, ehl_estimate *out)
+/* Raw differences d and d_coarse (= q(n/2) - q(n/4) for d = q(n) - q(n/2))
+ * that behave like a second-order scheme in its asymptotic range: same
+ * sign and an observed order between 1.6 and 3.5 (a third-order term still
+ * contributes at the coarser grids). */
+static int asymptotic_pair(double d, double d_coarse)
+{
+  double order;
+  if (d == 0 || d_coarse == 0 || d * d_coarse < 0)
+    return 0;
+  order = log2(fabs(d_coarse / d));
+  return order > 1.6 && order < 3.5;
+}
+
+/* Combine a quantity from grids n (q[0]), n/2 (q[1]), n/4 (q[2]) and, when
+ * there are four levels, n/8 (q[3]).  A second-order scheme has error
+ * C2 dx^2 + C3 dx^3 + ...: the Richardson value R(n) = q0 + (q0 - q1)/3
+ * removes the first term.
+ *
+ * Four levels give three Richardson values R(n), R(n/2), R(n/4), with
+ * differences e1 = R(n) - R(n/2) and e2 = R(n/2) - R(n/4).  When the raw
+ * differences are in the asymptotic range and the R converge geometrically
+ * at a plausible rate, 4 <= r = |e2 / e1| <= 16, the limit lies within
+ * |e1| / (r - 1) of R(n), r capped at 8 (the dx^3 term Richardson leaves
+ * behind).  A larger ratio is a chance cancellation in e1, not fast
+ * convergence (Lambda = 100, A at n = 8192: e1 = 6e-6 and e2 = 4e-4, while
+ * the true error is 4.8e-5): the error is then the next difference if the
+ * ratio were 8, |e2| / 8.  The factor 1.25 is the usual safety factor of
+ * three-grid estimates.  Measured against the Richardson limits of grids
+ * 4x to 16x finer (c, A and B at 123 grids: thick and thin, clustered and
+ * uniform, Lambda = 1e-8 to 100), this error is a median 1.6x the true one
+ * and 0.98x at the least; the three-level rule below, alone, was a median
+ * 8x above the true error and 7.4x below it at worst.
+ *
+ * Otherwise, with an observed order near 2, R(n) is reported and its error
+ * bar is |R(n) - R(n/2)|; else q0 with the full difference.  Returns the
+ * observed order of (n, n/2, n/4). */
+double ehl_richardson(const double *q, int levels, ehl_estimate *out)
 {
   double d01 = q[0] - q[1], order = 0.0;
   if (levels >= 3) {
     double d12 = q[1] - q[2];
     if (d01 != 0 && d12 != 0 && d01 * d12 > 0)
       order = log2(fabs(d12 / d01));
+  }
+  if (levels >= 4 && asymptotic_pair(d01, q[1] - q[2]) &&
+      asymptotic_pair(q[1] - q[2], q[2] - q[3])) {
+    double e1 = (4 * d01 - (q[1] - q[2])) / 3;           /* R(n) - R(n/2) */
+    double e2 = (4 * (q[1] - q[2]) - (q[2] - q[3])) / 3; /* R(n/2) - R(n/4) */
+    if (fabs(e2) >= 4 * fabs(e1)) {
+      double r = e1 != 0 && fabs(e2) <= 16 * fabs(e1) ? fabs(e2 / e1)
+                                                      : INFINITY;
+      out->value = q[0] + d01 / 3;
+      out->error = 1.25 * (isfinite(r) ? fabs(e1) / (fmin(r, 8.0) - 1)
+                                       : fmax(fabs(e1), fabs(e2) / 8)) +
+                   1e-13 * fabs(q[0]);
+      return order;
+    }
   }
   if (order > 1.6 && order < 2.6) {
     /* Richardson on (n, n/2) and on (n/2, n/4): their difference,
@@ -69,7 +115,7 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
   do {                                                                       \
     for (int k = 0; k < levels; k++)                                         \
       q[k] = lv[k].field.value;                                              \
-    combine(q, levels, &out->field);                                         \
+    ehl_richardson(q, levels, &out->field);                                         \
   } while (0)
   COMBINE(A);
   COMBINE(B);
@@ -84,7 +130,7 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
 #undef COMBINE
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
-  out->observed_order = combine(q, levels, &out->c);
+  out->observed_order = ehl_richardson(q, levels, &out->c);
 }
 
 static double worst_relative_error(const ehl_result *r)
@@ -156,7 +202,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
                 ehl_result *res, ehl_solver **finest)
 {
   ehl_options o;
-  ehl_solver *s[LEVELS] = {NULL, NULL, NULL};
+  ehl_solver *s[LEVELS] = {NULL};
   ehl_result lv[LEVELS];
   double t0 = now_s();
   int rc = EHL_SUCCESS, levels, automatic, steps = 0;
@@ -190,8 +236,12 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   n = automatic ? starting_size(&o, Lambda) : o.n;
   if (!automatic)
     o.max_n = n; /* the finest grid of the call: its solvers plan for it */
-  levels = n / 4 >= 16 ? 3 : 2; /* every level has >= 16 points */
-  if (o.grid_ref_n == 0) /* one node pattern for the whole refinement */
+  /* n, n/2, n/4, each with >= 16 points; n/8 (below) only checks that the
+   * Richardson values converge */
+  levels = n / 4 >= 16 ? 3 : 2;
+  /* one node pattern for the whole refinement, that of n/4 (coarsening it
+   * to the n/8 level would put more nodes on every finer grid) */
+  if (o.grid_ref_n == 0)
     o.grid_ref_n = n >> (levels - 1);
 
   /* coarsest first: each finer grid starts from the coarser solution.  A
@@ -220,6 +270,28 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
       goto fail;
     }
   }
+  /* n/8 from the n/4 solution, Newton only: too coarse for the boundary
+   * layers it fails fast, and the estimate keeps three levels */
+  if (levels == 3 && n / 8 >= 16) {
+    ehl_options ok = o;
+    ok.n = n / 8;
+    if (ehl_solver_create(&ok, Lambda, &s[3]) == EHL_SUCCESS) {
+      s[3]->budget = &budget;
+      if (ehl_solver_guess_from(s[3], s[2]) == EHL_SUCCESS &&
+          ehl_solve(s[3], Lambda, T, &lv[3]) == EHL_SUCCESS) {
+        levels = 4;
+      } else {
+        int spent = s[3]->budget_hit;
+        ehl_solver_free(s[3]);
+        s[3] = NULL;
+        if (spent) {
+          rc = EHL_ENOCONV;
+          *res = lv[3]; /* the message of the spent budget */
+          goto fail;
+        }
+      }
+    }
+  }
   if (levels < 2) {
     *res = lv[0];
     rc = EHL_ENOCONV;
@@ -231,6 +303,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   for (;;) {
     *res = lv[0];
     combine_levels(lv, levels, res);
+    res->error_levels = levels;
     if (!automatic || worst_relative_error(res) <= o.tol)
       break;
     if (2 * n > o.max_n) {
@@ -241,12 +314,15 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
                worst_relative_error(res), o.tol, n);
       break;
     }
-    /* refine: drop the coarsest level, add 2n from the n solution */
-    ehl_solver_free(s[levels - 1]);
-    for (int k = levels - 1; k > 0; k--) {
+    /* refine: add 2n from the n solution, dropping the coarsest level
+     * when all are in use */
+    if (levels == LEVELS)
+      ehl_solver_free(s[--levels]);
+    for (int k = levels; k > 0; k--) {
       s[k] = s[k - 1];
       lv[k] = lv[k - 1];
     }
+    levels++;
     n *= 2;
     {
       ehl_options ok = o;

@@ -151,6 +151,10 @@ double ehl_relative_residual(ehl_solver *s, const double *u);
 double ehl_residual_floor(const ehl_solver *s, const double *u);
 /* Fill the quantities of res from the state u (no error bars). */
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res);
+/* estimate.c: a quantity's value and error bar from its values on grids n,
+ * n/2, n/4, n/8 (q[0..levels-1], 2 <= levels <= 4); returns the observed
+ * order of (n, n/2, n/4), 0 if unknown. */
+double ehl_richardson(const double *q, int levels, ehl_estimate *out);
 
 /* Tests only: F_i -= source[i] in the flux rows (manufactured solutions:
  * source[i] = Q'(x_i) / Lambda of the exact solution).  NULL removes it;
