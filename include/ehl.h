@@ -45,7 +45,8 @@ typedef enum {
   EHL_ERESIDUAL = -3,   /**< residual undefined, e.g. h <= 0 everywhere */
   EHL_EEXTERNAL = -4,   /**< FFTW, KINSOL or LAPACKE error              */
   EHL_EACCURACY = -5    /**< converged, but the requested error bound
-                             was not reached within the grid limit       */
+                             was not reached: the grid limit, or the next
+                             finer grid did not converge                 */
 } ehl_status;
 
 /** @brief Static text for a status code; never NULL. */

@@ -314,30 +314,44 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
                worst_relative_error(res), o.tol, n);
       break;
     }
-    /* refine: add 2n from the n solution, dropping the coarsest level
-     * when all are in use */
-    if (levels == LEVELS)
-      ehl_solver_free(s[--levels]);
-    for (int k = levels; k > 0; k--) {
-      s[k] = s[k - 1];
-      lv[k] = lv[k - 1];
-    }
-    levels++;
-    n *= 2;
+    /* refine: 2n from the n solution; then drop the coarsest level when
+     * all are in use.  If 2n does not converge, the estimate on n stands,
+     * reported as short of the tolerance. */
     {
       ehl_options ok = o;
-      ok.n = n;
-      s[0] = NULL;
-      rc = ehl_solver_create(&ok, Lambda, &s[0]);
+      ehl_solver *next = NULL;
+      ehl_result lv_next;
+      ok.n = 2 * n;
+      rc = ehl_solver_create(&ok, Lambda, &next);
       if (rc != EHL_SUCCESS)
         goto fail;
-      s[0]->budget = &budget;
-      rc = solve_level(s[0], s[1], Lambda, T, &lv[0]);
-      steps += lv[0].continuation_steps;
+      next->budget = &budget;
+      rc = solve_level(next, s[0], Lambda, T, &lv_next);
+      steps += lv_next.continuation_steps;
       if (rc != EHL_SUCCESS) {
-        *res = lv[0];
-        goto fail;
+        int spent = next->budget_hit;
+        ehl_solver_free(next);
+        if (spent || rc > 0) {
+          *res = lv_next;
+          goto fail;
+        }
+        rc = EHL_EACCURACY;
+        snprintf(res->message, sizeof res->message,
+                 "estimated relative error %.1e > tol %.1e on n = %zu: the "
+                 "refinement to n = %zu did not converge",
+                 worst_relative_error(res), o.tol, n, 2 * n);
+        break;
       }
+      if (levels == LEVELS)
+        ehl_solver_free(s[--levels]);
+      for (int k = levels; k > 0; k--) {
+        s[k] = s[k - 1];
+        lv[k] = lv[k - 1];
+      }
+      levels++;
+      n *= 2;
+      s[0] = next;
+      lv[0] = lv_next;
     }
   }
   ehl_apply_torque(res, T);

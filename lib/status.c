@@ -16,7 +16,9 @@
   ENTRY(EHL_ELINSOLVE, "linear solver or preconditioner failed")             \
   ENTRY(EHL_ERESIDUAL, "residual undefined (film thickness h <= 0)")         \
   ENTRY(EHL_EEXTERNAL, "FFTW, KINSOL or LAPACKE error")                      \
-  ENTRY(EHL_EACCURACY, "requested accuracy not reached within the grid limit")
+  ENTRY(EHL_EACCURACY,                                                       \
+        "requested accuracy not reached (grid limit, or a finer grid did "   \
+        "not converge)")
 
 const char *ehl_strerror(int status)
 {

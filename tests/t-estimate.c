@@ -118,6 +118,34 @@ static void against_finer(ehl_substrate sub, double Lambda, size_t n)
   }
 }
 
+/* A refinement that does not converge (GMRES restricted to 2 vectors
+ * stalls on the finer uniform grids) leaves the estimate of the finest grid
+ * that did, reported as EHL_EACCURACY, not as a failed call. */
+static void refinement_fails(void)
+{
+  ehl_options o;
+  ehl_result r, f;
+  int rc;
+  ehl_options_default(&o);
+  o.grid = EHL_GRID_UNIFORM;
+  o.krylov_dim = 2;
+  o.tol = 1e-10;
+  rc = ehl_compute(&o, 1e-2, 0.0, &r, NULL);
+  ok(rc == EHL_EACCURACY && r.converged && r.n < o.max_n &&
+         r.error_levels == 4 && strstr(r.message, "did not converge"),
+     "refinement failure: status %d, n = %zu < max_n, %d grids, \"%s\"", rc,
+     r.n, r.error_levels, r.message);
+  ehl_options_default(&o);
+  o.grid = EHL_GRID_UNIFORM;
+  o.n = r.n;
+  rc = ehl_compute(&o, 1e-2, 0.0, &f, NULL);
+  ok(rc == EHL_SUCCESS && fabs(r.c.value - f.c.value) <= 1e-9 &&
+         fabs(r.B.value - f.B.value) <= 1e-9 * fabs(f.B.value),
+     "refinement failure: c and B equal those of a fixed n = %zu "
+     "(differences %.1e, %.1e)", r.n, r.c.value - f.c.value,
+     r.B.value - f.B.value);
+}
+
 int main(void)
 {
   closed_forms();
@@ -126,6 +154,7 @@ int main(void)
   against_finer(EHL_THICK, 1e-2, 8192);
   against_finer(EHL_THICK, 1e-3, 16384);
   against_finer(EHL_THIN, 1e-2, 16384);
+  refinement_fails();
   {
     double g = exp(log_overstatement / overstatement_count);
     /* the three-grid rule alone was a median 8x above the true error */
