@@ -404,9 +404,16 @@ static void random_options(group_plan *g)
   if (rng_unif() < 0.3) {
     o->grid = EHL_GRID_CLUSTERED;
     /* half of them plan for no finer grid: below Lambda = 1/2 (thick)
-     * that gives the coarse contact and the dense preconditioner */
-    if (rng_unif() < 0.5)
+     * that gives the coarse contact and the dense preconditioner, and half
+     * of those thick groups are put near dry, where it matters */
+    if (rng_unif() < 0.5) {
       o->max_n = o->n;
+      if (o->substrate == EHL_THICK && rng_unif() < 0.5) {
+        g->hint = rng_logunif(1e-6, 1e-3);
+        o->n = (size_t)1 << rng_int(11, 13);
+        o->max_n = o->n;
+      }
+    }
   }
 }
 
