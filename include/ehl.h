@@ -126,8 +126,10 @@ typedef struct {
                                 EHL_GRID_CLUSTERED, thick, Lambda < 1/2:
                                 if the grid of max(n, max_n) intervals
                                 keeps at most 5000 nodes with a coarse
-                                contact, every grid of these options gets
-                                one and the dense preconditioner (the
+                                contact, and 1.25x fewer than with the
+                                contact capped, every grid of these
+                                options gets one and the dense
+                                preconditioner (the
                                 whole Jacobian, LAPACK dgetrf); otherwise
                                 the contact spacing is capped at
                                 2 Lambda^(4/5) for the band               */

@@ -143,6 +143,16 @@ static int options_valid(const ehl_options *o)
 /* Above this many nodes the dense preconditioner's LU (2/3 n^3 flops, two
  * n x n matrices) costs more than the band's extra Krylov iterations. */
 #define DENSE_PC_NODES 5000
+/* ... and only where the coarse contact saves nodes: with hardly more nodes
+ * the capped grid is just as small, and its band preconditioner costs far
+ * less than the LU (measured at fixed n, equal errors: Lambda = 1e-2,
+ * n = 16384, 2849 nodes either way, 0.17 s against 1.5 s; 1e-3, n = 32768,
+ * 3091 capped against 2655 nodes, 0.25 s against 1.4 s).  Where the cap
+ * costs more nodes the band on the capped grid stalls or fails (1e-5,
+ * n = 2^17: 8.2x the nodes, no convergence; 1e-6, n = 2^18: 17.6x, 11.9 s
+ * against 1.5 s), and a grid made for a Lambda is often continued to
+ * smaller ones, where the band stalls first. */
+#define FREE_CONTACT_SAVING 1.25
 
 int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
                       ehl_solver **out)
@@ -198,12 +208,19 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
     if (thick && o.precond_band >= 0 && Lambda_hint < 0.5) {
       /* A coarse contact, with the whole Jacobian as preconditioner, when
        * even the finest grid these options allow (max_n, or n) keeps at
-       * most DENSE_PC_NODES nodes so: every grid of a refinement family
-       * then makes the same choice, and the LU stays affordable. */
-      ehl_grid_spec f = g;
+       * most DENSE_PC_NODES nodes so, and saves nodes on it: every grid of
+       * a refinement family then makes the same choice, and the LU stays
+       * affordable. */
+      ehl_grid_spec f = g, capped;
+      size_t n_free;
       f.free_contact = 1;
       f.N = o.n > o.max_n ? o.n : o.max_n;
-      if (ehl_grid_cluster(&f, NULL) <= DENSE_PC_NODES)
+      capped = f;
+      capped.free_contact = 0;
+      n_free = ehl_grid_cluster(&f, NULL);
+      if (n_free <= DENSE_PC_NODES &&
+          (double)ehl_grid_cluster(&capped, NULL) >=
+              FREE_CONTACT_SAVING * (double)n_free)
         g.free_contact = dense_pc = 1;
     }
     n = s->n = ehl_grid_cluster(&g, NULL);
