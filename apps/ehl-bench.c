@@ -599,7 +599,7 @@ static void plot(const wp_set *sets, int nsets)
 
 /* ---- clustered against uniform grid (issue 3) -------------------------- */
 
-/* Cold ehl_compute (levels n, n/2, n/4) on each grid kind and n, errors of
+/* Cold ehl_compute (levels n to n/8) on each grid kind and n, errors of
  * c and B against a clustered Richardson value of a grid 2x finer than any
  * row; the first n of each kind reaching TARGET_ERR in c gives the ratio. */
 static void grid_comparison(void)
@@ -675,7 +675,7 @@ static void grid_comparison(void)
 
 /* ---- near dry: the issue-3 targets ------------------------------------- */
 
-/* Cold ehl_compute on the clustered grid at fixed n (levels n, n/2, n/4),
+/* Cold ehl_compute on the clustered grid at fixed n (levels n to n/8),
  * errors of c against the Richardson value of 2x the largest n.  Below
  * Lambda ~ 1e-5 these grids take the coarse contact with the dense
  * preconditioner (ehl.h, grid).  Targets (issue 3): error <= 1e-6 in c in
@@ -838,12 +838,12 @@ int main(int argc, char **argv)
   plot(sets, 4);
   equal_error(&sets[1]);
 
-  printf("# clustered against uniform grid: ehl_compute (n, n/2, n/4) from a "
+  printf("# clustered against uniform grid: ehl_compute (n to n/8) from a "
          "cold start, one process\n");
   if (cfg.md)
     fprintf(cfg.md,
             "## Clustered against uniform grid\n\n`ehl_compute` on grids "
-            "n, n/2, n/4 from a cold start (wall = the whole call, all "
+            "n, n/2, n/4, n/8 from a cold start (wall = the whole call, all "
             "levels; Newton, Krylov, convolutions, s per Newton step and "
             "per convolution of the finest level). Errors of c and B are "
             "relative, against the clustered Richardson value on 2x the "
@@ -855,7 +855,7 @@ int main(int argc, char **argv)
   if (cfg.md)
     fprintf(cfg.md,
             "## Near dry (Lambda = 1e-4, 1e-6, 1e-8)\n\nCold `ehl_compute` "
-            "on the clustered grid at fixed n (levels n, n/2, n/4; wall = "
+            "on the clustered grid at fixed n (levels n to n/8; wall = "
             "the whole call). err_c: relative, against the Richardson value "
             "of 2x the largest n; est_c: the call's own estimate; "
             "coarse_contact: the spacing grows into the contact and the "
