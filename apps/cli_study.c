@@ -304,11 +304,33 @@ static const char *limit_form(limit_model model)
                               : "q0 + qL ln(1/Lambda) + q1 Lambda^(1/5)";
 }
 
-/* h0 / Lambda^(3/5) at the smallest converged Lambda. */
+/* Every point that met --tol enters the fits.  A point that converged but
+ * missed it (EHL_EACCURACY: c, A or B not known to tol on the finest
+ * allowed grid) still has honest error bars: it enters the fit of each
+ * quantity whose own bar is below BL_FIT_REL of its value, far below the
+ * fits' scatter.  So the near-dry points, where A and B are short of 1e-6,
+ * still give h0, h_min and the widths, while a prefactor whose bar is
+ * large (K_B at 1e-8: the cancellation in B - 2 Lambda / h0 amplifies B's
+ * bar 4e4 times) stays out of its limit fit. */
+#define BL_FIT_REL 1e-3
+
+static int bl_usable(const ehl_result *r, int status)
+{
+  return status == EHL_SUCCESS || (status == EHL_EACCURACY && r->converged);
+}
+
+static int bl_fits(const ehl_result *r, int status, const ehl_estimate *q)
+{
+  return status == EHL_SUCCESS ||
+         (bl_usable(r, status) && isfinite(q->value) &&
+          q->error <= BL_FIT_REL * fabs(q->value));
+}
+
+/* h0 / Lambda^(3/5) at the smallest Lambda whose h0 enters the fits. */
 static double h0_scaled(const ehl_result *res, const int *status, size_t m)
 {
   for (size_t j = 0; j < m; j++)
-    if (status[j] == EHL_SUCCESS)
+    if (bl_fits(&res[j], status[j], &res[j].h0))
       return res[j].h0.value / pow(res[j].Lambda, 0.6);
   return NAN;
 }
@@ -343,7 +365,8 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
   for (size_t q = 0; q < BL_N; q++) {
     size_t k = 0;
     for (size_t j = 0; j < m; j++)
-      if (status[j] == EHL_SUCCESS && bl_value(&res[j], q)->value > 0) {
+      if (bl_fits(&res[j], status[j], bl_value(&res[j], q)) &&
+          bl_value(&res[j], q)->value > 0) {
         x[k] = res[j].Lambda;
         y[k++] = bl_value(&res[j], q)->value;
       }
@@ -355,13 +378,14 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
   int lim_ok[4] = {0, 0, 0, 0};
   for (int which = 0; which < 2 && o->substrate == EHL_THICK; which++) {
     size_t k = 0;
-    for (size_t j = 0; j < m; j++)
-      if (status[j] == EHL_SUCCESS) {
-        ehl_estimate C, K;
-        paper_prefactors(&res[j], &C, &K);
+    for (size_t j = 0; j < m; j++) {
+      ehl_estimate C, K;
+      paper_prefactors(&res[j], &C, &K);
+      if (bl_fits(&res[j], status[j], which ? &K : &C)) {
         x[k] = res[j].Lambda;
         y[k++] = which ? K.value : C.value;
       }
+    }
     for (int model = 0; model < 2; model++)
       lim_ok[2 * which + model] =
           fit_limit((limit_model)model, k, x, y, &lim[2 * which + model]) == 0;
@@ -377,7 +401,8 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
       paper_prefactors(r, &C, &K);
       fprintf(out, "%s\n  {", j ? "," : "");
       json_num(out, "Lambda", r->Lambda, 1);
-      fprintf(out, "\"converged\": %s, \"n\": %zu, ",
+      fprintf(out, "\"converged\": %s, \"tol_met\": %s, \"n\": %zu, ",
+              bl_usable(r, status[j]) ? "true" : "false",
               status[j] == EHL_SUCCESS ? "true" : "false", r->n);
       for (size_t q = 0; q < BL_N; q++) {
         char key[48];
@@ -430,7 +455,7 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
     for (size_t j = 0; j < m; j++) {
       const ehl_result *r = &res[j];
       ehl_estimate C, K;
-      if (status[j] != EHL_SUCCESS) {
+      if (!bl_usable(r, status[j])) {
         fprintf(out, "%11.4e   (not converged: %s)\n", r->Lambda,
                 ehl_strerror(status[j]));
         continue;
@@ -438,10 +463,16 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
       paper_prefactors(r, &C, &K);
       fprintf(out, "%11.4e %8zu", r->Lambda, r->n);
       for (size_t q = 0; q < BL_N; q++)
-        fprintf(out, " %9.6g±%-6.1e", bl_value(r, q)->value,
-                bl_value(r, q)->error);
-      fprintf(out, " %11.6g %11.6g\n", C.value, K.value);
+        fprintf(out, " %9.6g±%-6.1e%s", bl_value(r, q)->value,
+                bl_value(r, q)->error,
+                bl_fits(r, status[j], bl_value(r, q)) ? " " : "*");
+      fprintf(out, " %11.6g%s %11.6g%s%s\n", C.value,
+              bl_fits(r, status[j], &C) ? " " : "*", K.value,
+              bl_fits(r, status[j], &K) ? " " : "*",
+              status[j] == EHL_SUCCESS ? "" : "  (short of --tol)");
     }
+    fprintf(out, "# *: short of --tol with an error bar above %g of the "
+                 "value: left out of the fits\n", BL_FIT_REL);
     fprintf(out, "\n# power-law fits q = prefactor Lambda^exponent (95%% "
                  "intervals), over the converged points\n");
     fprintf(out, "%-14s %22s %24s %8s %7s\n", "quantity", "exponent",
@@ -478,18 +509,18 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
     for (size_t q = 0; q < BL_N; q++)
       fprintf(csv->file, ",%s,%s_error", bl_quantities[q].name,
               bl_quantities[q].name);
-    fprintf(csv->file, ",C_A,C_A_error,K_B,K_B_error,wall_s\n");
+    fprintf(csv->file, ",C_A,C_A_error,K_B,K_B_error,wall_s,tol_met\n");
     for (size_t j = 0; j < m; j++) {
       const ehl_result *r = &res[j];
       ehl_estimate C, K;
       paper_prefactors(r, &C, &K);
-      fprintf(csv->file, "%.17g,%d,%zu", r->Lambda, status[j] == EHL_SUCCESS,
+      fprintf(csv->file, "%.17g,%d,%zu", r->Lambda, bl_usable(r, status[j]),
               r->n);
       for (size_t q = 0; q < BL_N; q++)
         fprintf(csv->file, ",%.17g,%.17g", bl_value(r, q)->value,
                 bl_value(r, q)->error);
-      fprintf(csv->file, ",%.17g,%.17g,%.17g,%.17g,%.6g\n", C.value, C.error,
-              K.value, K.error, r->wall_s);
+      fprintf(csv->file, ",%.17g,%.17g,%.17g,%.17g,%.6g,%d\n", C.value,
+              C.error, K.value, K.error, r->wall_s, status[j] == EHL_SUCCESS);
     }
   }
   free(res);

@@ -2,7 +2,8 @@
 # cli-output.sh -- what ehl-spectral prints on success: the JSON contract
 # (issue 2), the text block, the --profile CSV, --help and --version, and
 # exit status 3 with "converged": false when a solve fails.  TAP output.
-# Every solve is small (n <= 512) so the whole script takes seconds.
+# Every solve is small (n <= 512) but the --boundary-layer block at the end
+# (about 15 s).
 #
 # EHL_SPECTRAL          the program (default ./apps/ehl-spectral)
 # EHL_SPECTRAL_WRAPPER  optional command prefix, split on blanks (valgrind)
@@ -248,6 +249,32 @@ if [ $provoked = yes ]; then
   fi
 elif [ $provoked = no ]; then
   skip "no cheap non-converging case (Lambda 1e-12, 1e12 at n 64 converged)"
+fi
+
+# ------------------------------------------------- --boundary-layer, short of --tol
+# (the one slow block, about 15 s.)  Every point misses a tol of 1e-11 within
+# the grid limit: exit 3, each row converged but not tol_met, and the fits
+# still use every point whose bars are small.  Their h0 exponent agrees,
+# within the intervals, with that of a run whose points meet the default tol.
+if [ $have_python = yes ]; then
+  run bl_short --boundary-layer --lambda-range 1e-2:1e-1:3 --tol 1e-11 --format json
+  ok $((rc == 3 ? 0 : 1)) "--boundary-layer with every point short of --tol: exit $rc, want 3"
+  pycheck "$tmp/bl_short.out" "all(r['converged'] and not r['tol_met'] for r in d['rows'])"
+  ok $? "every row converged, none met the tolerance"
+  run bl_met --boundary-layer --lambda-range 1e-2:1e-1:3 --format json
+  ok $((rc == 0 ? 0 : 1)) "--boundary-layer at the default tol: exit $rc, want 0"
+  python3 - "$tmp/bl_short.out" "$tmp/bl_met.out" <<'EOF2'
+import json, sys
+short, met = (json.load(open(f)) for f in sys.argv[1:3])
+a = [f for f in short['fits'] if f['quantity'] == 'h0'][0]
+b = [f for f in met['fits'] if f['quantity'] == 'h0'][0]
+good = (a['points'] == 3 and b['points'] == 3 and
+        abs(a['exponent'] - b['exponent']) <= a['exponent_ci'] + b['exponent_ci'])
+print("# h0 exponent %.6f +- %.1e (short of tol) against %.6f +- %.1e"
+      % (a['exponent'], a['exponent_ci'], b['exponent'], b['exponent_ci']))
+sys.exit(0 if good else 1)
+EOF2
+  ok $? "the fits use the points short of --tol: h0 over 3 points, its exponent as at the default tol"
 fi
 
 echo "1..$count"
