@@ -17,6 +17,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -311,6 +312,55 @@ static void progress(size_t i, size_t points, double Lambda, double wall,
 static int write_curves(const cli_args *a, const ehl_result *rows,
                         size_t count);
 
+/* The points of a sweep are independent ehl_compute calls, each
+ * deterministic, so they run on worker threads and the table is the same
+ * bit for bit for any number of them.  The main thread writes the rows in
+ * order as they finish (a row is whole or absent); the workers block the
+ * sweep's signals, so only the main thread takes them, and never while it
+ * writes a row. */
+typedef struct {
+  const cli_args *a;
+  const ehl_options *o;
+  ehl_result *rows;
+  int *status, *done;
+  size_t next, end;
+  pthread_mutex_t lock;
+  pthread_cond_t finished;
+} sweep_pool;
+
+static void *sweep_worker(void *arg)
+{
+  sweep_pool *p = arg;
+  for (;;) {
+    size_t i;
+    double L;
+    int rc;
+    pthread_mutex_lock(&p->lock);
+    if (p->next >= p->end) {
+      pthread_mutex_unlock(&p->lock);
+      return NULL;
+    }
+    i = p->next++;
+    pthread_mutex_unlock(&p->lock);
+    L = sweep_Lambda(p->a->sweep_lo, p->a->sweep_hi, p->a->sweep_points, i);
+    rc = ehl_compute(p->o, L, 0.0, &p->rows[i], NULL);
+    pthread_mutex_lock(&p->lock);
+    p->status[i] = rc;
+    p->done[i] = 1;
+    pthread_cond_broadcast(&p->finished);
+    pthread_mutex_unlock(&p->lock);
+  }
+}
+
+static size_t sweep_threads(const cli_args *a, size_t todo)
+{
+  long online = sysconf(_SC_NPROCESSORS_ONLN);
+  size_t k = a->threads ? a->threads : online > 0 ? (size_t)online : 1;
+  if (k > CLI_THREADS_MAX)
+    k = CLI_THREADS_MAX;
+  return k < todo ? k : todo > 0 ? todo : 1;
+}
+
 int cli_run_sweep(const cli_args *a, const ehl_options *o)
 {
   const char *target = a->output;
@@ -319,9 +369,11 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   const char *method = o->method == EHL_DENSE ? "dense" : "nk";
   sweep_file sf;
   FILE *f = NULL;
-  size_t start = 0;
+  size_t start = 0, workers;
   sigset_t block, old;
   int failed = 0, code = CLI_EXIT_OK;
+  sweep_pool pool;
+  pthread_t tid[CLI_THREADS_MAX];
   struct stat st;
 
   memset(&sf, 0, sizeof sf);
@@ -397,10 +449,39 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   sweep_signals(&block);
   for (size_t i = 0; i < start; i++)
     failed += !sf.row[i].converged;
-  for (size_t i = start; i < a->sweep_points; i++) {
+  pool.a = a;
+  pool.o = o;
+  pool.rows = sf.row;
+  pool.status = calloc(a->sweep_points, sizeof *pool.status);
+  pool.done = calloc(a->sweep_points, sizeof *pool.done);
+  pool.next = start;
+  pool.end = a->sweep_points;
+  pthread_mutex_init(&pool.lock, NULL);
+  pthread_cond_init(&pool.finished, NULL);
+  workers = pool.status && pool.done ? sweep_threads(a, a->sweep_points - start)
+                                     : 0;
+  /* the workers inherit the blocked signals */
+  sigprocmask(SIG_BLOCK, &block, &old);
+  for (size_t k = 0; k < workers; k++)
+    if (pthread_create(&tid[k], NULL, sweep_worker, &pool) != 0) {
+      workers = k;
+      break;
+    }
+  sigprocmask(SIG_SETMASK, &old, NULL);
+  if (workers == 0) {
+    cli_error("cannot start the sweep's threads");
+    code = CLI_EXIT_RUNTIME;
+    pool.end = start;
+  }
+  for (size_t i = start; i < pool.end; i++) {
     double L = sweep_Lambda(a->sweep_lo, a->sweep_hi, a->sweep_points, i);
     ehl_result *r = &sf.row[i];
-    int rc = ehl_compute(o, L, 0.0, r, NULL);
+    int rc;
+    pthread_mutex_lock(&pool.lock);
+    while (!pool.done[i])
+      pthread_cond_wait(&pool.finished, &pool.lock);
+    rc = pool.status[i];
+    pthread_mutex_unlock(&pool.lock);
     r->Lambda = L;
     r->substrate = o->substrate;
     if (rc != EHL_SUCCESS) {
@@ -418,14 +499,28 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
     if (fflush(f) != 0 || fsync(fileno(f)) != 0 || ferror(f)) {
       sigprocmask(SIG_SETMASK, &old, NULL);
       cli_error("--output: cannot write '%s': %s", part, strerror(errno));
-      fclose(f);
-      interrupted_part = NULL;
-      free(sf.row);
-      free(part);
-      return CLI_EXIT_RUNTIME;
+      code = CLI_EXIT_RUNTIME;
+      break;
     }
     sigprocmask(SIG_SETMASK, &old, NULL);
     progress(i, a->sweep_points, L, r->wall_s, i + 1 == a->sweep_points);
+  }
+  /* on an error, let the workers finish what they hold and take no more */
+  pthread_mutex_lock(&pool.lock);
+  pool.end = pool.next;
+  pthread_mutex_unlock(&pool.lock);
+  for (size_t k = 0; k < workers; k++)
+    pthread_join(tid[k], NULL);
+  pthread_mutex_destroy(&pool.lock);
+  pthread_cond_destroy(&pool.finished);
+  free(pool.status);
+  free(pool.done);
+  if (code != CLI_EXIT_OK) {
+    fclose(f);
+    interrupted_part = NULL;
+    free(sf.row);
+    free(part);
+    return code;
   }
   sigprocmask(SIG_BLOCK, &block, &old);
   if (fclose(f) != 0 || rename(part, target) != 0) {

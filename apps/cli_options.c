@@ -18,7 +18,7 @@ typedef enum {
   OPT_PROFILE, OPT_CONVERGENCE, OPT_BOUNDARY_LAYER, OPT_LAMBDA_RANGE,
   OPT_LEVELS, OPT_OUTPUT, OPT_SLIDING, OPT_RADIUS, OPT_LOAD,
   OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
-  OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_TABLE,
+  OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_THREADS, OPT_TABLE,
   OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
 } cli_option_id;
 
@@ -87,6 +87,10 @@ static const cli_option options[OPT_COUNT] = {
                  NULL},
   [OPT_RESUME] = {"resume", 0, NULL,
                   "continue the interrupted --sweep of --output", NULL},
+  [OPT_THREADS] = {"threads", 0, "K",
+                   "--sweep: solve K Lambda at a time, 1 to 64 (default: "
+                   "the cores online); the table is the same for every K",
+                   NULL},
   [OPT_TABLE] = {"table", 0, "FILE",
                  "a --sweep file: the scan of --sliding, the data of "
                  "--torque-curves", NULL},
@@ -301,6 +305,16 @@ static int set_lambda_range(const char *arg, cli_args *a)
   return 0;
 }
 
+static int set_threads(const char *arg, cli_args *a)
+{
+  const char *why = cli_parse_size(arg, &a->threads);
+  if (why)
+    return bad_value(OPT_THREADS, arg, why);
+  if (a->threads < 1 || a->threads > CLI_THREADS_MAX)
+    return bad_value(OPT_THREADS, arg, "must be between 1 and 64");
+  return 0;
+}
+
 static int set_levels(const char *arg, cli_args *a)
 {
   size_t k;
@@ -446,6 +460,7 @@ static int set_option(int id, const char *arg, cli_args *a)
   case OPT_THICKNESS: return set_positive(OPT_THICKNESS, arg, &a->thickness);
   case OPT_SWEEP: return set_sweep(arg, a);
   case OPT_RESUME: a->resume = 1; return 0;
+  case OPT_THREADS: return set_threads(arg, a);
   case OPT_TABLE: return set_file(OPT_TABLE, arg, &a->table);
   case OPT_TORQUE_CURVES: return set_torque_curves(arg, a);
   case OPT_CONSTANTS: a->mode = CLI_MODE_CONSTANTS; return 0;
@@ -597,7 +612,8 @@ static int check_coupling(cli_args *a, const int *count)
     a->mode = CLI_MODE_CURVES, mode_name = "--torque-curves";
   else {
     /* options that only these modes take */
-    static const int only[] = {OPT_RESUME, OPT_TABLE, OPT_TORQUE_CURVES};
+    static const int only[] = {OPT_RESUME, OPT_THREADS, OPT_TABLE,
+                               OPT_TORQUE_CURVES};
     for (size_t k = 0; k < sizeof only / sizeof only[0]; k++)
       if (count[only[k]]) {
         cli_error("--%s goes with --sweep, --sliding or --torque-curves",
@@ -629,6 +645,10 @@ static int check_coupling(cli_args *a, const int *count)
       a->mode != CLI_MODE_SI) {
     cli_error("--lambda-range goes with --boundary-layer, --sliding or the "
               "physical units, not with %s", mode_name);
+    return -1;
+  }
+  if (count[OPT_THREADS] && a->mode != CLI_MODE_SWEEP) {
+    cli_error("--threads goes with --sweep LO:HI:N --output FILE");
     return -1;
   }
   if (count[OPT_RESUME] && (a->mode != CLI_MODE_SWEEP || !count[OPT_OUTPUT])) {

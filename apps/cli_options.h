@@ -28,6 +28,7 @@ enum {
 /** Grid sizes accepted by --n (0 means automatic). */
 #define CLI_N_MIN ((size_t)32)
 #define CLI_N_MAX ((size_t)1 << 24)
+#define CLI_THREADS_MAX 64
 
 typedef enum { CLI_FORMAT_TEXT, CLI_FORMAT_JSON } cli_format;
 
@@ -78,6 +79,7 @@ typedef struct {
   double sweep_lo, sweep_hi; /**< --sweep LO:HI:N                         */
   size_t sweep_points;
   int resume;              /**< --resume                                  */
+  size_t threads;          /**< --threads (0: the cores online)           */
   const char *table;       /**< --table FILE (a --sweep file) or NULL     */
   double curve_T[CLI_MAX_CURVES]; /**< --torque-curves                    */
   size_t curves;           /**< number of torques in curve_T              */

@@ -40,6 +40,10 @@ bad --output --sweep 0.1:1:5
 bad --torque-curves --torque-curves 0,,1 --table x.csv
 bad --table --torque-curves 0.1
 bad --resume --sweep 0.1:1:5 --resume
+bad --threads --sweep 0.1:1:5 --output x.csv --threads 0
+bad --threads --sweep 0.1:1:5 --output x.csv --threads 65
+bad --threads --sweep 0.1:1:5 --output x.csv --threads two
+bad --threads --lambda 1 --threads 2
 bad --table --sliding 0.1 --table "$tmp/none.csv"
 
 # a sweep, its curves, and resumption
@@ -78,6 +82,15 @@ run $sw --output r.csv --resume
 [ "$rc" -eq 0 ] && [ ! -e "$tmp/r.csv.part" ] && cmp -s "$(cut -d, -f1-20 "$tmp/r.csv" >"$tmp/r.cut"; echo "$tmp/r.cut")" \
   "$(cut -d, -f1-20 "$tmp/s.csv" >"$tmp/s.cut"; echo "$tmp/s.cut")"
 ok $? "resumed sweep (exit $rc) equals the uninterrupted one"
+# the points run on threads: the table is the same for any number of them
+# (all but the wall_s column), and rows are written in order
+run $sw --output p1.csv --threads 1
+rc1=$rc
+run $sw --output p3.csv --threads 3
+[ "$rc1" -eq 0 ] && [ "$rc" -eq 0 ] && cmp -s "$(cut -d, -f1-20 "$tmp/p1.csv" >"$tmp/p1.cut"; echo "$tmp/p1.cut")" \
+  "$(cut -d, -f1-20 "$tmp/p3.csv" >"$tmp/p3.cut"; echo "$tmp/p3.cut")" &&
+  cmp -s "$tmp/p1.cut" "$tmp/s.cut"
+ok $? "--threads 1 and 3 (exit $rc1, $rc) write the same table, equal to the default's"
 
 # --sliding from the table, JSON
 run --sliding 2 --torque 0.05 --substrate thin --n 1024 --table s.csv --format json
