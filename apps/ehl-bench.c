@@ -599,6 +599,21 @@ static void plot(const wp_set *sets, int nsets)
 
 /* ---- clustered against uniform grid (issue 3) -------------------------- */
 
+/* The reference of a grid table: cold ehl_compute on the clustered grid of
+ * n intervals; 0, or -1 after a line saying why. */
+static int clustered_reference(double Lambda, size_t n, ehl_result *ref)
+{
+  ehl_options o;
+  ehl_options_default(&o);
+  o.grid = EHL_GRID_CLUSTERED;
+  o.n = n;
+  if (ehl_compute(&o, Lambda, 0.0, ref, NULL) == EHL_SUCCESS)
+    return 0;
+  printf("# Lambda = %g: the reference grid n = %zu failed: %s\n", Lambda, n,
+         ref->message);
+  return -1;
+}
+
 /* Cold ehl_compute (levels n to n/8) on each grid kind and n, errors of
  * c and B against a clustered Richardson value of a grid 2x finer than any
  * row; the first n of each kind reaching TARGET_ERR in c gives the ratio. */
@@ -617,14 +632,10 @@ static void grid_comparison(void)
     ehl_result ref;
     if (cfg.quick)
       n_hi /= 4;
+    if (clustered_reference(L, 2 * n_hi, &ref) != 0)
+      continue;
     ehl_options_default(&o);
     o.grid = EHL_GRID_CLUSTERED;
-    o.n = 2 * n_hi;
-    if (ehl_compute(&o, L, 0.0, &ref, NULL) != EHL_SUCCESS) {
-      printf("# Lambda = %g: the reference grid n = %zu failed: %s\n", L,
-             o.n, ref.message);
-      continue;
-    }
     for (int g = 0; g < 2; g++)
       for (size_t n = n_lo; n <= n_hi; n *= 2) {
         ehl_result r;
@@ -696,14 +707,10 @@ static void near_dry(void)
     ehl_options o;
     ehl_result ref;
     size_t n_hi = cfg.quick ? lo[l] : hi[l];
+    if (clustered_reference(L, 2 * n_hi, &ref) != 0)
+      continue;
     ehl_options_default(&o);
     o.grid = EHL_GRID_CLUSTERED;
-    o.n = 2 * n_hi;
-    if (ehl_compute(&o, L, 0.0, &ref, NULL) != EHL_SUCCESS) {
-      printf("# Lambda = %g: the reference grid n = %zu failed: %s\n", L,
-             o.n, ref.message);
-      continue;
-    }
     for (size_t n = lo[l]; n <= n_hi; n *= 2) {
       ehl_result r;
       ehl_solver *s = NULL;
