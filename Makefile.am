@@ -33,7 +33,7 @@ lib_libehl_la_SOURCES = \
 	lib/convolution.c \
 	lib/reynolds.c \
 	lib/grid.c \
-	lib/precond.c \
+	lib/precond.c lib/coarse.c \
 	lib/dense.c \
 	lib/sweep.c \
 	lib/solver.c \
@@ -127,6 +127,7 @@ check_PROGRAMS = \
 	tests/t-study \
 	tests/t-grid \
 	tests/t-estimate \
+	tests/t-coarse \
 	tests/t-dense \
 	tests/t-sweep \
 	tests/t-api \
@@ -147,6 +148,8 @@ tests_t_dense_SOURCES = tests/t-dense.c
 tests_t_grid_SOURCES = tests/t-grid.c
 # The error bars: the four-grid rule in closed form and against 8x finer grids.
 tests_t_estimate_SOURCES = tests/t-estimate.c
+# Issue 6: the two-level preconditioner (Galerkin property, iterations).
+tests_t_coarse_SOURCES = tests/t-coarse.c
 tests_t_sweep_SOURCES = tests/t-sweep.c
 # Issue 5 (coupling): units, the sliding-speed form, table interpolation.
 tests_t_coupling_SOURCES = tests/t-coupling.c

@@ -273,9 +273,10 @@ static void equal_error(const wp_set *w)
 typedef struct {
   double Lambda;
   size_t n;
+  int coarse; /* options.precond_coarse: -1 default, 0 band alone */
   int rc, timed_out, newton, krylov, warm_newton, warm_krylov;
   double create, res_min, res_med, conv_min, conv_med, jv_min, pset_min,
-      psol_min, cold_min, cold_med, warm_min, warm_med;
+      psol_min, cold_min, cold_med, warm_min, warm_med, c;
   long cold_conv, warm_conv, res_evals, jv_evals, pc_setups, peak_kb, base_kb;
   char message[200]; /* why the cold solve failed */
 } sc_row;
@@ -309,7 +310,7 @@ static void do_psol(void *a)
 {
   sc_work *w = a;
   memcpy(w->w, w->v, (w->s->n + 1) * sizeof(double));
-  ehl_precond_solve(w->s, w->w);
+  ehl_precond_solve(w->s, w->u, w->w);
 }
 
 static void sc_child(void *arg, void *out)
@@ -324,6 +325,7 @@ static void sc_child(void *arg, void *out)
   *r = *(const sc_row *)arg;
   ehl_options_default(&o);
   o.n = r->n;
+  o.precond_coarse = r->coarse;
   for (int k = 0; k < cold_reps; k++) { /* cold: a fresh solver each time */
     ehl_solver_free(w.s);
     w.s = NULL;
@@ -344,6 +346,7 @@ static void sc_child(void *arg, void *out)
     goto pieces;
   r->newton = res.newton_iterations;
   r->krylov = res.krylov_iterations;
+  r->c = res.c.value;
   r->cold_conv = w.s->residual_evals + w.s->jv_evals;
   r->res_evals = w.s->residual_evals;
   r->jv_evals = w.s->jv_evals;
@@ -402,6 +405,7 @@ static int scaling(double Lambda, sc_row *rows)
     memset(r, 0, sizeof *r);
     r->Lambda = Lambda;
     r->n = n;
+    r->coarse = -1;
     if (bench_in_child(sc_child, r, r, sizeof *r, cfg.quick ? 60 : 600,
                        &r->peak_kb, &r->base_kb, &r->timed_out) != 0 &&
         r->rc == EHL_SUCCESS)
@@ -503,7 +507,14 @@ static void scaling_tables(const sc_row *r, int m)
     conv = (r[i].res_evals * r[i].res_min + r[i].jv_evals * r[i].jv_min) /
            r[i].cold_min;
     pset = r[i].pc_setups * r[i].pset_min / r[i].cold_min;
-    psol = r[i].jv_evals * r[i].psol_min / r[i].cold_min;
+    /* one preconditioner solve per GMRES iteration and one per linear
+     * solve (right preconditioning); with the coarse correction each
+     * also holds a J*v, counted in conv already */
+    psol = (r[i].krylov + r[i].newton) *
+           (r[i].psol_min - (r[i].jv_evals > r[i].krylov + r[i].newton
+                                 ? r[i].jv_min
+                                 : 0.0)) /
+           r[i].cold_min;
     table_cell(&t, "%.0f", r[i].cold_min / r[i].conv_min);
     table_cell(&t, "%ld", r[i].cold_conv);
     table_cell(&t, "%.0f", r[i].warm_min / r[i].conv_min);
@@ -516,6 +527,56 @@ static void scaling_tables(const sc_row *r, int m)
     table_end_row(&t);
   }
   table_close(&t);
+}
+
+/* ---- band against band + coarse correction ------------------------------ */
+
+static void precond_compare(double Lambda)
+{
+  static const char *const cols[] = {
+      "n", "preconditioner", "cold_s", "cold_krylov", "warm_s",
+      "warm_krylov", "warm_convs", "warm/conv", "warm_speedup",
+      "cold_speedup", "max_rel_diff_c"};
+  size_t n0 = cfg.quick ? 4096 : 16384, n1 = cfg.quick ? 16384 : 262144;
+  bench_table t;
+  table_begin(&t, cfg.csv, "preconditioner", cfg.md, 11, cols);
+  for (size_t n = n0; n <= n1; n *= 4) {
+    sc_row r[2];
+    for (int k = 0; k < 2; k++) {
+      memset(&r[k], 0, sizeof r[k]);
+      r[k].Lambda = Lambda;
+      r[k].n = n;
+      r[k].coarse = k ? -1 : 0;
+      if (bench_in_child(sc_child, &r[k], &r[k], sizeof r[k],
+                         cfg.quick ? 60 : 600, &r[k].peak_kb, &r[k].base_kb,
+                         &r[k].timed_out) != 0 &&
+          r[k].rc == EHL_SUCCESS)
+        r[k].rc = EHL_EEXTERNAL;
+    }
+    for (int k = 0; k < 2; k++) {
+      table_cell(&t, "%zu", n);
+      table_cell(&t, "%s", k ? "band+coarse" : "band");
+      if (r[k].rc) {
+        table_end_row(&t);
+        continue;
+      }
+      table_cell(&t, "%.4f", r[k].cold_min);
+      table_cell(&t, "%d", r[k].krylov);
+      table_cell(&t, "%.4f", r[k].warm_min);
+      table_cell(&t, "%d", r[k].warm_krylov);
+      table_cell(&t, "%ld", r[k].warm_conv);
+      table_cell(&t, "%.0f", r[k].warm_min / r[k].conv_min);
+      table_cell(&t, "%.2f", r[0].warm_min / r[k].warm_min);
+      table_cell(&t, "%.2f", r[0].cold_min / r[k].cold_min);
+      table_cell(&t, "%.1e", r[0].rc ? 0.0
+                                     : fabs(r[k].c - r[0].c) / fabs(r[0].c));
+      table_end_row(&t);
+    }
+    fprintf(stderr, "ehl-bench: preconditioners n %-8zu warm %.3f / %.3f s\n",
+            n, r[0].warm_min, r[1].warm_min);
+  }
+  table_close(&t);
+  printf("\n");
 }
 
 /* ---- parallel sweep ----------------------------------------------------- */
@@ -880,6 +941,18 @@ int main(int argc, char **argv)
             "guess, warm = one 5%% step in Lambda.\n\n");
   nrows = scaling(1e-2, rows);
   scaling_tables(rows, nrows);
+
+  printf("# preconditioners at Lambda = 1e-2, uniform grid: the band alone "
+         "against band + coarse correction\n");
+  if (cfg.md)
+    fprintf(cfg.md,
+            "## Preconditioners (Lambda = 1e-2)\n\nThe same solves with "
+            "the near-field band alone (`precond_coarse = 0`) and with the "
+            "two-level correction (64 hats on the contact, the default on "
+            "the uniform grid). Speed-ups are band time over each row's "
+            "time; max_rel_diff_c: the difference in c of the cold "
+            "solves.\n\n");
+  precond_compare(1e-2);
 
   printf("# parallel sweep (ehl_sweep), 16 Lambda in [1e-2, 10]\n");
   if (cfg.md)

@@ -163,6 +163,16 @@ typedef struct {
                                 the banded preconditioner, 0 to 1000;
                                 default 8; -1 disables the preconditioner
                                 (thick; the thin one is always exact)     */
+  int precond_coarse;      /**< hats of the two-level correction of the
+                                banded preconditioner (thick): a Galerkin
+                                coarse solve on the contact, which the
+                                near-field band cannot see (about 6x
+                                fewer Krylov iterations); -1 (default):
+                                64 on the uniform grid, off on the
+                                clustered grid (its solves need few
+                                Krylov iterations, and each hat would
+                                cost a convolution there); 0: off; 2 to
+                                1024: that many                           */
   int exact_jv;            /**< 1 (default): exact J*v through the FFT;
                                 0: KINSOL's difference quotient           */
   size_t max_n;            /**< ehl_compute(): finest grid of the

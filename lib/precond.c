@@ -14,7 +14,10 @@
  * misses the coupling that rules the contact rows, so the preconditioner
  * there is the whole Jacobian of dense.c (with the kernel matrix s->kmat),
  * LU-factorized by dgetrf: exact, one GMRES iteration per Newton step, at
- * O(n^3) per setup for the few thousand nodes such grids have. */
+ * O(n^3) per setup for the few thousand nodes such grids have.
+ *
+ * On the uniform grid the band is wrapped by the coarse-space correction of
+ * coarse.c (the modes on the contact that the near field misses). */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -174,6 +177,8 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   for (size_t i = 1; i + 1 < n; i++) {
     double Fp[3], Fh[4];
     ehl_row_derivatives(s, p, h, i, Fp, Fh);
+    if (thick)
+      ehl_coarse_store_row(s, i, Fp, Fh);
     add_entry(pc, n, (long)i, (long)i + 1, Fp[2]);
     add_entry(pc, n, (long)i, (long)i - 1, Fp[0]);
     add_entry(pc, n, (long)i, (long)i, Fp[1]);
@@ -213,10 +218,12 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   pc->schur = load_row(s, pc->col_c);
   pc->factored = info == 0 && pc->schur != 0 && isfinite(pc->schur);
   s->pc_setups++;
+  if (pc->factored && thick && ehl_coarse_setup(s))
+    pc->factored = 0;
   return pc->factored ? 0 : 1;
 }
 
-int ehl_precond_solve(ehl_solver *s, double *v)
+int ehl_precond_solve(ehl_solver *s, const double *u, double *v)
 {
   ehl_precond *pc = &s->pc;
   size_t n = s->n;
@@ -229,6 +236,9 @@ int ehl_precond_solve(ehl_solver *s, double *v)
                                (lapack_int)n + 1) == 0
                ? 0
                : -1;
+  if (ehl_coarse_pre(s, u, v))
+    return -1;
+  rc = v[n];
   if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
                           1, pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
     return -1;
@@ -237,5 +247,6 @@ int ehl_precond_solve(ehl_solver *s, double *v)
   for (size_t i = 0; i < n; i++)
     v[i] -= pc->col_c[i] * yc;
   v[n] = yc;
+  ehl_coarse_post(s, v);
   return 0;
 }

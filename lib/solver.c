@@ -13,6 +13,8 @@
 #include <kinsol/kinsol.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 
+#include <gsl/gsl_cblas.h>
+
 #include "jacobian.h"
 #include "solver_impl.h"
 
@@ -69,11 +71,10 @@ static int kin_psetup(N_Vector u, N_Vector uscale, N_Vector fval,
 static int kin_psolve(N_Vector u, N_Vector uscale, N_Vector fval,
                       N_Vector fscale, N_Vector v, void *data)
 {
-  (void)u;
   (void)uscale;
   (void)fval;
   (void)fscale;
-  return ehl_precond_solve(data, N_VGetArrayPointer(v));
+  return ehl_precond_solve(data, N_VGetArrayPointer(u), N_VGetArrayPointer(v));
 }
 
 static void kin_errhandler(int error_code, const char *module,
@@ -131,7 +132,8 @@ static int options_valid(const ehl_options *o)
          o->domain_factor <= 1e3 && o->rtol > 0 && o->rtol < 1 &&
          o->max_newton > 0 && o->max_newton <= 10000 && o->krylov_dim > 0 &&
          o->krylov_dim <= 1000 && o->precond_band >= -1 &&
-         o->precond_band <= 1000 && o->max_convolutions >= 0 &&
+         o->precond_band <= 1000 && o->precond_coarse >= -1 &&
+         o->precond_coarse <= 1024 && o->max_convolutions >= 0 &&
          (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
          (o->grid == EHL_GRID_UNIFORM || o->grid == EHL_GRID_CLUSTERED) &&
          (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
@@ -153,6 +155,20 @@ static int options_valid(const ehl_options *o)
  * against 1.5 s), and a grid made for a Lambda is often continued to
  * smaller ones, where the band stalls first. */
 #define FREE_CONTACT_SAVING 1.25
+/* Coarse hats of the two-level preconditioner (coarse.c) on the uniform
+ * grid.  Warm 5% step at Lambda = 1e-2, n = 2^18: 84 Krylov iterations
+ * with the band alone, 22 with 32 hats, 14 with 64, 8 to 12 with 128 (whose
+ * setup, O(m n), then costs more than the iterations it saves). */
+#define COARSE_HATS 64
+
+/* GMRES's Gram-Schmidt dot products through BLAS: N_VDotProd_Serial's
+ * single-accumulator loop is latency bound (perf: a third of a warm solve;
+ * 11x slower than cblas_ddot at n = 2^18, 21x at 2^12). */
+static sunrealtype blas_dot(N_Vector x, N_Vector y)
+{
+  return cblas_ddot((int)N_VGetLength_Serial(x), N_VGetArrayPointer(x), 1,
+                    N_VGetArrayPointer(y), 1);
+}
 
 int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
                       ehl_solver **out)
@@ -282,6 +298,14 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
   rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
                          thick, dense_pc);
   CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the preconditioner");
+  if (thick && !dense_pc && o.precond_band >= 0 && o.precond_coarse != 0 &&
+      !(o.precond_coarse < 0 && s->iu)) {
+    /* the hats span the contact and a quarter beyond (coarse.c) */
+    double X = 1.25 * ehl_horizontal_length(o.substrate, Lambda_hint);
+    rc = ehl_coarse_plan(s, -X, X,
+                         o.precond_coarse < 0 ? COARSE_HATS : o.precond_coarse);
+    CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the coarse correction");
+  }
 
 #if SUNDIALS_VERSION_MAJOR >= 7
   retval = SUNContext_Create(SUN_COMM_NULL, &s->ctx);
@@ -290,6 +314,8 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
 #endif
   CHECK(retval == 0, EHL_EEXTERNAL, "SUNContext_Create failed");
   s->u = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
+  if (s->u)
+    s->u->ops->nvdotprod = blas_dot; /* KINSOL and GMRES clone s->u */
   s->uscale = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
   s->fscale = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
   s->usave = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
@@ -346,6 +372,7 @@ void ehl_solver_free(ehl_solver *s)
   ehl_conv_free(s->conv);
   free(s->kmat);
   ehl_precond_free(&s->pc);
+  ehl_coarse_free(&s->coarse);
   free(s->x);
   free(s->x2);
   free(s->tail_shape);
@@ -432,9 +459,24 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
       target = s->opt.rtol +
                fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
                     ROUNDOFF_MAX);
+    if (flag < 0 && s->coarse.m && !s->coarse.off && !s->budget_hit) {
+      /* a cruder inexact Newton step (fewer Krylov iterations) can lead
+       * where the band alone would not (Lambda = 100, n = 1024, from the
+       * guess): once more from the start, with the band alone */
+      s->coarse.off = 1;
+      s->coarse.factored = 0;
+      s->hj_valid = 0;
+      if (s->have_solution)
+        N_VScale(1.0, s->usave, s->u);
+      else
+        ehl_initial_guess(s, Lambda, N_VGetArrayPointer(s->u));
+      attempt--;
+      continue;
+    }
     if (resid <= target || flag < 0)
       break;
   }
+  s->coarse.off = 0;
   if (!(resid <= target)) {
     char kin[sizeof s->errmsg];
     memcpy(kin, s->errmsg, sizeof kin);

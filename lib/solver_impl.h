@@ -28,6 +28,24 @@ typedef struct {
   double *a;          /* (n+1) x (n+1), row major                    */
 } ehl_precond;
 
+/* The two-level correction of coarse.c (thick, banded preconditioner). */
+typedef struct {
+  int m;              /* coarse hats; 0: off                          */
+  size_t *node;       /* m + 2 fine node indices: hat a rises from
+                         node[a], peaks at node[a+1], ends at node[a+2] */
+  size_t rlo, rhi;    /* fine rows inside the hats' support           */
+  size_t klo, khi, nk;/* rows of K P kept (rlo - 2 .. rhi + 1)        */
+  double *kp;         /* K hat_a on rows klo..khi, nk per hat; with a
+                         stride, K of one hat centred at n/2 (n)      */
+  double *rowd;       /* Fp[3], Fh[4] of rows rlo..rhi (band setup)   */
+  double *jc;         /* (m+1)^2, column major: LU of R J P           */
+  int *ipiv;
+  double *t, *z, *jz; /* work: m + 1, n + 1, n + 1                    */
+  size_t stride;      /* uniform grid: hats are translates (else 0)   */
+  int kp_ready, factored;
+  int off;            /* this solve retries with the band alone        */
+} ehl_coarse;
+
 struct ehl_solver {
   ehl_options opt;
   size_t n;            /* nodes; unknowns are p[0..n-1] and c         */
@@ -74,6 +92,7 @@ struct ehl_solver {
   SUNLinearSolver ls;
 
   ehl_precond pc;
+  ehl_coarse coarse;
 
   /* counts since creation; a solve reports its share in ehl_result */
   long residual_evals, jv_evals, pc_setups;
@@ -193,7 +212,19 @@ int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick,
                       int dense);
 void ehl_precond_free(ehl_precond *pc);
 int ehl_precond_setup(ehl_solver *s, const double *u);
-int ehl_precond_solve(ehl_solver *s, double *v);
+int ehl_precond_solve(ehl_solver *s, const double *u, double *v);
+
+/* coarse.c: hats on the nodes in [xa, xb] (m < 2: off); the band setup
+ * stores its rows, then ehl_coarse_setup forms and factorizes R J P;
+ * ehl_coarse_pre (v -= J Q v, keeping Q v) and ehl_coarse_post (v += Q v)
+ * wrap the band solve. */
+int ehl_coarse_plan(ehl_solver *s, double xa, double xb, int m);
+void ehl_coarse_free(ehl_coarse *cs);
+void ehl_coarse_store_row(ehl_solver *s, size_t i, const double Fp[3],
+                          const double Fh[4]);
+int ehl_coarse_setup(ehl_solver *s);
+int ehl_coarse_pre(ehl_solver *s, const double *u, double *v);
+void ehl_coarse_post(ehl_solver *s, double *v);
 
 /* continuation.c: initial guesses and the state of another grid. */
 void ehl_initial_guess(ehl_solver *s, double Lambda, double *u);

@@ -65,6 +65,7 @@ void ehl_options_default(ehl_options *opts)
   opts->max_newton = 30;
   opts->krylov_dim = 40;
   opts->precond_band = 8;
+  opts->precond_coarse = -1;
   opts->exact_jv = 1;
   opts->max_n = (size_t)1 << 19;
   opts->max_convolutions = 0;

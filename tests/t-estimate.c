@@ -119,7 +119,8 @@ static void against_finer(ehl_substrate sub, double Lambda, size_t n)
 }
 
 /* A refinement that does not converge (GMRES restricted to 2 vectors
- * stalls on the finer uniform grids) leaves the estimate of the finest grid
+ * stalls on the finer uniform grids with the band preconditioner alone)
+ * leaves the estimate of the finest grid
  * that did, reported as EHL_EACCURACY, not as a failed call. */
 static void refinement_fails(void)
 {
@@ -129,6 +130,7 @@ static void refinement_fails(void)
   ehl_options_default(&o);
   o.grid = EHL_GRID_UNIFORM;
   o.krylov_dim = 2;
+  o.precond_coarse = 0;
   o.tol = 1e-10;
   rc = ehl_compute(&o, 1e-2, 0.0, &r, NULL);
   ok(rc == EHL_EACCURACY && r.converged && r.n < o.max_n &&

@@ -202,7 +202,7 @@ static void precond_exact_kind(ehl_substrate sub, ehl_grid grid,
   s->hj_valid = 0;
   ehl_jtimes(s, u, v, Jv);
   ehl_precond_setup(s, u);
-  ehl_precond_solve(s, Jv);
+  ehl_precond_solve(s, u, Jv);
   for (size_t i = 0; i <= n; i++) {
     err = fmax(err, fabs(Jv[i] - v[i]));
     vmax = fmax(vmax, fabs(v[i]));
