@@ -13,8 +13,6 @@
 #include <kinsol/kinsol.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 
-#include <gsl/gsl_cblas.h>
-
 #include "jacobian.h"
 #include "solver_impl.h"
 
@@ -161,13 +159,28 @@ static int options_valid(const ehl_options *o)
  * setup, O(m n), then costs more than the iterations it saves). */
 #define COARSE_HATS 64
 
-/* GMRES's Gram-Schmidt dot products through BLAS: N_VDotProd_Serial's
- * single-accumulator loop is latency bound (perf: a third of a warm solve;
- * 11x slower than cblas_ddot at n = 2^18, 21x at 2^12). */
-static sunrealtype blas_dot(N_Vector x, N_Vector y)
+/* GMRES's Gram-Schmidt dot products with four partial sums.
+ * N_VDotProd_Serial's single sum is latency bound: 0.64 ns per element
+ * against 0.18 here at n = 4096 and 0.40 at 2^18 (perf: it was a third of
+ * a warm solve).  OpenBLAS's ddot is as fast on one thread (0.15, 0.32),
+ * but it runs on its own threads above 10^4 elements, which stalls the
+ * sweep's threads (16 Lambda at n = 16384: 1.44 s on 2 threads against
+ * 1.40 s on one) and makes the last digits depend on OPENBLAS_NUM_THREADS;
+ * this loop does neither. */
+static sunrealtype dot4(N_Vector x, N_Vector y)
 {
-  return cblas_ddot((int)N_VGetLength_Serial(x), N_VGetArrayPointer(x), 1,
-                    N_VGetArrayPointer(y), 1);
+  const double *a = N_VGetArrayPointer(x), *b = N_VGetArrayPointer(y);
+  size_t n = (size_t)N_VGetLength_Serial(x), i = 0;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
+  }
+  for (; i < n; i++)
+    s0 += a[i] * b[i];
+  return (s0 + s1) + (s2 + s3);
 }
 
 int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
@@ -315,7 +328,7 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
   CHECK(retval == 0, EHL_EEXTERNAL, "SUNContext_Create failed");
   s->u = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
   if (s->u)
-    s->u->ops->nvdotprod = blas_dot; /* KINSOL and GMRES clone s->u */
+    s->u->ops->nvdotprod = dot4; /* KINSOL and GMRES clone s->u */
   s->uscale = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
   s->fscale = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
   s->usave = N_VNew_Serial((sunindextype)(n + 1), s->ctx);
@@ -399,6 +412,13 @@ void ehl_solver_free(ehl_solver *s)
 
 /* KINSOL's scaling: each flux row by the size of its flux terms at the
  * starting point, so that ||fscale F||_inf is a relative flux imbalance. */
+/* KINSOL stops at FNORM_SHARE rtol in its own scaled norm (its scales are
+ * taken at the start of the call, so it differs from ours a little; our
+ * test follows, and a call that misses it runs again).  0.1 made the
+ * finest grids (n = 2^20, whose round-off leaves 1.7e-11) crawl for 20
+ * Newton steps just above it. */
+#define FNORM_SHARE 0.5
+
 static int set_scaling(ehl_solver *s)
 {
   size_t n = s->n;
@@ -447,7 +467,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
       flag = KIN_FIRST_SYSFUNC_ERR;
       break;
     }
-    KINSetFuncNormTol(s->kmem, 0.1 * s->opt.rtol);
+    KINSetFuncNormTol(s->kmem, FNORM_SHARE * s->opt.rtol);
     flag = KINSol(s->kmem, s->u, KIN_LINESEARCH, s->uscale, s->fscale);
     KINGetNumNonlinSolvIters(s->kmem, &it);
     KINGetNumLinIters(s->kmem, &li);
@@ -459,7 +479,8 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
       target = s->opt.rtol +
                fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
                     ROUNDOFF_MAX);
-    if (flag < 0 && s->coarse.m && !s->coarse.off && !s->budget_hit) {
+    if (flag < 0 && !(resid <= target) && s->coarse.m && !s->coarse.off &&
+        !s->budget_hit) {
       /* a cruder inexact Newton step (fewer Krylov iterations) can lead
        * where the band alone would not (Lambda = 100, n = 1024, from the
        * guess): once more from the start, with the band alone */

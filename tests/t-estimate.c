@@ -137,8 +137,7 @@ static void refinement_fails(void)
          r.error_levels == 4 && strstr(r.message, "did not converge"),
      "refinement failure: status %d, n = %zu < max_n, %d grids, \"%s\"", rc,
      r.n, r.error_levels, r.message);
-  ehl_options_default(&o);
-  o.grid = EHL_GRID_UNIFORM;
+  o.tol = 1e-6; /* the same solver on the grids n to n/8 alone */
   o.n = r.n;
   rc = ehl_compute(&o, 1e-2, 0.0, &f, NULL);
   ok(rc == EHL_SUCCESS && fabs(r.c.value - f.c.value) <= 1e-9 &&
