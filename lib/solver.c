@@ -153,6 +153,15 @@ static int options_valid(const ehl_options *o)
  * against 1.5 s), and a grid made for a Lambda is often continued to
  * smaller ones, where the band stalls first. */
 #define FREE_CONTACT_SAVING 1.25
+/* Newton steps one dense LU serves on grids of at least
+ * DENSE_PC_REUSE_NODES nodes (KINSOL's default; a fresh one after a failed
+ * linear solve).  The LU is 2/3 n^3 flops against n^2 per use: Lambda =
+ * 1e-6 at the default tol, 7.5 s -> 4.7 s; 1e-8, 2.4 s -> 2.0 s.  On small
+ * grids the stale LU only adds Newton steps (t-reynolds, a few hundred
+ * nodes: 32 -> 47).  The band's setup is cheap enough to renew every step:
+ * reusing it made cold continuations slower (n = 65536: 1.6 s -> 13 s). */
+#define DENSE_PC_REUSE 10
+#define DENSE_PC_REUSE_NODES 1000
 /* Coarse hats of the two-level preconditioner (coarse.c) on the uniform
  * grid.  Warm 5% step at Lambda = 1e-2, n = 2^18: 84 Krylov iterations
  * with the band alone, 22 with 32 hats, 14 with 64, 8 to 12 with 128 (whose
@@ -350,7 +359,8 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
     retval |= KINSetJacTimesVecFn(s->kmem, kin_jtimes);
   if (o.precond_band >= 0 || !thick)
     retval |= KINSetPreconditioner(s->kmem, kin_psetup, kin_psolve);
-  retval |= KINSetMaxSetupCalls(s->kmem, 1);
+  s->pc_reuse = dense_pc && n >= DENSE_PC_REUSE_NODES ? DENSE_PC_REUSE : 1;
+  retval |= KINSetMaxSetupCalls(s->kmem, s->pc_reuse);
   retval |= KINSetNumMaxIters(s->kmem, o.max_newton);
   retval |= KINSetScaledStepTol(s->kmem, 1e-15);
   retval |= KINSetMaxNewtonStep(s->kmem, 1e6 * (double)n);
@@ -451,7 +461,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
   double t0 = now_s(), resid = INFINITY, target = s->opt.rtol;
   long nni = 0, nli = 0, evals0 = s ? s->residual_evals + s->jv_evals : 0;
-  int flag = 0, dense_rc = 0, rc;
+  int flag = 0, dense_rc = 0, rc, cautious = 0;
   s->errmsg[0] = '\0';
   N_VScale(1.0, s->u, s->usave);
   s->Lambda = Lambda;
@@ -479,13 +489,16 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
       target = s->opt.rtol +
                fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
                     ROUNDOFF_MAX);
-    if (flag < 0 && !(resid <= target) && s->coarse.m && !s->coarse.off &&
-        !s->budget_hit) {
-      /* a cruder inexact Newton step (fewer Krylov iterations) can lead
-       * where the band alone would not (Lambda = 100, n = 1024, from the
-       * guess): once more from the start, with the band alone */
+    if (flag < 0 && !(resid <= target) && !cautious &&
+        (s->coarse.m || s->pc_reuse > 1) && !s->budget_hit) {
+      /* a cruder inexact Newton step (fewer Krylov iterations, or a stale
+       * LU) can lead where the fresh band alone would not (Lambda = 100,
+       * n = 1024, from the guess): once more from the start, with the
+       * band alone and a fresh preconditioner every step */
+      cautious = 1;
       s->coarse.off = 1;
       s->coarse.factored = 0;
+      KINSetMaxSetupCalls(s->kmem, 1);
       s->hj_valid = 0;
       if (s->have_solution)
         N_VScale(1.0, s->usave, s->u);
@@ -497,7 +510,10 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     if (resid <= target || flag < 0)
       break;
   }
-  s->coarse.off = 0;
+  if (cautious) {
+    s->coarse.off = 0;
+    KINSetMaxSetupCalls(s->kmem, s->pc_reuse);
+  }
   if (!(resid <= target)) {
     char kin[sizeof s->errmsg];
     memcpy(kin, s->errmsg, sizeof kin);

@@ -93,6 +93,7 @@ struct ehl_solver {
 
   ehl_precond pc;
   ehl_coarse coarse;
+  long pc_reuse;       /* Newton steps per preconditioner setup         */
 
   /* counts since creation; a solve reports its share in ehl_result */
   long residual_evals, jv_evals, pc_setups;
