@@ -494,7 +494,9 @@ static void scaling_tables(const sc_row *r, int m)
             "convolutions (residuals + J*v products), preconditioner setups "
             "(assembly + dgbtrf), preconditioner solves (one per J*v, "
             "dgbtrs), and the rest (KINSOL, GMRES orthogonalization, "
-            "line search).\n\n",
+            "line search). The pieces are timed apart from the solve, so on "
+            "a loaded machine the shares need not add up to 1 (the rest then "
+            "comes out negative).\n\n",
             1.0 + log(log2(1 << 20) / log2(4096)) / log(256.0));
   table_begin(&t, cfg.csv, "convolution_cost", cfg.md, 10, c2);
   for (int i = 0; i < m; i++) {
@@ -527,6 +529,30 @@ static void scaling_tables(const sc_row *r, int m)
     table_end_row(&t);
   }
   table_close(&t);
+  { /* the target: a warm solve within 200 convolutions */
+    int used = 0, count_ok = 0, time_ok = 0;
+    char list[256] = "";
+    for (int i = 0; i < m; i++) {
+      if (r[i].rc)
+        continue;
+      used++;
+      count_ok += r[i].warm_conv <= 200;
+      if (r[i].warm_min <= 200 * r[i].conv_min) {
+        size_t len = strlen(list);
+        snprintf(list + len, sizeof list - len, "%s%zu", time_ok ? ", " : "",
+                 r[i].n);
+        time_ok++;
+      }
+    }
+    printf("# warm solve within 200 convolutions: in count on %d of %d "
+           "grids, in time on %d (n = %s)\n\n", count_ok, used, time_ok,
+           time_ok ? list : "none");
+    if (cfg.md)
+      fprintf(cfg.md, "\nWarm solve within 200 convolutions (target): in "
+                      "count (warm_convs) on %d of %d grids; in time "
+                      "(warm/conv) on %d: n = %s.\n\n", count_ok, used,
+              time_ok, time_ok ? list : "none");
+  }
 }
 
 /* ---- band against band + coarse correction ------------------------------ */

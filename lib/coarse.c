@@ -13,9 +13,14 @@
  * puts every eigenvalue within 0.32 of 1 there (m = 64), at one extra J*v
  * (one convolution) per application.
  *
+ * A warm 5% step at n = 2^18 then takes 14 Krylov iterations instead of
+ * 84 (t-coarse, ehl-bench's preconditioner table).
+ *
  * Jc is assembled from the band's own row derivatives (Fp, Fh of
  * ehl_row_derivatives) and the deflection of each hat, K P, which depends
- * on the grid alone: m convolutions once per solver. */
+ * on the grid alone and is computed once per solver: one convolution on
+ * the uniform grid, where the hats are translates of one (K is Toeplitz),
+ * m on the clustered grid. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -101,7 +106,8 @@ int ehl_coarse_plan(ehl_solver *s, double xa, double xb, int m)
   cs->khi = cs->rhi + 1;
   cs->nk = cs->khi - cs->klo + 1;
   /* the translate's deflection is read at i - node[a+1] in -nk..nk */
-  if (cs->stride && (n / 2 < cs->nk + 2 * cs->stride || n / 2 + cs->nk + 2 * cs->stride >= n))
+  if (cs->stride && (n / 2 < cs->nk + 2 * cs->stride ||
+                     n / 2 + cs->nk + 2 * cs->stride >= n))
     cs->stride = 0;
   cs->kp = malloc((cs->stride ? n : cs->nk * (size_t)m) * sizeof(double));
   cs->rowd = malloc((cs->rhi - cs->rlo + 1) * 7 * sizeof(double));
