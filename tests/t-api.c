@@ -286,6 +286,9 @@ static void bad_options(void)
   BAD(max_convolutions, LONG_MIN, "max_convolutions = LONG_MIN");
   BAD(precond_band, -2, "precond_band = -2");
   BAD(precond_band, INT_MIN, "precond_band = INT_MIN");
+  BAD(precond_coarse, -2, "precond_coarse = -2");
+  BAD(precond_coarse, 1025, "precond_coarse = 1025");
+  BAD(precond_coarse, INT_MIN, "precond_coarse = INT_MIN");
   /* invalid enums */
   BAD(substrate, (ehl_substrate)2, "substrate = 2");
   BAD(substrate, (ehl_substrate)-1, "substrate = -1");

@@ -380,6 +380,8 @@ static void random_options(group_plan *g)
     o->farfield = 0;
   if (rng_unif() < 0.15)
     o->precond_band = rng_int(0, 16);
+  if (rng_unif() < 0.1) /* off, or hats on either grid (coarse.c) */
+    o->precond_coarse = rng_int(0, 128);
   if (rng_unif() < 0.1)
     o->krylov_dim = rng_int(5, 60);
   if (rng_unif() < 0.1)
@@ -422,13 +424,13 @@ static void describe(char *buf, size_t len, long group, int k, int op,
 {
   snprintf(buf, len,
            "group %ld op %d %s %s %s n=%zu Lambda=%.17g T=%.17g rtol=%.3g "
-           "scheme=%d farfield=%d band=%d krylov=%d max_newton=%d "
+           "scheme=%d farfield=%d band=%d coarse=%d krylov=%d max_newton=%d "
            "domain_factor=%.17g x=[%.17g, %.17g] tol=%.3g max_n=%zu "
            "max_convolutions=%ld",
            group, k, op_name[op], o->substrate == EHL_THICK ? "thick" : "thin",
            o->grid == EHL_GRID_CLUSTERED ? "clustered" : "uniform", o->n,
            Lambda, T, o->rtol, (int)o->scheme, o->farfield, o->precond_band,
-           o->krylov_dim, o->max_newton, o->domain_factor, o->x_min, o->x_max,
+           o->precond_coarse, o->krylov_dim, o->max_newton, o->domain_factor, o->x_min, o->x_max,
            o->tol, o->max_n, o->max_convolutions);
 }
 
