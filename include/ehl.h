@@ -171,8 +171,8 @@ typedef struct {
                                 64 on the uniform grid, off on the
                                 clustered grid (its solves need few
                                 Krylov iterations, and each hat would
-                                cost a convolution there); 0: off; 2 to
-                                1024: that many                           */
+                                cost a convolution there); 0 or 1: off;
+                                2 to 1024: that many                      */
   int exact_jv;            /**< 1 (default): exact J*v through the FFT;
                                 0: KINSOL's difference quotient           */
   size_t max_n;            /**< ehl_compute(): finest grid of the
