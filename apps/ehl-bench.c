@@ -274,6 +274,7 @@ typedef struct {
   double Lambda;
   size_t n;
   int coarse; /* options.precond_coarse: -1 default, 0 band alone */
+  int coarse_on; /* the solver has the coarse correction (coarse.c) */
   int rc, timed_out, newton, krylov, warm_newton, warm_krylov;
   double create, res_min, res_med, conv_min, conv_med, jv_min, pset_min,
       psol_min, cold_min, cold_med, warm_min, warm_med, c;
@@ -347,6 +348,7 @@ static void sc_child(void *arg, void *out)
   r->newton = res.newton_iterations;
   r->krylov = res.krylov_iterations;
   r->c = res.c.value;
+  r->coarse_on = w.s->coarse.m > 0;
   r->cold_conv = w.s->residual_evals + w.s->jv_evals;
   r->res_evals = w.s->residual_evals;
   r->jv_evals = w.s->jv_evals;
@@ -513,9 +515,7 @@ static void scaling_tables(const sc_row *r, int m)
      * solve (right preconditioning); with the coarse correction each
      * also holds a J*v, counted in conv already */
     psol = (r[i].krylov + r[i].newton) *
-           (r[i].psol_min - (r[i].jv_evals > r[i].krylov + r[i].newton
-                                 ? r[i].jv_min
-                                 : 0.0)) /
+           (r[i].psol_min - (r[i].coarse_on ? r[i].jv_min : 0.0)) /
            r[i].cold_min;
     table_cell(&t, "%.0f", r[i].cold_min / r[i].conv_min);
     table_cell(&t, "%ld", r[i].cold_conv);

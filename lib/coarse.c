@@ -141,23 +141,24 @@ static int coarse_kp(ehl_solver *s)
     cs->z[c] = 1.0;
     ehl_deflection(s, cs->z, cs->kp);
     s->jv_evals++; /* a convolution, counted with the J*v products */
-    cs->kp_ready = 1;
-    return 0;
-  }
-  for (int a = 0; a < cs->m; a++) {
-    if (a > 0 && ehl_budget_spend(s))
-      return 1;
-    memset(cs->z, 0, (n + 1) * sizeof(double));
-    for (size_t i = cs->node[a] + 1; i < cs->node[a + 2]; i++)
-      cs->z[i] = hat(s, cs, a, i);
-    ehl_deflection(s, cs->z, cs->jz);
-    memcpy(cs->kp + (size_t)a * cs->nk, cs->jz + cs->klo,
-           cs->nk * sizeof(double));
-    s->jv_evals++;
-  }
+  } else
+    for (int a = 0; a < cs->m; a++) {
+      if (a > 0 && ehl_budget_spend(s))
+        return 1;
+      memset(cs->z, 0, (n + 1) * sizeof(double));
+      for (size_t i = cs->node[a] + 1; i < cs->node[a + 2]; i++)
+        cs->z[i] = hat(s, cs, a, i);
+      ehl_deflection(s, cs->z, cs->jz);
+      memcpy(cs->kp + (size_t)a * cs->nk, cs->jz + cs->klo,
+             cs->nk * sizeof(double));
+      s->jv_evals++;
+    }
+  /* coarse_apply relies on z being zero off the hats' support */
+  memset(cs->z, 0, (n + 1) * sizeof(double));
   cs->kp_ready = 1;
   return 0;
 }
+
 
 /* (K hat_a) at fine node i, klo <= i <= khi. */
 static double kp_at(const ehl_solver *s, const ehl_coarse *cs, int a,
@@ -185,7 +186,6 @@ int ehl_coarse_setup(ehl_solver *s)
   ehl_coarse *cs = &s->coarse;
   int m = cs->m;
   lapack_int M = m + 1;
-  size_t n = s->n;
   cs->factored = 0;
   if (!m || cs->off)
     return 0;
@@ -222,7 +222,6 @@ int ehl_coarse_setup(ehl_solver *s)
   if (LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, M, M, cs->jc, M, cs->ipiv) != 0)
     return 1;
   cs->factored = 1;
-  (void)n;
   return 0;
 }
 
@@ -242,7 +241,9 @@ static int coarse_apply(ehl_solver *s, const double *v, double *z)
   if (LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', m + 1, 1, cs->jc, m + 1,
                           cs->ipiv, cs->t, m + 1) != 0)
     return -1;
-  memset(z, 0, (n + 1) * sizeof(double));
+  /* z is zero off the support (coarse_kp), so only that part is reset */
+  memset(z + cs->node[0], 0,
+         (cs->node[m + 1] - cs->node[0] + 1) * sizeof(double));
   for (int a = 0; a < m; a++)
     for (size_t i = cs->node[a] + 1; i < cs->node[a + 2]; i++)
       z[i] += hat(s, cs, a, i) * cs->t[a];

@@ -227,7 +227,7 @@ int ehl_precond_solve(ehl_solver *s, const double *u, double *v)
 {
   ehl_precond *pc = &s->pc;
   size_t n = s->n;
-  double rc = v[n], wz = 0.0, yc;
+  double rc, yc;
   if (!pc->factored)
     return 1;
   if (pc->dense) /* v holds p and c: the whole system at once */
@@ -242,8 +242,7 @@ int ehl_precond_solve(ehl_solver *s, const double *u, double *v)
   if (LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, pc->kl, pc->ku,
                           1, pc->ab, pc->ldab, pc->ipiv, v, (lapack_int)n) != 0)
     return -1;
-  wz = load_row(s, v);
-  yc = (wz - rc) / pc->schur;
+  yc = (load_row(s, v) - rc) / pc->schur;
   for (size_t i = 0; i < n; i++)
     v[i] -= pc->col_c[i] * yc;
   v[n] = yc;
