@@ -33,6 +33,7 @@ lib_libehl_la_SOURCES = \
 	lib/convolution.c \
 	lib/reynolds.c \
 	lib/grid.c \
+	lib/graded.c \
 	lib/precond.c lib/coarse.c \
 	lib/dense.c \
 	lib/sweep.c \

@@ -83,6 +83,12 @@ PKG_CHECK_MODULES([BLAS], [openblas], [BLAS_PC_REQUIRES=openblas],
      BLAS_PC_LIBS=$BLAS_LIBS])])
 AC_SUBST([BLAS_PC_REQUIRES])
 AC_SUBST([BLAS_PC_LIBS])
+# GSL's own CBLAS is its reference implementation (gsl.pc names it); with
+# a tuned BLAS at hand, the CBLAS calls of the library and of GSL go to it
+# instead.  Left in, -lgslcblas comes first in the programs' lookup scope,
+# and the dense products of the graded grid ran 3x slower.
+AS_IF([test -n "$BLAS_PC_REQUIRES"],
+  [GSL_LIBS=`echo " $GSL_LIBS " | sed 's/ -lgslcblas / /'`])
 
 ehl_save_CPPFLAGS=$CPPFLAGS
 ehl_save_LIBS=$LIBS

@@ -41,11 +41,12 @@ static const cli_option options[OPT_COUNT] = {
                      "thick: half-space; thin: coating", "thick"},
   [OPT_METHOD] = {"method", 0, "nk|dense",
                   "nk: Newton-Krylov; dense: dense-Jacobian baseline", "nk"},
-  [OPT_GRID] = {"grid", 0, "auto|uniform|clustered",
-                "nodes clustered in the edge layers (N: intervals of the "
-                "FFT grid) or uniform; auto: clustered for one Lambda "
-                "(solve, --convergence, --boundary-layer), uniform for "
-                "continuations across Lambda", "auto"},
+  [OPT_GRID] = {"grid", 0, "auto|graded|uniform|clustered",
+                "graded: smooth map, nodes per edge layer fixed at every "
+                "Lambda, N intervals, no FFT; clustered: edge layers of an "
+                "FFT grid of N intervals; uniform: N points; auto: graded "
+                "for one Lambda (solve, --convergence, --boundary-layer), "
+                "uniform for continuations across Lambda", "auto"},
   [OPT_N] = {"n", 'n', "N",
              "grid points, 32 to 2^24; 0: automatic", "0"},
   [OPT_TOL] = {"tol", 't', "TOL",
@@ -253,8 +254,11 @@ static int set_grid(const char *arg, cli_args *a)
     a->grid = EHL_GRID_UNIFORM;
   else if (strcmp(arg, "clustered") == 0)
     a->grid = EHL_GRID_CLUSTERED;
+  else if (strcmp(arg, "graded") == 0)
+    a->grid = EHL_GRID_GRADED;
   else
-    return bad_value(OPT_GRID, arg, "is not one of auto, uniform, clustered");
+    return bad_value(OPT_GRID, arg,
+                     "is not one of auto, graded, uniform, clustered");
   return 0;
 }
 

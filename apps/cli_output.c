@@ -186,7 +186,11 @@ void cli_print_text(FILE *out, const ehl_result *r, int status)
   text_line(out, "Omega", &r->Omega, "rotation rate at torque T");
   text_line(out, "lambda", &r->lambda, "sliding speed Lambda - Omega");
   text_line(out, "D", &r->D, "horizontal force D R / (L a)");
-  if (r->nodes && r->nodes != r->n)
+  if (r->grid == EHL_GRID_GRADED)
+    fprintf(out, "  %-14s %zu graded nodes (%zu intervals) on [%.6g, %.6g], "
+            "finest spacing %.3g; errors from %s\n", "grid", r->nodes,
+            r->n, r->x_min, r->x_max, r->dx_min, coarser_grids(r));
+  else if (r->nodes && r->nodes != r->n)
     fprintf(out, "  %-14s %zu clustered nodes of %zu intervals on [%.6g, %.6g], "
             "finest spacing %.3g; errors from %s\n", "grid", r->nodes,
             r->n, r->x_min, r->x_max, r->dx_min, coarser_grids(r));
@@ -326,6 +330,9 @@ void cli_print_json(FILE *out, const ehl_result *r, int status)
   fprintf(out, "%zu", r->n);
   json_key(&o, "nodes");
   fprintf(out, "%zu", r->nodes ? r->nodes : r->n);
+  json_text(&o, "grid", r->grid == EHL_GRID_GRADED      ? "graded"
+                        : r->grid == EHL_GRID_CLUSTERED ? "clustered"
+                                                        : "uniform");
   json_number(&o, "x_min", r->x_min);
   json_number(&o, "x_max", r->x_max);
   json_key(&o, "newton_iterations");

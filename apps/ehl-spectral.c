@@ -47,7 +47,7 @@ static void fill_options(const cli_args *a, ehl_options *o)
   ehl_options_default(o);
   o->substrate = a->substrate;
   o->method = a->method;
-  /* a clustered grid is built for one Lambda: continuations across a
+  /* a graded grid is built for one Lambda: continuations across a
    * range (sweeps, sliding states, torque curves, constants) keep the
    * uniform grid, whose accuracy does not depend on where Lambda goes */
   if (a->grid != CLI_GRID_AUTO)
@@ -55,7 +55,7 @@ static void fill_options(const cli_args *a, ehl_options *o)
   else
     o->grid = a->mode == CLI_MODE_SOLVE || a->mode == CLI_MODE_CONVERGENCE ||
                       a->mode == CLI_MODE_BOUNDARY_LAYER
-                  ? EHL_GRID_CLUSTERED
+                  ? EHL_GRID_GRADED
                   : EHL_GRID_UNIFORM;
   o->n = a->n;
   o->tol = a->tol;

@@ -82,7 +82,7 @@ typedef enum {
 /** Grid of the unknowns (the convolution always runs on a uniform grid). */
 typedef enum {
   EHL_GRID_UNIFORM = 0,  /**< n equally spaced nodes                     */
-  EHL_GRID_CLUSTERED = 1 /**< nodes taken from a uniform grid of n
+  EHL_GRID_CLUSTERED = 1,/**< nodes taken from a uniform grid of n
                               intervals: every one in the two edge
                               boundary layers (width ~ Lambda^(2/5)),
                               spacing doubling away from them (every 2nd,
@@ -91,7 +91,23 @@ typedef enum {
                               piecewise linear on these nodes, so its
                               remap to the uniform grid and the
                               deflection's remap back are exact         */
+  EHL_GRID_GRADED = 2    /**< n intervals between n + 1 nodes of a smooth
+                              map: density 1/sqrt(1 + x^2) in the tails
+                              plus two clusters of width Lambda^(2/5)/4
+                              (thick) or Lambda^(1/2)/4 (thin) at the
+                              contact edges, the same share of nodes in
+                              each layer at every Lambda; the grid of n/2
+                              is every other node.  No FFT: the deflection
+                              is the dense product with the exact
+                              influence coefficients of the hats on these
+                              nodes, the preconditioner the LU of the
+                              whole Jacobian (thick; at most
+                              EHL_GRADED_MAX_N intervals); the thin
+                              coating's Jacobian is banded and exact    */
 } ehl_grid;
+
+/** Most intervals of a thick EHL_GRID_GRADED grid (two dense matrices). */
+#define EHL_GRADED_MAX_N 8192
 
 /** Nonlinear solver. */
 typedef enum {
@@ -227,9 +243,11 @@ typedef struct {
   double x_min, x_max;     /**< domain used                              */
   size_t n;                /**< grid points of the (finest) solve; for
                                 EHL_GRID_CLUSTERED the intervals of its
-                                uniform convolution grid               */
+                                uniform convolution grid, for
+                                EHL_GRID_GRADED its intervals          */
   size_t nodes;            /**< unknown pressures of that grid (= n for
-                                the uniform grid)                      */
+                                the uniform grid, n + 1 graded)        */
+  ehl_grid grid;           /**< the node placement of that grid        */
   double dx_min;           /**< its finest spacing (in the edge layers) */
   int newton_iterations;   /**< total over the finest grid's solves      */
   int krylov_iterations;   /**< total over the finest grid's solves      */

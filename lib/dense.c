@@ -26,7 +26,7 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
   size_t n = s->n, N = n + 1;
   const double *h = s->hj;
   double pL, pR, dL, dR;
-  int thick = s->conv != NULL;
+  int thick = s->thick;
 
   ehl_film(s, u, u[n], s->deltaj, s->hj);
   s->hj_valid = 0; /* KINSOL's cached point is not this one */
@@ -102,13 +102,39 @@ static double merit(size_t N, const double *w, const double *F)
   return sum;
 }
 
+/* The largest t <= 1 that keeps the film positive along u + t d: the
+ * film changes by dh = -dc - K dp (thick; +dp thin), and no node may lose
+ * more than FILM_SHARE of its film in one step.  Near dry the Newton step
+ * in c alone can exceed the film many times over (at Lambda = 1e-12 the
+ * film is 6e-8 against c = 1.19); halving from t = 1 then needs more
+ * trials than any line search allows. */
+#define FILM_SHARE 0.9
+
+static double film_step(ehl_solver *s, const double *d, double *dh)
+{
+  size_t n = s->n;
+  double t = 1.0;
+  if (s->thick)
+    ehl_deflection(s, d, dh);
+  else
+    for (size_t i = 0; i < n; i++)
+      dh[i] = -d[i];
+  for (size_t i = 0; i < n; i++) {
+    double change = -d[n] - dh[i]; /* h = x^2 - c - delta */
+    if (change < 0 && s->h[i] > 0)
+      t = fmin(t, FILM_SHARE * s->h[i] / -change);
+  }
+  return t;
+}
+
 int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
 {
   size_t n = s->n, N = n + 1;
-  double *u = N_VGetArrayPointer(s->u), r, t;
+  double *u = N_VGetArrayPointer(s->u), r, t, target = s->opt.rtol;
   double *J = malloc(N * N * sizeof(double));
-  double *work = malloc(4 * N * sizeof(double));
+  double *work = malloc(5 * N * sizeof(double));
   double *F = work, *d = work + N, *trial = work + 2 * N, *w = work + 3 * N;
+  double *dh = work + 4 * N;
   lapack_int *ipiv = malloc(N * sizeof(lapack_int)), info;
   int rc = EHL_SUCCESS;
 
@@ -123,10 +149,17 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
     rc = ehl_fail(s, EHL_ERESIDUAL, "dense Newton: h <= 0 at the start");
     goto done;
   }
-  while (!(r <= s->opt.rtol)) {
+  /* the same test as the Newton-Krylov path: rtol plus the residual's
+   * round-off level (solver.c) */
+  target = s->opt.rtol + fmin(ehl_residual_floor(s, u), EHL_ROUNDOFF_MAX);
+  while (!(r <= target)) {
     double m0;
     if (*steps >= s->opt.max_newton) {
       rc = ehl_fail(s, EHL_ENOCONV, "dense Newton: %ld steps", *steps);
+      goto done;
+    }
+    if (ehl_budget_spend(s)) {
+      rc = ehl_fail(s, EHL_ENOCONV, "dense Newton: work limit reached");
       goto done;
     }
     ehl_residual(s, u, F); /* cannot fail: r is finite, so h > 0 */
@@ -150,12 +183,17 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
       rc = ehl_fail(s, EHL_EEXTERNAL, "dgetrs returned %d", (int)info);
       goto done;
     }
-    /* backtracking: halve the step while the film is not positive (the
-     * residual refuses the point) or the merit does not decrease */
-    t = 1.0;
+    /* the film of u is in s->h (ehl_residual above): limit the step to
+     * keep it positive, then backtrack while the residual refuses the
+     * point or the merit does not decrease */
+    t = film_step(s, d, dh);
     for (int half = 0;; half++) {
       for (size_t i = 0; i < N; i++)
         trial[i] = u[i] + t * d[i];
+      if (ehl_budget_spend(s)) {
+        rc = ehl_fail(s, EHL_ENOCONV, "dense Newton: work limit reached");
+        goto done;
+      }
       if (ehl_residual(s, trial, F) == 0 && merit(N, w, F) < m0)
         break;
       if (half == MAX_HALVINGS) {
@@ -168,6 +206,8 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
     }
     memcpy(u, trial, N * sizeof(double));
     *resid = r = ehl_relative_residual(s, u);
+    if (isfinite(r))
+      target = s->opt.rtol + fmin(ehl_residual_floor(s, u), EHL_ROUNDOFF_MAX);
     ++*steps;
     if (s->opt.verbose >= 2)
       fprintf(stderr, "ehl: dense Newton %ld step %.3g residual %.2e\n",

@@ -10,6 +10,13 @@
 #include "solver_impl.h"
 
 #define LEVELS 4
+/* The first grid of the automatic refinement on the graded grid, whatever
+ * Lambda is (graded.c keeps the nodes per boundary layer fixed): its n/8
+ * level, 200 intervals, is the coarsest whose error is in the asymptotic
+ * range at Lambda = 1e-12 (observed orders of A from 200, 400, 800: 2.07;
+ * from 100: 3.1).  Measured at n = 1600: relative errors of A and B about
+ * 1e-6 after extrapolation, so a tol of 1e-6 mostly refines to 3200. */
+#define GRADED_START ((size_t)1600)
 
 static double now_s(void)
 {
@@ -146,7 +153,8 @@ static double worst_relative_error(const ehl_result *r)
  * Lambda^(1/2) (thin) (FORMULATION.md sec. 4), with about eight points. */
 static size_t starting_size(const ehl_options *o, double Lambda)
 {
-  size_t n = 4 * ehl_grid_size_hint(o, Lambda);
+  size_t n = o->grid == EHL_GRID_GRADED ? GRADED_START
+                                        : 4 * ehl_grid_size_hint(o, Lambda);
   return n < o->max_n ? n : o->max_n;
 }
 
@@ -161,6 +169,8 @@ size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
     ehl_options_default(&o);
   if (!(Lambda > 0) || !isfinite(Lambda))
     return 0;
+  if (o.grid == EHL_GRID_GRADED)
+    return GRADED_START / 4; /* the same share of nodes in every layer */
   width = fmin(1.0, pow(Lambda, o.substrate == EHL_THICK ? 0.4 : 0.5));
   coarse = 2 * ehl_domain_halfwidth(&o, Lambda) / (width / 8);
   n = o.substrate == EHL_THICK ? 512 : 256;
@@ -174,25 +184,9 @@ size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
 static int solve_level(ehl_solver *s, ehl_solver *coarse, double Lambda,
                        double T, ehl_result *res)
 {
-  if (coarse && ehl_solver_guess_from(s, coarse) == EHL_SUCCESS &&
-      ehl_solve(s, Lambda, T, res) == EHL_SUCCESS)
+  if (coarse && ehl_handover(s, coarse, Lambda, T, res) == EHL_SUCCESS)
     return EHL_SUCCESS;
-  /* Near dry the coarser grid's c can be off by more than the film itself
-   * (at Lambda = 1e-8: 2.8e-4 against 1.6e-5), so Newton from its state
-   * meets h <= 0.  Both grids resolve a thicker film: hand over at
-   * 10, 100, 1000 times Lambda and continue down on the finer grid, which
-   * costs a few steps instead of a whole continuation from Lambda = 0.1. */
-  for (double up = 10; coarse && up <= 1000 && Lambda * up < 0.1 &&
-                       !s->budget_hit && !coarse->budget_hit;
-       up *= 10) {
-    ehl_result tmp;
-    if (ehl_solve_continuation(coarse, Lambda * up, T, &tmp) != EHL_SUCCESS)
-      break;
-    if (ehl_solver_guess_from(s, coarse) == EHL_SUCCESS &&
-        ehl_solve(s, Lambda * up, T, &tmp) == EHL_SUCCESS)
-      return ehl_solve_continuation(s, Lambda, T, res);
-  }
-  if (s->budget_hit)
+  if (s->budget_hit || (coarse && coarse->budget_hit))
     return EHL_ENOCONV; /* res holds the message of the spent budget */
   s->have_solution = 0;
   return ehl_solve_continuation(s, Lambda, T, res);
@@ -232,13 +226,18 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
     }
   }
   budget = limit = ehl_work_limit(&o); /* one budget for every grid */
+  if (o.grid == EHL_GRID_GRADED && o.substrate == EHL_THICK &&
+      o.max_n > EHL_GRADED_MAX_N)
+    o.max_n = EHL_GRADED_MAX_N; /* two dense n x n matrices per grid */
   automatic = o.n == 0;
   n = automatic ? starting_size(&o, Lambda) : o.n;
   if (!automatic)
     o.max_n = n; /* the finest grid of the call: its solvers plan for it */
   /* n, n/2, n/4, each with >= 16 points; n/8 (below) only checks that the
-   * Richardson values converge */
-  levels = n / 4 >= 16 ? 3 : 2;
+   * Richardson values converge.  The graded grids are nested and their
+   * hand-over exact, so the coarsest, n/8, comes first there, and each
+   * finer one starts from it */
+  levels = o.grid == EHL_GRID_GRADED && n / 8 >= 16 ? 4 : n / 4 >= 16 ? 3 : 2;
   /* one node pattern for the whole refinement, that of n/4 (coarsening it
    * to the n/8 level would put more nodes on every finer grid) */
   if (o.grid_ref_n == 0)
@@ -272,7 +271,7 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   }
   /* n/8 from the n/4 solution, Newton only: too coarse for the boundary
    * layers it fails fast, and the estimate keeps three levels */
-  if (levels == 3 && n / 8 >= 16) {
+  if (levels == 3 && n / 8 >= 16 && o.grid != EHL_GRID_GRADED) {
     ehl_options ok = o;
     ok.n = n / 8;
     if (ehl_solver_create(&ok, Lambda, &s[3]) == EHL_SUCCESS) {

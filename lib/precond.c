@@ -139,7 +139,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   size_t n = s->n;
   const double *p = u;
   double Lam = s->Lambda;
-  int band = pc->ku - 1, thick = s->conv != NULL;
+  int band = pc->ku - 1, thick = s->thick;
   lapack_int info;
 
   if (pc->dense)

@@ -103,7 +103,7 @@ void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
                            double *p_left, double *p_right, double *dleft_dc,
                            double *dright_dc)
 {
-  double kappa = s->conv ? 1.0 : 0.0, dl = 0.0, dr = 0.0;
+  double kappa = s->thick ? 1.0 : 0.0, dl = 0.0, dr = 0.0;
   double XL = -s->x_min, XR = s->x_max;
   if (!s->opt.farfield) {
     *p_left = *p_right = 0.0;
@@ -141,7 +141,7 @@ void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
               double *h)
 {
   size_t n = s->n;
-  if (s->conv) {
+  if (s->thick) {
     ehl_deflection(s, p, delta);
     if (s->opt.farfield)
       for (size_t i = 0; i < n; i++)
@@ -204,7 +204,7 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
     s->hj_valid = 1;
   }
   /* dh = -dc - d(delta) */
-  if (s->conv) {
+  if (s->thick) {
     ehl_deflection(s, v, s->dtmp);
     for (size_t i = 0; i < n; i++)
       dh[i] = -v[n] - s->dtmp[i];
@@ -370,7 +370,7 @@ static void far_tails(const ehl_solver *s, double c, double hs, double X,
                       double p_X, int right, double *A, double *B, double *E,
                       gsl_integration_workspace *w)
 {
-  tail_params t = {c, s->conv ? 1.0 : 0.0, hs, 0};
+  tail_params t = {c, s->thick ? 1.0 : 0.0, hs, 0};
   gsl_function f = {tail_integrand, &t};
   double val[3], err, Lam = s->Lambda;
   for (t.what = 0; t.what < 3; t.what++)
@@ -455,14 +455,15 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->h0.value = interp_at(s, h, 0.0);
   /* the thin film falls monotonically across the contact: no outlet
    * constriction, and its minimum does not converge with n */
-  res->outlet_offset.value = s->conv ? res->x_h_min.value - 1.0 : NAN;
+  res->outlet_offset.value = s->thick ? res->x_h_min.value - 1.0 : NAN;
   res->inlet_width.value = inlet_width(s, p);
   res->load_error =
       fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;
   res->flux_error = (Qmax - Qmin) / fmax(fabs(Qmax), fabs(Qmin));
   res->x_min = s->x_min;
   res->x_max = s->x_max;
-  res->n = s->iu ? s->nu - 1 : n;
+  res->n = s->iu ? s->nu - 1 : s->graded ? n - 1 : n;
   res->nodes = n;
+  res->grid = s->opt.grid;
   res->dx_min = s->dx;
 }

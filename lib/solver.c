@@ -133,7 +133,8 @@ static int options_valid(const ehl_options *o)
          o->precond_band <= 1000 && o->precond_coarse >= -1 &&
          o->precond_coarse <= 1024 && o->max_convolutions >= 0 &&
          (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
-         (o->grid == EHL_GRID_UNIFORM || o->grid == EHL_GRID_CLUSTERED) &&
+         (o->grid == EHL_GRID_UNIFORM || o->grid == EHL_GRID_CLUSTERED ||
+          o->grid == EHL_GRID_GRADED) &&
          (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
           o->scheme == EHL_UPWIND1);
 }
@@ -215,6 +216,9 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
       !(o.x_min < -1 && o.x_max > 1 && isfinite(o.x_max - o.x_min) &&
         o.x_max - o.x_min < 1e6))
     return EHL_EINVAL; /* contain the contact, with a representable width */
+  if (o.grid == EHL_GRID_GRADED && o.substrate == EHL_THICK &&
+      o.n > EHL_GRADED_MAX_N)
+    return EHL_EINVAL; /* two dense n x n matrices */
 
   s = calloc(1, sizeof *s);
   if (!s)
@@ -230,8 +234,16 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
     s->x_min = o.x_min;
     s->x_max = o.x_max;
   }
-  s->Lambda = Lambda_hint;
-  if (o.grid == EHL_GRID_CLUSTERED) {
+  s->Lambda = s->grid_Lambda = Lambda_hint;
+  s->thick = thick;
+  if (o.grid == EHL_GRID_GRADED) {
+    /* n intervals, n + 1 nodes of the smooth map of graded.c; the
+     * deflection is the dense product with the exact hat coefficients */
+    s->graded = 1;
+    n = s->n = s->nu = o.n + 1;
+    s->dx = 0.0; /* set below: the finest spacing */
+    dense_pc = thick;
+  } else if (o.grid == EHL_GRID_CLUSTERED) {
     /* nodes on a uniform grid of n intervals (grid.c) */
     s->nu = o.n + 1;
     s->dx = (s->x_max - s->x_min) / (double)o.n;
@@ -286,22 +298,37 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
   CHECK(s->x && s->x2 && s->tail_shape && s->delta && s->h && s->deltaj &&
             s->hj && s->dh && s->dtmp && s->dxf && s->wcell,
         EHL_ENOMEM, "cannot allocate %zu-point grid", n);
-  for (size_t i = 0; i < n; i++)
-    s->x[i] = s->x_min + (double)(s->iu ? s->iu[i] : i) * s->dx;
-  s->x[n - 1] = s->x_max;
+  if (s->graded) {
+    ehl_grid_spec g = {Lambda_hint,
+                       ehl_horizontal_length(o.substrate, Lambda_hint),
+                       !thick, s->x_min, s->x_max, o.n, o.n, 0};
+    rc = ehl_grid_graded(&g, s->x);
+    CHECK(rc == EHL_SUCCESS, rc, "cannot place %zu graded nodes", n);
+  } else {
+    for (size_t i = 0; i < n; i++)
+      s->x[i] = s->x_min + (double)(s->iu ? s->iu[i] : i) * s->dx;
+    s->x[n - 1] = s->x_max;
+  }
   for (size_t i = 0; i < n; i++) {
     s->x2[i] = s->x[i] * s->x[i];
     /* the uniform grid keeps dx itself: no rounding of differences */
-    s->dxf[i] = i + 1 >= n ? 0.0 : s->iu ? s->x[i + 1] - s->x[i] : s->dx;
+    s->dxf[i] = i + 1 >= n                ? 0.0
+                : s->iu || s->graded ? s->x[i + 1] - s->x[i]
+                                     : s->dx;
+  }
+  if (s->graded) {
+    s->dx = INFINITY;
+    for (size_t i = 0; i + 1 < n; i++)
+      s->dx = fmin(s->dx, s->dxf[i]);
   }
   for (size_t i = 0; i < n; i++)
     s->wcell[i] = 0.5 * ((i > 0 ? s->dxf[i - 1] : 0.0) + s->dxf[i]);
-  if (!s->iu)
+  if (!s->iu && !s->graded)
     for (size_t i = 1; i + 1 < n; i++)
       s->wcell[i] = s->dx;
   ehl_tail_shape(n, s->x, s->x_min, s->x_max, s->tail_shape);
 
-  if (thick) {
+  if (thick && !s->graded) {
     rc = ehl_conv_create(s->nu, s->dx, o.fftw_flags, &s->conv);
     CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", s->nu);
     s->K = ehl_conv_coefficients(s->conv);
@@ -313,9 +340,15 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
      * product is cheaper than the FFT (n^2 <= 2 n_u log2 n_u) */
     s->kmat = malloc(n * n * sizeof(double));
     CHECK(s->kmat, EHL_ENOMEM, "cannot allocate the %zu x %zu kernel", n, n);
-    ehl_kernel_matrix(s, s->kmat);
-    s->kmat_deflection = (double)n * (double)n <=
-                         2.0 * (double)s->nu * log2((double)s->nu);
+    if (s->graded) {
+      rc = ehl_hat_kernel_matrix(n, s->x, s->kmat);
+      CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the kernel's work");
+      s->kmat_deflection = 1;
+    } else {
+      ehl_kernel_matrix(s, s->kmat);
+      s->kmat_deflection = (double)n * (double)n <=
+                           2.0 * (double)s->nu * log2((double)s->nu);
+    }
   }
   rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
                          thick, dense_pc);
@@ -415,10 +448,6 @@ void ehl_solver_free(ehl_solver *s)
 
 /* ---- solve -------------------------------------------------------------- */
 
-/* The stopping test is residual <= rtol + its round-off level
- * (ehl_residual_floor), which near-dry films raise above small rtol; a
- * level above this is not accepted (the state is round-off dominated). */
-#define ROUNDOFF_MAX 1e-8
 
 /* KINSOL's scaling: each flux row by the size of its flux terms at the
  * starting point, so that ||fscale F||_inf is a relative flux imbalance. */
@@ -468,27 +497,38 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
   if (!s->have_solution)
     ehl_initial_guess(s, Lambda, N_VGetArrayPointer(s->u));
 
-  if (s->opt.method == EHL_DENSE) /* the baseline of dense.c */
+  if (s->opt.method == EHL_DENSE) { /* the baseline of dense.c */
     dense_rc = ehl_dense_newton(s, &nni, &resid);
-  else
+    if (isfinite(resid))
+      target = s->opt.rtol +
+               fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
+                    EHL_ROUNDOFF_MAX);
+  } else
   for (int attempt = 0; attempt < 3; attempt++) {
     long it = 0, li = 0;
     if (set_scaling(s)) {
       flag = KIN_FIRST_SYSFUNC_ERR;
       break;
     }
-    KINSetFuncNormTol(s->kmem, FNORM_SHARE * s->opt.rtol);
+    /* KINSOL's own target includes the round-off level too: near dry
+     * Newton reaches it in 3 or 4 steps, and below it KINSOL only
+     * crawled with line-search cuts (Lambda = 1e-8, n = 1601: 11 steps
+     * for 4 useful ones) */
+    KINSetFuncNormTol(s->kmem,
+                      FNORM_SHARE * s->opt.rtol +
+                          fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
+                               EHL_ROUNDOFF_MAX));
     flag = KINSol(s->kmem, s->u, KIN_LINESEARCH, s->uscale, s->fscale);
     KINGetNumNonlinSolvIters(s->kmem, &it);
     KINGetNumLinIters(s->kmem, &li);
     nni += it;
     nli += li;
     resid = ehl_relative_residual(s, N_VGetArrayPointer(s->u));
-    /* what round-off lets the residual show, at most ROUNDOFF_MAX */
+    /* what round-off lets the residual show, at most EHL_ROUNDOFF_MAX */
     if (isfinite(resid))
       target = s->opt.rtol +
                fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
-                    ROUNDOFF_MAX);
+                    EHL_ROUNDOFF_MAX);
     if (flag < 0 && !(resid <= target) && !cautious &&
         (s->coarse.m || s->pc_reuse > 1) && !s->budget_hit) {
       /* a cruder inexact Newton step (fewer Krylov iterations, or a stale
@@ -532,8 +572,9 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     res->residual = isfinite(resid) ? resid : 1.0; /* 1: undefined */
     res->newton_iterations = (int)nni;
     res->krylov_iterations = (int)nli;
-    res->n = s->iu ? s->nu - 1 : s->n;
+    res->n = s->iu ? s->nu - 1 : s->graded ? s->n - 1 : s->n;
     res->nodes = s->n;
+    res->grid = s->opt.grid;
     res->wall_s = now_s() - t0;
     if (s->budget_hit)
       ehl_fail(s, rc = EHL_ENOCONV,

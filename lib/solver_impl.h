@@ -70,7 +70,10 @@ struct ehl_solver {
   int hj_valid;
   double *source;      /* manufactured source of (R), NULL normally   */
 
-  ehl_conv *conv;      /* NULL for the thin coating                    */
+  int thick;           /* half-space (E); 0: Winkler coating (W)       */
+  int graded;          /* EHL_GRID_GRADED: nodes of graded.c, no FFT   */
+  double grid_Lambda;  /* the Lambda the nodes were placed for         */
+  ehl_conv *conv;      /* FFT convolution: uniform and clustered thick */
   double *kmat;        /* clustered with a coarse contact: every K(m, j)
                           (ehl_kernel_entry), n x n row major, for the
                           dense Jacobian (dense.c) and preconditioner  */
@@ -105,6 +108,13 @@ struct ehl_solver {
   int budget_hit;      /* the current call ran out of it               */
   char errmsg[256];
 };
+
+/* The stopping test is residual <= rtol + its round-off level
+ * (ehl_residual_floor), which near-dry films raise above small rtol (the
+ * film h ~ Lambda^(3/5) is the difference of x^2 and c + delta, both ~1:
+ * about 5e-10 at Lambda = 1e-8, 2e-8 at 1e-12); a level above this is not
+ * accepted (the state is round-off dominated). */
+#define EHL_ROUNDOFF_MAX 1e-7
 
 /* 1 if Lambda and T are accepted inputs (ehl.h: EHL_LAMBDA_MAX, ...). */
 static inline int ehl_inputs_valid(double Lambda, double T)
@@ -197,6 +207,16 @@ typedef struct {
                            contact (no cap there; dense preconditioner) */
 } ehl_grid_spec;
 size_t ehl_grid_cluster(const ehl_grid_spec *g, size_t *iu);
+/* graded.c: the N + 1 graded nodes x[0..N] of g (EHL_SUCCESS, EHL_ENOMEM,
+ * or EHL_EINVAL where double precision cannot separate them); the map's
+ * parameters (node density 1/sqrt(L^2 + x^2) + alpha edge clusters of
+ * width d); the exact hat integrals G0 and G0 - G1 at xi; and the n x n
+ * row-major matrix K(m, j) of the hats on arbitrary nodes x. */
+int ehl_grid_graded(const ehl_grid_spec *g, double *x);
+void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
+                       double *alpha);
+void ehl_hat_integrals(double xi, double *g0, double *g01);
+int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 /* delta = K p at the nodes (thick): the FFT convolution, through the exact
@@ -230,5 +250,10 @@ void ehl_coarse_post(ehl_solver *s, double *v);
 /* continuation.c: initial guesses and the state of another grid. */
 void ehl_initial_guess(ehl_solver *s, double Lambda, double *u);
 int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src);
+/* continuation.c: solve s at Lambda from the solution of the coarser grid
+ * `coarse` there; if Newton fails from it (near dry), hand over at 10, 100,
+ * 1000 Lambda instead and continue down on s.  No cold start. */
+int ehl_handover(ehl_solver *s, ehl_solver *coarse, double Lambda, double T,
+                 ehl_result *res);
 
 #endif /* EHL_SOLVER_IMPL_H */

@@ -156,7 +156,7 @@ ok $? "text says converged yes"
 
 # --------------------------------------------------------------- profile
 mkdir "$tmp/prof"
-run prof --lambda 1 --n 512 --format json --profile "$tmp/prof/out.csv"
+run prof --lambda 1 --n 512 --grid clustered --format json --profile "$tmp/prof/out.csv"
 ok $rc "--profile: exit $rc, want 0"
 [ "$(head -n 1 "$tmp/prof/out.csv" 2>/dev/null)" = "x,p,h,delta" ]
 ok $? "profile header is x,p,h,delta"
@@ -164,6 +164,12 @@ rows=$(awk 'END { print NR - 1 }' "$tmp/prof/out.csv" 2>/dev/null)
 nodes=$(sed -n 's/^ *"nodes": *\([0-9]*\),*$/\1/p' "$tmp/prof.out")
 ok_if "profile has $rows data rows, want the JSON's nodes = $nodes (< n)" \
   [ "${nodes:-0}" -gt 0 -a "$rows" = "${nodes:-x}" -a "${nodes:-0}" -lt 512 ]
+run profg --lambda 1e-4 --n 512 --format json --profile "$tmp/g.csv"
+rows=$(awk 'END { print NR - 1 }' "$tmp/g.csv" 2>/dev/null)
+nodes=$(sed -n 's/^ *"nodes": *\([0-9]*\),*$/\1/p' "$tmp/profg.out")
+grid=$(sed -n 's/^ *"grid": *"\([a-z]*\)",*$/\1/p' "$tmp/profg.out")
+ok_if "graded profile (the default for one Lambda): $rows rows, nodes $nodes, grid $grid; want 513, 513, graded" \
+  [ "$rows" = 513 -a "${nodes:-x}" = 513 -a "${grid:-x}" = graded ]
 run profu --lambda 1 --n 512 --grid uniform --profile "$tmp/u.csv"
 rows=$(awk 'END { print NR - 1 }' "$tmp/u.csv" 2>/dev/null)
 ok_if "--grid uniform profile has $rows data rows, want n = 512" \

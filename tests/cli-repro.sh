@@ -64,10 +64,12 @@ same "json, thick Lambda=0.05 n=2048" 0 --lambda 0.05 --n 2048 --format json
 same "text, thin Lambda=2 n=1024" 0 --lambda 2 --substrate thin --n 1024
 same "json, thin Lambda=2 n=1024" 0 --lambda 2 --substrate thin --n 1024 --format json
 same "json, automatic grid Lambda=0.5 tol=1e-4" 0 --lambda 0.5 --tol 1e-4 --format json
-# a failure (n = 512 on the default domain cannot resolve the boundary
-# layers of Lambda = 1e-7): exit 3, reproducibly
-same "json, failing solve Lambda=1e-7 n=512" 3 --lambda 1e-7 --n 512 --format json
-same "text, failing solve Lambda=1e-7 n=512" 3 --lambda 1e-7 --n 512
+# a failure (the clustered grid of n = 512 on the default domain cannot
+# resolve the boundary layers of Lambda = 1e-7; the graded one can): exit 3,
+# reproducibly
+same "json, failing solve Lambda=1e-7 n=512" 3 --lambda 1e-7 --n 512 --grid clustered --format json
+same "text, failing solve Lambda=1e-7 n=512" 3 --lambda 1e-7 --n 512 --grid clustered
+same "json, graded Lambda=1e-7 n=512" 0 --lambda 1e-7 --n 512 --format json
 
 # --profile: the same file, byte for byte
 for args in "--lambda 0.5 --n 2048" "--lambda 2 --substrate thin --n 1024"; do

@@ -1,0 +1,235 @@
+/* graded.c -- EHL_GRID_GRADED: nodes placed by a smooth map, free of any
+ * FFT grid, and the exact influence coefficients of piecewise-linear hats on
+ * arbitrary nodes.
+ *
+ * Nodes.  The node density is
+ *
+ *     rho(x) = 1 / sqrt(L^2 + x^2)
+ *            + alpha [1 / sqrt(d^2 + (x - 1)^2) + 1 / sqrt(d^2 + (x + 1)^2)],
+ *
+ * a tail grading (spacing ~ |x| far away, so a domain of thousands of
+ * contact widths costs a few dozen nodes) plus two edge clusters of width
+ * d = delta / 4 at the dry contact edges, delta the boundary-layer scale
+ * (Lambda^(2/5) thick, Lambda^(1/2) thin; FORMULATION.md sec. 4).  Its
+ * integral is F(x) = asinh(x / L) + alpha [asinh((x-1)/d) + asinh((x+1)/d)],
+ * and node i of N intervals solves F(x_i) = F(x_min) + (i/N) (F(x_max) -
+ * F(x_min)).  The map depends on Lambda and the domain alone, never on N,
+ * and i/N = 2i/(2N) exactly in floating point, so the grid of N/2 intervals
+ * is every other node of the grid of N, bit for bit: refinement is nested
+ * and Richardson extrapolation is legitimate.  A fixed share of the nodes
+ * falls inside each layer |x -+ 1| < d whatever Lambda is (the layer holds
+ * 2 alpha asinh(1) of F, and F's range grows only like ln(1/d)), so the
+ * error at fixed N is flat in Lambda.  Above Lambda = 1/2 the contact is no
+ * longer Hertzian (no edge layers): alpha = 0 and L is the horizontal length
+ * max(1, sqrt|c|) / 2.
+ *
+ * Influence coefficients.  K(m, j) = (2/pi) Int ln|x_m - s| hat_j(s) ds
+ * (eq. E).  On an interval [x_e, x_e + H], with s = x_e + tau H and
+ * xi = (x_m - x_e) / H, the two linear pieces give
+ *
+ *     Int ln|x_m - s| tau ds       = H (ln H / 2 + G1(xi))
+ *     Int ln|x_m - s| (1 - tau) ds = H (ln H / 2 + G0(xi) - G1(xi))
+ *
+ * with G0 = Int_0^1 ln|xi - tau| dtau and G1 = Int_0^1 ln|xi - tau| tau dtau:
+ *
+ *     G0 = xi ln|xi| - (xi - 1) ln|xi - 1| - 1,
+ *     G1 = (xi^2 ln|xi| - (xi^2 - 1) ln|xi - 1|) / 2 - (2 xi + 1) / 4.
+ *
+ * These lose ~eps xi^2 to cancellation as written; for |xi| >= 2 the form
+ * ln|xi - 1| = ln|xi| + log1p(-1/xi) cuts that to ~eps |xi|, and for
+ * |xi| >= SERIES_FROM the series of ln(1 - tau/xi),
+ *
+ *     G0 = ln|xi| - sum_k xi^-k / (k (k+1)),
+ *     G0 - G1 = ln|xi| / 2 - sum_k xi^-k / (k (k+1) (k+2)),
+ *
+ * is exact to rounding with SERIES_TERMS terms (the first one left out is
+ * below 16^-15 / 240 = 4e-21).  On uniform nodes these coefficients are
+ * influence.c's, which t-graded checks, with quadrature on graded nodes. */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+#include "solver_impl.h"
+
+enum { SERIES_FROM = 16, SERIES_TERMS = 14 };
+
+static const double TWO_OVER_PI = 0.63661977236758134307553505349006;
+
+/* 1 / (k (k+1)) and 1 / (k (k+1) (k+2)), k = 1..SERIES_TERMS */
+static double series_c0[SERIES_TERMS + 1], series_c1[SERIES_TERMS + 1];
+
+static void series_init(void)
+{
+  for (int k = 1; k <= SERIES_TERMS; k++) {
+    series_c0[k] = 1.0 / ((double)k * (k + 1));
+    series_c1[k] = 1.0 / ((double)k * (k + 1) * (k + 2));
+  }
+}
+
+/* G0 and G0 - G1 by the series, given ln|xi| and r = 1/xi: as many terms
+ * as |xi| needs for the first one left out to fall below 1e-17 (|xi| >=
+ * 2^10: 5, 2^8: 7, 2^6: 9, else SERIES_TERMS), which also bounds the error
+ * relative to ln|xi| */
+static inline void hat_series(double r, double la, double *g0, double *g01)
+{
+  double a = fabs(r), s0 = 0.0, s1 = 0.0;
+  int K = a <= 0x1p-10 ? 5 : a <= 0x1p-8 ? 7 : a <= 0x1p-6 ? 9 : SERIES_TERMS;
+  for (int k = K; k >= 1; k--) {
+    s0 = (s0 + series_c0[k]) * r;
+    s1 = (s1 + series_c1[k]) * r;
+  }
+  *g0 = la - s0;
+  *g01 = 0.5 * la - s1;
+}
+
+/* G0 and G0 - G1 in closed form, |xi| < SERIES_FROM */
+static inline void hat_closed(double xi, double *g0, double *g01)
+{
+  double a = fabs(xi), G0, G1;
+  if (a >= 2) {
+    double la = log(a), l = log1p(-1.0 / xi);
+    G0 = la - (xi - 1) * l - 1;
+    G1 = 0.5 * (la - (xi * xi - 1) * l) - (2 * xi + 1) / 4;
+  } else {
+    double la = xi != 0 ? log(a) : 0.0, b = xi - 1;
+    double lb = b != 0 ? log(fabs(b)) : 0.0;
+    G0 = xi * la - b * lb - 1;
+    G1 = 0.5 * (xi * xi * la - (xi * xi - 1) * lb) - (2 * xi + 1) / 4;
+  }
+  *g0 = G0;
+  *g01 = G0 - G1;
+}
+
+void ehl_hat_integrals(double xi, double *g0, double *g01)
+{
+  if (!series_c0[1])
+    series_init();
+  if (fabs(xi) >= SERIES_FROM)
+    hat_series(1.0 / xi, log(fabs(xi)), g0, g01);
+  else
+    hat_closed(xi, g0, g01);
+}
+
+int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
+{
+  /* nodes symmetric about 0 (graded.c makes them so on a symmetric
+   * domain): K(m, j) = K(n-1-m, n-1-j), so half the rows suffice */
+  int mirror = 1;
+  size_t rows;
+  double *H = malloc(2 * n * sizeof(double)), *lnH = H + n;
+  if (!H)
+    return EHL_ENOMEM;
+  if (!series_c0[1])
+    series_init();
+  for (size_t i = 0; i < n && mirror; i++)
+    mirror = x[i] == -x[n - 1 - i];
+  rows = mirror ? n / 2 + 1 : n;
+  for (size_t e = 0; e + 1 < n; e++) {
+    H[e] = x[e + 1] - x[e];
+    lnH[e] = log(H[e]);
+  }
+  /* row by row (contiguous writes); interval e adds to hats e and e+1 */
+  for (size_t m = 0; m < rows; m++) {
+    double *row = kmat + m * n, xm = x[m], rise = 0.0;
+    for (size_t e = 0; e + 1 < n; e++) {
+      double h = H[e], dx = xm - x[e], g0, g01;
+      double w = TWO_OVER_PI * h, half_ln = 0.5 * lnH[e];
+      if (fabs(dx) >= SERIES_FROM * h)
+        hat_series(h / dx, log(fabs(dx)) - lnH[e], &g0, &g01);
+      else
+        hat_closed(dx / h, &g0, &g01);
+      row[e] = rise + w * (half_ln + g01); /* hat e falls on e      */
+      rise = w * (half_ln + g0 - g01);     /* hat e + 1 rises on e  */
+    }
+    row[n - 1] = rise;
+  }
+  for (size_t m = rows; m < n; m++) {
+    const double *src = kmat + (n - 1 - m) * n;
+    double *row = kmat + m * n;
+    for (size_t j = 0; j < n; j++)
+      row[j] = src[n - 1 - j];
+  }
+  free(H);
+  return EHL_SUCCESS;
+}
+
+/* ---- nodes ---------------------------------------------------------- */
+
+typedef struct {
+  double L, d, alpha, target;
+} map_params;
+
+static double map_F(double x, void *data)
+{
+  const map_params *m = data;
+  double F = asinh(x / m->L);
+  if (m->alpha > 0)
+    F += m->alpha * (asinh((x - 1) / m->d) + asinh((x + 1) / m->d));
+  return F - m->target;
+}
+
+void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
+                       double *alpha)
+{
+  double delta = pow(g->Lambda, g->thin ? 0.5 : 0.4);
+  if (g->Lambda < 0.5) {
+    *L = 1.0;
+    *d = 0.25 * fmin(delta, 1.0);
+    *alpha = 1.0;
+  } else {
+    *L = 0.5 * g->Lh;
+    *d = 1.0;
+    *alpha = 0.0;
+  }
+}
+
+int ehl_grid_graded(const ehl_grid_spec *g, double *x)
+{
+  map_params mp;
+  double F0, F1;
+  gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  gsl_function f = {map_F, &mp};
+  size_t N = g->N, half;
+  int symmetric;
+  if (!solver)
+    return EHL_ENOMEM;
+  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha);
+  mp.target = 0.0;
+  F0 = map_F(g->x_min, &mp);
+  F1 = map_F(g->x_max, &mp);
+  x[0] = g->x_min;
+  x[N] = g->x_max;
+  /* a symmetric domain gets mirror-image nodes (the map is odd), solved
+   * for the left half: the kernel matrix is then centrosymmetric */
+  symmetric = g->x_min == -g->x_max;
+  half = symmetric ? N / 2 : N - 1;
+  for (size_t i = 1; i <= half && i < N; i++) {
+    double lo = g->x_min, hi = g->x_max;
+    int status = GSL_CONTINUE;
+    /* the same bracket for every node and every N: nested bit for bit */
+    mp.target = F0 + ((double)i / (double)N) * (F1 - F0);
+    gsl_root_fsolver_set(solver, &f, lo, hi);
+    for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
+      if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS)
+        break;
+      lo = gsl_root_fsolver_x_lower(solver);
+      hi = gsl_root_fsolver_x_upper(solver);
+      status = gsl_root_test_interval(lo, hi, 1e-300, 2 * DBL_EPSILON);
+    }
+    x[i] = gsl_root_fsolver_root(solver);
+  }
+  if (symmetric) {
+    for (size_t i = 1; i <= half; i++)
+      x[N - i] = -x[i];
+    if (N % 2 == 0)
+      x[N / 2] = 0.0;
+  }
+  gsl_root_fsolver_free(solver);
+  for (size_t i = 0; i < N; i++)
+    if (!(x[i + 1] > x[i]))
+      return EHL_EINVAL; /* too many nodes for double precision */
+  return EHL_SUCCESS;
+}
