@@ -76,7 +76,14 @@ typedef enum {
                         film is thin and the Couette term dominates     */
   EHL_CENTRAL = 1, /**< central: second order, oscillates for coarse
                         grids at small Lambda                           */
-  EHL_UPWIND1 = 2  /**< first-order upwind: stable, O(dx) biased       */
+  EHL_UPWIND1 = 2, /**< first-order upwind: stable, O(dx) biased       */
+  EHL_MIDPOINT = 3,/**< central, with the face film hm = (h_i +
+                        h_{i+1})/2 in both terms (H3 = hm^3): second
+                        order; on graded grids 5-25x smaller errors in
+                        A and B at equal n than UPWIND2              */
+  EHL_SCHEME_AUTO = 4 /**< the default: EHL_MIDPOINT on EHL_GRID_GRADED
+                        (which resolves the edge layers at every
+                        Lambda), EHL_UPWIND2 on the others           */
 } ehl_scheme;
 
 /** Grid of the unknowns (the convolution always runs on a uniform grid). */
@@ -137,7 +144,7 @@ typedef struct {
   double tol;              /**< ehl_compute(): requested relative error of
                                 c, A and B; default 1e-6                  */
   ehl_method method;       /**< default EHL_NEWTON_KRYLOV                  */
-  ehl_scheme scheme;       /**< Couette flux scheme; default EHL_UPWIND2  */
+  ehl_scheme scheme;       /**< flux scheme; default EHL_SCHEME_AUTO     */
   ehl_grid grid;           /**< node placement; default EHL_GRID_UNIFORM.
                                 EHL_GRID_CLUSTERED, thick, Lambda < 1/2:
                                 if the grid of max(n, max_n) intervals

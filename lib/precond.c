@@ -84,20 +84,20 @@ void ehl_row_derivatives(const ehl_solver *s, const double *p,
 {
   double dxR = s->dxf[i], dxL = s->dxf[i - 1], Lam = s->Lambda;
   double scale = 1.0 / (Lam * s->wcell[i]);
-  double a[3], b[3], gR, gL, H3R, H3L;
+  double a[3], b[3], gR, gL, H3R, H3L, wR[2], wL[2];
   gR = (p[i + 1] - p[i]) / dxR;
   gL = (p[i] - p[i - 1]) / dxL;
-  H3R = 0.5 * (h[i] * h[i] * h[i] + h[i + 1] * h[i + 1] * h[i + 1]);
-  H3L = 0.5 * (h[i - 1] * h[i - 1] * h[i - 1] + h[i] * h[i] * h[i]);
+  ehl_face_h3(s, h, i, &H3R, wR);
+  ehl_face_h3(s, h, i - 1, &H3L, wL);
   /* Poiseuille part: direct p dependence (tridiagonal) */
   Fp[0] = H3L / dxL * scale;
   Fp[1] = -(H3R / dxR + H3L / dxL) * scale;
   Fp[2] = H3R / dxR * scale;
   /* ... and through h^3 */
   Fh[0] = 0.0;
-  Fh[3] = 1.5 * h[i + 1] * h[i + 1] * gR * scale;
-  Fh[2] = 1.5 * h[i] * h[i] * (gR - gL) * scale;
-  Fh[1] = -1.5 * h[i - 1] * h[i - 1] * gL * scale;
+  Fh[3] = wR[1] * gR * scale;
+  Fh[2] = (wR[0] * gR - wL[1] * gL) * scale;
+  Fh[1] = -wL[0] * gL * scale;
   /* Couette part: -Lambda (hc_i - hc_{i-1}) scale */
   ehl_face_weights(s, i, a);
   ehl_face_weights(s, i - 1, b);

@@ -136,7 +136,8 @@ static int options_valid(const ehl_options *o)
          (o->grid == EHL_GRID_UNIFORM || o->grid == EHL_GRID_CLUSTERED ||
           o->grid == EHL_GRID_GRADED) &&
          (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
-          o->scheme == EHL_UPWIND1);
+          o->scheme == EHL_UPWIND1 || o->scheme == EHL_MIDPOINT ||
+          o->scheme == EHL_SCHEME_AUTO);
 }
 
 /* ---- create / free ------------------------------------------------------ */
@@ -220,6 +221,8 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
       o.n > EHL_GRADED_MAX_N)
     return EHL_EINVAL; /* two dense n x n matrices */
 
+  if (o.scheme == EHL_SCHEME_AUTO)
+    o.scheme = o.grid == EHL_GRID_GRADED ? EHL_MIDPOINT : EHL_UPWIND2;
   s = calloc(1, sizeof *s);
   if (!s)
     return EHL_ENOMEM;

@@ -171,6 +171,9 @@ void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
 /* Couette face weights: face i (between nodes i and i+1) carries
  * Lambda * (a[0] h[i-1] + a[1] h[i] + a[2] h[i+1]). */
 void ehl_face_weights(const ehl_solver *s, size_t i, double a[3]);
+/* The film cube H3 of face i and its derivatives by h_i, h_{i+1}. */
+void ehl_face_h3(const ehl_solver *s, const double *h, size_t i, double *H3,
+                 double dH3[2]);
 /* The two parts of the flux through face i: h^3 p' and Lambda hc. */
 void ehl_face_terms(const ehl_solver *s, const double *p, const double *h,
                     size_t i, double *poiseuille, double *couette);

@@ -57,7 +57,7 @@ void ehl_options_default(ehl_options *opts)
   opts->domain_factor = 0.0;
   opts->tol = 1e-6;
   opts->method = EHL_NEWTON_KRYLOV;
-  opts->scheme = EHL_UPWIND2;
+  opts->scheme = EHL_SCHEME_AUTO;
   opts->grid = EHL_GRID_UNIFORM;
   opts->grid_ref_n = 0;
   opts->farfield = 1;

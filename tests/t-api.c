@@ -293,7 +293,7 @@ static void bad_options(void)
   BAD(substrate, (ehl_substrate)2, "substrate = 2");
   BAD(substrate, (ehl_substrate)-1, "substrate = -1");
   BAD(method, (ehl_method)7, "method = 7");
-  BAD(scheme, (ehl_scheme)3, "scheme = 3");
+  BAD(scheme, (ehl_scheme)5, "scheme = 5");
   BAD(scheme, (ehl_scheme)-1, "scheme = -1");
   /* absurd domains */
   BAD(domain_factor, 1.0, "domain_factor = 1 (< 2)");
