@@ -68,8 +68,13 @@ dist_man_MANS = apps/ehl-spectral.1
 
 # Benchmarks: not built by "make" or "make check"; "make bench" builds and
 # runs them.  Pass arguments with BENCH_FLAGS="...".
-EXTRA_PROGRAMS = apps/bench-conv apps/bench-solver apps/bench-thin
+EXTRA_PROGRAMS = apps/bench-conv apps/bench-solver apps/bench-thin \
+	apps/bench-graded
 apps_bench_conv_SOURCES = apps/bench-conv.c
+# the graded grid against its targets; writes doc/performance-graded.md
+apps_bench_graded_SOURCES = apps/bench-graded.c \
+	apps/bench_util.c apps/bench_util.h \
+	apps/bench_table.c apps/bench_table.h
 apps_bench_solver_SOURCES = apps/bench-solver.c
 apps_bench_thin_SOURCES = apps/bench-thin.c
 CLEANFILES += $(EXTRA_PROGRAMS)
@@ -87,14 +92,18 @@ BENCH_PLOT =
 if HAVE_GNUPLOT
 BENCH_PLOT += --plot $(srcdir)/doc/work-precision.png --gnuplot '$(GNUPLOT)'
 endif
-EXTRA_DIST += doc/performance.md doc/work-precision.png
+EXTRA_DIST += doc/performance.md doc/performance-graded.md doc/work-precision.png
 
 bench: $(EXTRA_PROGRAMS)
 	@for b in $(EXTRA_PROGRAMS); do \
 	  test $$b = apps/ehl-bench && continue; \
+	  test $$b = apps/bench-graded && continue; \
 	  echo "# ---- $$b $(BENCH_FLAGS)"; \
 	  ./$$b $(BENCH_FLAGS) || exit 1; \
 	done
+	@echo "# ---- apps/bench-graded $(BENCH_FLAGS)"
+	@mkdir -p $(srcdir)/doc
+	./apps/bench-graded $(BENCH_FLAGS) --markdown $(srcdir)/doc/performance-graded.md
 	@echo "# ---- apps/ehl-bench $(BENCH_FLAGS)"
 	@mkdir -p $(BENCH_OUT) $(srcdir)/doc
 	./apps/ehl-bench $(BENCH_FLAGS) --csv $(BENCH_OUT) \
@@ -127,6 +136,7 @@ check_PROGRAMS = \
 	tests/t-thin \
 	tests/t-study \
 	tests/t-grid \
+	tests/t-graded \
 	tests/t-estimate \
 	tests/t-coarse \
 	tests/t-dense \
@@ -147,6 +157,9 @@ tests_t_thin_SOURCES = tests/t-thin.c
 tests_t_dense_SOURCES = tests/t-dense.c
 # Issue 3: the clustered grid and its exact remap to the FFT grid.
 tests_t_grid_SOURCES = tests/t-grid.c
+# EHL_GRID_GRADED: hat integrals and kernel matrix against quadrature and
+# influence.c, dry Hertz order, nested nodes, solves through ehl_compute.
+tests_t_graded_SOURCES = tests/t-graded.c
 # The error bars: the four-grid rule in closed form and against 8x finer grids.
 tests_t_estimate_SOURCES = tests/t-estimate.c
 # Issue 6: the two-level preconditioner (Galerkin property, iterations).

@@ -92,6 +92,14 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
     if (!(rhs[i] > 0))
       return; /* no positive film to aim at: keep the interpolant */
   }
+  if (!s->thick) {
+    /* (W) is local: the pressure that gives the aimed film, node by node
+     * (c stays; the load row is Newton's to correct) */
+    for (size_t i = 1; i + 1 < n; i++)
+      if (film[i] < THIN_FILM)
+        u[i] = film[i] - s->x2[i] + u[n];
+    return;
+  }
   /* row-major bordered matrix, solved as its transpose (dense.c) */
   for (size_t i = 0; i < n; i++) {
     memcpy(a + i * N, s->kmat + i * n, n * sizeof(double));
@@ -100,7 +108,7 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
              (s->opt.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
   }
   for (size_t j = 0; j < n; j++)
-    a[n * N + j] = s->wcell[j];
+    a[n * N + j] = s->wload[j];
   a[n * N + n] = 0.0;
   /* Only the thin film is aimed at: elsewhere (and at the ends) p keeps
    * the interpolant.  The deflection of the wide hats away from the
@@ -164,7 +172,7 @@ int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src)
   gsl_interp_free(interp);
   gsl_interp_accel_free(acc);
   s->Lambda = src->sol_Lambda;
-  if (s->graded && src->graded && s->thick && s->pc.dense && s->kmat)
+  if (s->graded && src->graded && (!s->thick || (s->pc.dense && s->kmat)))
     film_guess(s, src, u);
   s->have_solution = 1;
   s->have_prev = 0;

@@ -68,7 +68,7 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
     }
   }
   for (size_t j = 0; j < n; j++) /* load row: trapezoid weights / load */
-    J[n * N + j] = s->wcell[j] / s->load;
+    J[n * N + j] = s->wload[j] / s->load;
 }
 
 /* Row weights that make F relative, as in ehl_relative_residual: far-field

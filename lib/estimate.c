@@ -369,6 +369,9 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
   return rc;
 fail:
   res->converged = 0;
+  res->substrate = o.substrate; /* the call's, not a continuation step's */
+  res->Lambda = Lambda;
+  res->T = T;
   res->wall_s = now_s() - t0;
   res->total_convolutions = limit - budget;
   if (!res->message[0])

@@ -114,7 +114,7 @@ static double load_row(const ehl_solver *s, const double *v)
 {
   double sum = 0.0;
   for (size_t i = 0; i < s->n; i++)
-    sum += s->wcell[i] * v[i];
+    sum += s->wload[i] * v[i];
   return sum / s->load;
 }
 

@@ -149,12 +149,14 @@ static double tail_load(const ehl_solver *s, double Lambda)
   return Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
 }
 
-/* Trapezoid rule: the exact integral of the piecewise-linear pressure. */
+/* The load integral (L): the trapezoid rule, i.e. the exact integral of the
+ * piecewise-linear pressure (thick: the one the kernel deflects), or
+ * Simpson's rule on the thin graded grid (solver.c). */
 static double load_integral(const ehl_solver *s, const double *p)
 {
   double sum = 0.0;
   for (size_t i = 0; i < s->n; i++)
-    sum += s->wcell[i] * p[i];
+    sum += s->wload[i] * p[i];
   return sum;
 }
 
@@ -309,8 +311,12 @@ double ehl_residual_floor(const ehl_solver *s, const double *u)
     ehl_face_weights(s, i, a);
     double H3, w3[2];
     ehl_face_h3(s, h, i, &H3, w3);
+    /* ... and the difference p_{i+1} - p_i itself, known to 2 eps |p|:
+     * over the graded grid's finest cells (1e-8 wide near dry) this is the
+     * larger part */
     dq = (w3[0] * B(i) + w3[1] * B(i + 1)) *
              fabs(p[i + 1] - p[i]) / s->dxf[i] +
+         H3 * 2 * eps * (fabs(p[i]) + fabs(p[i + 1])) / s->dxf[i] +
          s->Lambda * ((i >= 1 ? fabs(a[0]) * B(i - 1) : 0.0) +
                       fabs(a[1]) * B(i) + fabs(a[2]) * B(i + 1));
     mag = fabs(pois) + fabs(cou);

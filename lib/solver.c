@@ -155,6 +155,10 @@ static int options_valid(const ehl_options *o)
  * against 1.5 s), and a grid made for a Lambda is often continued to
  * smaller ones, where the band stalls first. */
 #define FREE_CONTACT_SAVING 1.25
+/* Graded grids up to this many nodes retry a failed KINSOL solve with the
+ * film-limited dense Newton of dense.c (one LU of n + 1 unknowns per
+ * step: 0.3 s at 3201). */
+#define DENSE_FALLBACK_NODES 3201
 /* Newton steps one dense LU serves on grids of at least
  * DENSE_PC_REUSE_NODES nodes (KINSOL's default; a fresh one after a failed
  * linear solve).  The LU is 2/3 n^3 flops against n^2 per use: Lambda =
@@ -326,6 +330,24 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
   }
   for (size_t i = 0; i < n; i++)
     s->wcell[i] = 0.5 * ((i > 0 ? s->dxf[i - 1] : 0.0) + s->dxf[i]);
+  s->wload = s->wcell;
+  if (s->graded && !thick && (n - 1) % 2 == 0) {
+    /* The thin coating's c is the load balance of a parabolic contact
+     * pressure, 1 - c ~ Lambda^(1/2): the trapezoid rule's dx^2 p''/12
+     * over the contact is larger than that near dry (Lambda = 1e-12,
+     * n = 1600: c = 1.00002, a film below zero), Simpson's rule on pairs of
+     * intervals (exact for quadratics on uneven pairs) is dx^4 */
+    s->wload = malloc(n * sizeof(double));
+    CHECK(s->wload, EHL_ENOMEM, "cannot allocate %zu-point grid", n);
+    for (size_t i = 0; i < n; i++)
+      s->wload[i] = 0.0;
+    for (size_t i = 0; i + 2 < n; i += 2) {
+      double h0 = s->dxf[i], h1 = s->dxf[i + 1], H = h0 + h1;
+      s->wload[i] += H / 6 * (2 - h1 / h0);
+      s->wload[i + 1] += H * H * H / (6 * h0 * h1);
+      s->wload[i + 2] += H / 6 * (2 - h0 / h1);
+    }
+  }
   if (!s->iu && !s->graded)
     for (size_t i = 1; i + 1 < n; i++)
       s->wcell[i] = s->dx;
@@ -444,6 +466,8 @@ void ehl_solver_free(ehl_solver *s)
   free(s->iu);
   free(s->pu);
   free(s->dxf);
+  if (s->wload != s->wcell)
+    free(s->wload);
   free(s->wcell);
   free(s->source);
   free(s);
@@ -557,6 +581,30 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     s->coarse.off = 0;
     KINSetMaxSetupCalls(s->kmem, s->pc_reuse);
   }
+  if (!(resid <= target) && s->opt.method != EHL_DENSE && s->graded &&
+      s->n <= DENSE_FALLBACK_NODES && !s->budget_hit && flag != 0) {
+    /* Near dry a Newton step can thin the film below zero many times over
+     * (c moves by more than the film), and KINSOL's line search gives up
+     * after five cuts (flag -15, or -5).  The dense Newton of dense.c
+     * limits each step to keep the film positive: once more from the
+     * start with it (thin coating, n = 401, Lambda = 1e-10: the cold
+     * continuation stalled at 2.4e-9 without it). */
+    long steps = 0;
+    double r2 = INFINITY;
+    if (s->have_solution)
+      N_VScale(1.0, s->usave, s->u);
+    else
+      ehl_initial_guess(s, Lambda, N_VGetArrayPointer(s->u));
+    dense_rc = ehl_dense_newton(s, &steps, &r2);
+    nni += steps;
+    resid = r2;
+    if (isfinite(resid))
+      target = s->opt.rtol +
+               fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
+                    EHL_ROUNDOFF_MAX);
+    if (resid <= target)
+      dense_rc = 0;
+  }
   if (!(resid <= target)) {
     char kin[sizeof s->errmsg];
     memcpy(kin, s->errmsg, sizeof kin);
@@ -570,6 +618,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
              ? EHL_ELINSOLVE
              : EHL_ENOCONV;
     memset(res, 0, sizeof *res);
+    res->substrate = s->opt.substrate;
     res->Lambda = Lambda;
     res->T = T;
     res->residual = isfinite(resid) ? resid : 1.0; /* 1: undefined */

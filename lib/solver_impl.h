@@ -58,6 +58,8 @@ struct ehl_solver {
   double *dxf;         /* face widths x[i+1] - x[i], n - 1            */
   double *wcell;       /* cell widths (x[i+1] - x[i-1]) / 2; the ends
                           get half cells (trapezoid weights of (L))  */
+  double *wload;       /* weights of the load integral (L): wcell, or
+                          Simpson's on the thin graded grid            */
   double load;         /* pi/2 (thick) or 4/3 (thin), eq. L           */
   double *x;           /* nodes                                        */
   double *x2;          /* x^2                                          */

@@ -36,6 +36,24 @@ __attribute__((unused)) static int ok(int cond, const char *fmt, ...)
   return cond;
 }
 
+/* ok_todo(cond, reason, description...): a known shortfall, TAP's TODO
+ * directive.  "not ok ... # TODO" is an expected failure (XFAIL); once the
+ * target is met the line reads "ok ... # TODO", an unexpected pass (XPASS)
+ * that fails the run, so the directive is removed with the fix. */
+__attribute__((unused)) static int ok_todo(int cond, const char *reason,
+                                           const char *fmt, ...)
+{
+  va_list ap;
+  tap_count++;
+  printf("%s %d - ", cond ? "ok" : "not ok", tap_count);
+  va_start(ap, fmt);
+  vprintf(fmt, ap);
+  va_end(ap);
+  printf(" # TODO %s\n", reason);
+  fflush(stdout);
+  return cond;
+}
+
 /* diag(...) : a comment line, not a test. */
 __attribute__((unused)) static void diag(const char *fmt, ...)
 {

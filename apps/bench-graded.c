@@ -1,0 +1,313 @@
+/* bench-graded.c -- the graded grid (EHL_GRID_GRADED) against its targets
+ * and against the clustered grid, in one run:
+ *
+ *   bench-graded [--quick] [--markdown FILE]
+ *
+ *  1. thick, ehl_compute with the defaults (graded, tol 1e-6), cold, at
+ *     Lambda = 1e-2 .. 1e-12; the clustered grid (the default before) beside
+ *     it where it converges in reasonable time;
+ *  2. thin, the same at Lambda = 1e-10 .. 1e6;
+ *  3. the error at a fixed node count (one solve on 801 nodes) at Lambda =
+ *     1e-4, 1e-8, 1e-12, against ehl_compute on n = 3200 of the same grid,
+ *     and the clustered grid at one n beside it;
+ *  4. the deflection: dense product with the exact hat coefficients on the
+ *     graded nodes against the FFT convolution on the uniform grid that
+ *     would resolve the same finest spacing.
+ * Wall times are single cold calls (each one a whole continuation and
+ * refinement) on a shared machine: read ratios, not digits. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_cblas.h>
+
+#include "bench_table.h"
+#include "bench_util.h"
+#include "ehl.h"
+#include "kernel.h"
+#include "solver_impl.h"
+
+static FILE *md;
+static int quick;
+
+static double worst_bar(const ehl_result *r)
+{
+  double e = r->c.error / fmax(fabs(r->c.value), 1.0);
+  e = fmax(e, r->A.error / fabs(r->A.value));
+  return fmax(e, r->B.error / fabs(r->B.value));
+}
+
+static int compute(ehl_substrate sub, ehl_grid grid, size_t n, double Lambda,
+                   ehl_result *r)
+{
+  ehl_options o;
+  ehl_options_default(&o);
+  o.substrate = sub;
+  o.grid = grid;
+  o.n = n;
+  return ehl_compute(&o, Lambda, 0.0, r, NULL);
+}
+
+static void defaults_table(ehl_substrate sub, const double *lambdas, int m,
+                           double t_target)
+{
+  static const char *cols[] = {"Lambda", "grid", "status", "wall_s", "n",
+                               "nodes", "worst_bar", "newton", "target"};
+  bench_table t;
+  table_begin(&t, NULL, NULL, md, 9, cols);
+  for (int i = 0; i < m; i++) {
+    for (int g = 0; g < 2; g++) {
+      ehl_grid grid = g ? EHL_GRID_CLUSTERED : EHL_GRID_GRADED;
+      ehl_result r;
+      int rc;
+      /* the clustered grid beside it only where it finishes in seconds */
+      if (g && (sub == EHL_THIN || lambdas[i] < 1e-5 || lambdas[i] > 1e-1 ||
+                quick))
+        continue;
+      rc = compute(sub, grid, 0, lambdas[i], &r);
+      table_cell(&t, "%g", lambdas[i]);
+      table_cell(&t, "%s", g ? "clustered" : "graded");
+      table_cell(&t, "%d", rc);
+      table_cell(&t, "%.3f", r.wall_s);
+      table_cell(&t, "%zu", r.n);
+      table_cell(&t, "%zu", r.nodes);
+      table_cell(&t, "%.1e", r.converged ? worst_bar(&r) : NAN);
+      table_cell(&t, "%d", r.newton_iterations);
+      table_cell(&t, "%s", g ? "-"
+                           : rc == 0 && r.wall_s <= t_target &&
+                                     (sub == EHL_THIN || r.nodes <= 4000)
+                               ? "met"
+                               : "missed");
+      table_end_row(&t);
+    }
+  }
+  table_close(&t);
+}
+
+/* One solve on a fixed grid (no refinement): its raw quantities. */
+static int single(ehl_grid grid, size_t n, double Lambda, ehl_result *r)
+{
+  ehl_options o;
+  ehl_solver *s = NULL;
+  int rc;
+  ehl_options_default(&o);
+  o.grid = grid;
+  o.n = n;
+  rc = ehl_solver_create(&o, Lambda, &s);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solve_continuation(s, Lambda, 0.0, r);
+  ehl_solver_free(s);
+  return rc;
+}
+
+static double rel(double v, double ref) { return fabs(v - ref) / fabs(ref); }
+
+static void fixed_n_table(void)
+{
+  static const char *cols[] = {"grid", "Lambda", "nodes", "err_c", "err_A",
+                               "err_B", "err_h_min", "wall_s"};
+  const double lambdas[3] = {1e-4, 1e-8, 1e-12};
+  double err[2][3][4];
+  bench_table t;
+  table_begin(&t, NULL, NULL, md, 8, cols);
+  for (int g = 0; g < 2; g++)
+    for (int i = 0; i < 3; i++) {
+      ehl_result ref, r;
+      int rc;
+      for (int q = 0; q < 4; q++)
+        err[g][i][q] = NAN;
+      /* the reference: the graded grid's own refinement on n = 3200 */
+      if (compute(EHL_THICK, EHL_GRID_GRADED, 3200, lambdas[i], &ref))
+        continue;
+      rc = g ? single(EHL_GRID_CLUSTERED, 16384, lambdas[i], &r)
+             : single(EHL_GRID_GRADED, 800, lambdas[i], &r);
+      table_cell(&t, "%s", g ? "clustered n=16384" : "graded n=800");
+      table_cell(&t, "%g", lambdas[i]);
+      if (rc) {
+        for (int k = 0; k < 6; k++)
+          table_cell(&t, "%s", k == 0 ? "failed" : "-");
+        table_end_row(&t);
+        continue;
+      }
+      err[g][i][0] = rel(r.c.value, ref.c.value);
+      err[g][i][1] = rel(r.A.value, ref.A.value);
+      err[g][i][2] = rel(r.B.value, ref.B.value);
+      err[g][i][3] = rel(r.h_min.value, ref.h_min.value);
+      table_cell(&t, "%zu", r.nodes);
+      for (int q = 0; q < 4; q++)
+        table_cell(&t, "%.2e", err[g][i][q]);
+      table_cell(&t, "%.3f", r.wall_s);
+      table_end_row(&t);
+    }
+  table_close(&t);
+  for (int g = 0; g < 2; g++) {
+    const char *names[4] = {"c", "A", "B", "h_min"};
+    char line[256];
+    int len = snprintf(line, sizeof line, "%s: max/min over Lambda:",
+                       g ? "clustered" : "graded");
+    for (int q = 0; q < 4; q++) {
+      double lo = INFINITY, hi = 0;
+      for (int i = 0; i < 3; i++)
+        if (isfinite(err[g][i][q])) {
+          lo = fmin(lo, err[g][i][q]);
+          hi = fmax(hi, err[g][i][q]);
+        }
+      len += snprintf(line + len, sizeof line - (size_t)len, " %s %.2g",
+                      names[q], hi > 0 && lo > 0 ? hi / lo : NAN);
+    }
+    printf("# %s (flat within 3 is the target)\n", line);
+    if (md)
+      fprintf(md, "%s (flat within 3 is the target)\n\n", line);
+  }
+}
+
+typedef struct {
+  size_t n;
+  const double *K;
+  const double *p;
+  double *out;
+  ehl_conv *c;
+} apply_arg;
+
+static void do_gemv(void *a)
+{
+  apply_arg *g = a;
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)g->n, (int)g->n, 1.0, g->K,
+              (int)g->n, g->p, 1, 0.0, g->out, 1);
+}
+
+static void do_fft(void *a)
+{
+  apply_arg *g = a;
+  ehl_conv_apply(g->c, g->p, g->out);
+}
+
+static void deflection_table(void)
+{
+  static const char *cols[] = {"nodes", "kmat_s", "gemv_s", "dx_min",
+                               "uniform_n", "fft_s", "fft/gemv"};
+  const size_t ns[4] = {800, 1600, 3200, 6400};
+  bench_table t;
+  table_begin(&t, NULL, NULL, md, 7, cols);
+  for (int k = 0; k < (quick ? 2 : 4); k++) {
+    size_t N = ns[k], n = N + 1, nu;
+    ehl_grid_spec g = {1e-8, 1.0, 0, -8.0, 8.0, N, N, 0};
+    double *x = malloc(n * sizeof(double)), *K = malloc(n * n * sizeof(double));
+    double *p = malloc(n * sizeof(double)), *out = malloc(n * sizeof(double));
+    double t0, kmat_s, dxmin = INFINITY, fft_s = NAN;
+    bench_samples sg, sf;
+    apply_arg a = {n, K, p, out, NULL};
+    if (!x || !K || !p || !out || ehl_grid_graded(&g, x)) {
+      free(x);
+      free(K);
+      free(p);
+      free(out);
+      continue;
+    }
+    for (size_t i = 0; i < n; i++)
+      p[i] = fabs(x[i]) < 1 ? sqrt(1 - x[i] * x[i]) : 0.0;
+    t0 = bench_now();
+    ehl_hat_kernel_matrix(n, x, K);
+    kmat_s = bench_now() - t0;
+    bench_repeat(do_gemv, &a, 3, 0.1, &sg);
+    for (size_t i = 0; i + 1 < n; i++)
+      dxmin = fmin(dxmin, x[i + 1] - x[i]);
+    /* the uniform grid that holds this spacing everywhere; beyond 2^22
+     * points the FFT is timed at 2^22 and scaled by n log n */
+    nu = (size_t)ceil(16.0 / dxmin) + 1;
+    {
+      size_t m = nu < ((size_t)1 << 22) ? nu : (size_t)1 << 22;
+      double *pu = calloc(m, sizeof(double)), *du = malloc(m * sizeof(double));
+      ehl_conv *c = NULL;
+      if (pu && du && ehl_conv_create(m, 16.0 / (double)(m - 1), 0, &c) == 0) {
+        apply_arg b = {m, NULL, pu, du, c};
+        bench_repeat(do_fft, &b, 3, 0.1, &sf);
+        fft_s = bench_min(&sf) * ((double)nu * log((double)nu)) /
+                ((double)m * log((double)m));
+      }
+      ehl_conv_free(c);
+      free(pu);
+      free(du);
+    }
+    table_cell(&t, "%zu", n);
+    table_cell(&t, "%.4f", kmat_s);
+    table_cell(&t, "%.2e", bench_min(&sg));
+    table_cell(&t, "%.2e", dxmin);
+    table_cell(&t, "%zu", nu);
+    table_cell(&t, "%.2e", fft_s);
+    table_cell(&t, "%.0f", fft_s / bench_min(&sg));
+    table_end_row(&t);
+    free(x);
+    free(K);
+    free(p);
+    free(out);
+  }
+  table_close(&t);
+}
+
+static void section(const char *title, const char *text)
+{
+  printf("# %s\n", title);
+  if (md)
+    fprintf(md, "## %s\n\n%s\n\n", title, text);
+}
+
+int main(int argc, char **argv)
+{
+  const double thick[] = {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
+  const double thin[] = {1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1, 1e2, 1e4, 1e6};
+  bench_machine m;
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--quick") == 0)
+      quick = 1;
+    else if (strcmp(argv[i], "--markdown") == 0 && i + 1 < argc) {
+      if (!(md = fopen(argv[++i], "w"))) {
+        fprintf(stderr, "bench-graded: cannot write %s\n", argv[i]);
+        return 4;
+      }
+    } else {
+      fprintf(stderr, "usage: bench-graded [--quick] [--markdown FILE]\n");
+      return 2;
+    }
+  }
+  bench_machine_get(&m);
+  printf("# cpu = %s\n# nproc = %ld\n# date = %s\n# loadavg = %s\n"
+         "# OPENBLAS_NUM_THREADS = %s\n",
+         m.cpu, m.nproc, m.date, m.loadavg, m.openblas_threads);
+  if (md)
+    fprintf(md,
+            "# The graded grid\n\nFrom `make bench` (apps/bench-graded): %s, "
+            "%ld cores, %s, load %s. Wall times are single cold calls on "
+            "a shared machine; read the ratios.\n\n",
+            m.cpu, m.nproc, m.date, m.loadavg);
+  section("Thick substrate, default settings",
+          "`ehl_compute` with the defaults (graded grid, tol 1e-6 on c, A "
+          "and B), cold. target: exit 0, wall <= 0.5 s, <= 4000 nodes. "
+          "worst_bar: the largest relative error bar of c, A, B. The "
+          "clustered grid (the default before) beside it at 1e-4, where it "
+          "finishes in seconds.");
+  defaults_table(EHL_THICK, thick, quick ? 3 : 6, 0.5);
+  section("Thin coating, default settings",
+          "The same for the Winkler coating (banded exact Newton, no "
+          "kernel matrix). target: exit 0, wall <= 0.1 s.");
+  defaults_table(EHL_THIN, thin, quick ? 4 : 9, 0.1);
+  if (!quick) {
+    section("Error at a fixed node count",
+            "One solve (no extrapolation) on 801 graded nodes, and on the "
+            "clustered grid of n = 16384 intervals, against `ehl_compute` "
+            "on the graded grid of n = 3200 (its Richardson value).");
+    fixed_n_table();
+  }
+  section("Deflection: dense product against the FFT",
+          "The graded nodes of Lambda = 1e-8 on [-8, 8]: kmat_s builds the "
+          "exact hat coefficients once per grid, gemv_s is one product "
+          "(OpenBLAS dgemv, minimum of repeats); uniform_n is the FFT grid "
+          "whose spacing equals the finest graded spacing, fft_s one "
+          "zero-padded convolution there (timed at up to 2^22 points, "
+          "scaled by n log n beyond).");
+  deflection_table();
+  if (md)
+    fclose(md);
+  return 0;
+}
