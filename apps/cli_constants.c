@@ -8,9 +8,14 @@
  * error bar).  Nothing is typed in; the closed forms of FORMULATION.md are
  * printed beside two of them as a check, never instead of them.
  *
- * Solves and their cost (2 cores, -O2): thick small Lambda 1e-2..1e-4 (7,
- * at tol max(--tol, 1e-5): the h0, h_min errors that tolerance leaves are
- * 1e-4 of the extrapolation spread), thin small Lambda 1e-2..1e-7 (11),
+ * Solves and their cost (2 cores, -O2; about 12 s in all on the graded
+ * grid): thick small Lambda 1e-3..1e-11 (9, at tol max(--tol, 1e-5): the
+ * h0, h_min errors that tolerance leaves are below the extrapolation
+ * spread), thin small Lambda 1e-3..1e-12 (10); the small-Lambda limits are
+ * degree-3 fits checked against degree 2 and 4 (over 1e-2..1e-4, the reach
+ * of the clustered grid, degree 2 against 1 left H_star at 0.388 +- 0.0036;
+ * now 0.3881181 +- 2.8e-6, thin_H_star 0.2721621 +- 6.8e-6 against the
+ * closed form 0.2721655),
  * large Lambda 1e2..1e5 (4 per substrate, each solved with the default
  * domain and with one twice as long: their difference is the domain
  * truncation error, which the grid-refinement bar does not see), and
@@ -417,11 +422,11 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
     os = ot;
     if (os.tol < 1e-5)
       os.tol = 1e-5;
-    if (solve_series(&os, 1e-2, 1e-4, 7, 0, &small, v) == 0) {
+    if (solve_series(&os, 1e-3, 1e-11, 9, 0, &small, v) == 0) {
       /* boundary-layer pressure scale Lambda^(1/5): corrections in s */
-      small_limit(&c[HSTAR], &small, 0, 0.6, 0.2, "s = Lambda^(1/5)", 2, 3);
-      small_limit(&c[HMIN], &small, 1, 0.6, 0.2, "s = Lambda^(1/5)", 2, 3);
-      small_limit(&c[OFFSET], &small, 2, 0.4, 0.2, "s = Lambda^(1/5)", 2, 4);
+      small_limit(&c[HSTAR], &small, 0, 0.6, 0.2, "s = Lambda^(1/5)", 3, 4);
+      small_limit(&c[HMIN], &small, 1, 0.6, 0.2, "s = Lambda^(1/5)", 3, 4);
+      small_limit(&c[OFFSET], &small, 2, 0.4, 0.2, "s = Lambda^(1/5)", 3, 4);
     }
     if (solve_series(&ot, 1e2, 1e5, 4, 1, &large, v) == 0) {
       /* Omega ~ K lambda^(1/3) is the first deformation correction to the
@@ -438,10 +443,10 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
   }
   if (thin) {
     c_zero(&c[TLC0], &on);
-    if (solve_series(&on, 1e-2, 1e-7, 11, 0, &tsmall, v) == 0) {
+    if (solve_series(&on, 1e-3, 1e-12, 10, 0, &tsmall, v) == 0) {
       /* the fold of -2x H^3 = H - H_s at x = -1: corrections ~ Lambda^(1/3) */
-      small_limit(&c[THSTAR], &tsmall, 0, 0.5, 1.0 / 3, "s = Lambda^(1/3)", 2,
-                  3);
+      small_limit(&c[THSTAR], &tsmall, 0, 0.5, 1.0 / 3, "s = Lambda^(1/3)", 3,
+                  4);
       snprintf(c[THSTAR].method + strlen(c[THSTAR].method),
                sizeof c[THSTAR].method - strlen(c[THSTAR].method),
                "; closed form sqrt(6)/9 from the fold of -2x H^3 = H - H_s");

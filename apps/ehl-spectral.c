@@ -54,7 +54,8 @@ static void fill_options(const cli_args *a, ehl_options *o)
     o->grid = (ehl_grid)a->grid;
   else
     o->grid = a->mode == CLI_MODE_SOLVE || a->mode == CLI_MODE_CONVERGENCE ||
-                      a->mode == CLI_MODE_BOUNDARY_LAYER
+                      a->mode == CLI_MODE_BOUNDARY_LAYER ||
+                      a->mode == CLI_MODE_CONSTANTS
                   ? EHL_GRID_GRADED
                   : EHL_GRID_UNIFORM;
   o->n = a->n;
