@@ -1,7 +1,7 @@
 /* t-stress.c -- random cases on reused solver objects (issue 7).
  *
- * Each group makes one solver with random options (substrate, uniform or
- * clustered grid, grid size 64..8192, powers of two and odd sizes, rtol,
+ * Each group makes one solver with random options (substrate, uniform,
+ * clustered or graded grid, grid size 64..8192, powers of two and odd sizes, rtol,
  * scheme, far field, domain, preconditioner band, Krylov and Newton limits,
  * work budget max_convolutions) for a random Lambda hint,
  * then runs a random sequence of ehl_solve, ehl_solve_continuation and
@@ -11,7 +11,9 @@
  *   - converged and verified independently: the film recomputed from the
  *     state with the direct O(n^2) deflection sum (ehl_influence +
  *     ehl_conv_direct + the far-field tail Lambda * tail_shape) agrees with
- *     the library's FFT film to the round-off bound; the residual of (R),
+ *     the library's FFT film to the round-off bound (graded grid: the
+ *     kernel matrix's film, checked at nine rows against GSL quadrature of
+ *     the piecewise-linear pressure's deflection); the residual of (R),
  *     the boundary rows and the load (L) recomputed here from that film
  *     are within rtol plus the effect of that round-off; h > 0 everywhere;
  *     every reported number finite; or
@@ -52,6 +54,9 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
 
 #include "solver_impl.h"
 #include "tap.h"
@@ -102,9 +107,9 @@ typedef struct {
   long failed[2][DECADES];             /* clean failures                 */
   long by_status[2][NSTATUS];          /* failures by status code        */
   long by_op[4][2];                    /* op kind x (verified, failed)   */
-  long by_grid[3][2];                  /* uniform, clustered, clustered
-                                          with the dense preconditioner
-                                          x (verified, failed)           */
+  long by_grid[4][2];                  /* uniform, clustered, clustered
+                                          with the dense preconditioner,
+                                          graded x (verified, failed)    */
   long unverified, dirty, nonfinite_conv, nonfinite_fail, not_restored;
   long no_recovery, recoveries, cases, groups, create_failed, slow, hung;
   long crashed, wall_short, over_budget, budget_stops;
@@ -159,6 +164,157 @@ static const char *nonfinite_field(const ehl_result *r)
 
 /* ---- the independent verification --------------------------------------- */
 
+/* The graded grid (no FFT grid under it): the face widths from the nodes;
+ * thick, the film at every node from the library's kernel matrix, checked
+ * at up to GRADED_ROWS rows (the ends, the contact edges and the centre
+ * among them) against GSL quadrature of (2/pi) Int ln|x_i - s| p(s) ds of
+ * the piecewise-linear pressure, interval by interval (QAGS where x_i is
+ * an end of the interval).  The round-off bound b of each film value: the
+ * row sum's n eps sum |K p|, plus the quadrature's own estimate where the
+ * row was checked, plus 4 eps of the terms of h = x^2 - c - delta. */
+#define GRADED_ROWS 9
+
+typedef struct {
+  double x, a, b, pa, pb;
+} interval_params;
+
+static double log_times_p(double t, void *data)
+{
+  const interval_params *q = data;
+  double w = (t - q->a) / (q->b - q->a);
+  return log(fabs(q->x - t)) * ((1 - w) * q->pa + w * q->pb);
+}
+
+/* the linear pressure alone: QAWS supplies the weight ln(t - a) or
+ * ln(b - t) where x_i is an end of the interval */
+static double p_linear(double t, void *data)
+{
+  const interval_params *q = data;
+  double w = (t - q->a) / (q->b - q->a);
+  return (1 - w) * q->pa + w * q->pb;
+}
+
+/* Int_a^b ln|x - t| p(t) dt; GSL's status, *v and *ve filled */
+static int interval_integral(interval_params *q, gsl_integration_workspace *w,
+                             gsl_integration_qaws_table *tab, double *v,
+                             double *ve)
+{
+  if (q->x == q->a || q->x == q->b) {
+    gsl_function f = {p_linear, q};
+    gsl_integration_qaws_table_set(tab, 0, 0, q->x == q->a, q->x == q->b);
+    return gsl_integration_qaws(&f, q->a, q->b, tab, 1e-300, 1e-13, w->limit,
+                                w, v, ve);
+  } else {
+    gsl_function f = {log_times_p, q};
+    return gsl_integration_qag(&f, q->a, q->b, 1e-300, 1e-13, w->limit,
+                               GSL_INTEG_GAUSS31, w, v, ve);
+  }
+}
+
+static int verify_graded_film(ehl_solver *s, double Lambda, double *hd,
+                              double *b, double *dxf, double *pmax,
+                              char *why, size_t whylen)
+{
+  const size_t n = s->n;
+  const double *u = N_VGetArrayPointer(s->u), *p = u, c = u[n];
+  const double eps = DBL_EPSILON;
+  const int thick = s->opt.substrate == EHL_THICK;
+  size_t rows[GRADED_ROWS];
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  gsl_integration_qaws_table *tab = gsl_integration_qaws_table_alloc(0, 0, 0, 0);
+  int rc = 1;
+  *pmax = 0;
+  for (size_t i = 0; i + 1 < n; i++) {
+    dxf[i] = s->x[i + 1] - s->x[i];
+    if (!(dxf[i] > 0)) {
+      snprintf(why, whylen, "graded nodes %zu, %zu not increasing", i, i + 1);
+      goto done;
+    }
+  }
+  for (size_t i = 0; i < n; i++) {
+    if (!isfinite(p[i])) {
+      snprintf(why, whylen, "p[%zu] = %g", i, p[i]);
+      goto done;
+    }
+    *pmax = fmax(*pmax, fabs(p[i]));
+  }
+  if (!isfinite(c) || !w || !tab) {
+    snprintf(why, whylen, "c = %g (or no GSL workspace)", c);
+    goto done;
+  }
+  if (!thick) {
+    for (size_t i = 0; i < n; i++) {
+      hd[i] = s->x2[i] - c + p[i];
+      b[i] = 4 * eps * (s->x2[i] + fabs(c) + fabs(p[i]));
+    }
+    rc = 0;
+    goto done;
+  }
+  for (size_t i = 0; i < n; i++) {
+    double d = 0, mag = 0, tail = s->opt.farfield ? Lambda * s->tail_shape[i]
+                                                   : 0.0;
+    for (size_t j = 0; j < n; j++) {
+      d += s->kmat[i * n + j] * p[j];
+      mag += fabs(s->kmat[i * n + j] * p[j]);
+    }
+    d += tail;
+    hd[i] = s->x2[i] - c - d;
+    b[i] = (double)n * eps * mag +
+           4 * eps * (s->x2[i] + fabs(c) + fabs(tail) + fabs(d));
+  }
+  /* rows to check: both ends, the nodes nearest -1, 0, 1, and between */
+  for (int k = 0; k < GRADED_ROWS; k++)
+    rows[k] = (size_t)((double)k / (GRADED_ROWS - 1) * (double)(n - 1));
+  for (int k = 0; k < 3; k++) {
+    double target = k - 1.0;
+    size_t best = 0;
+    for (size_t i = 0; i < n; i++)
+      if (fabs(s->x[i] - target) < fabs(s->x[best] - target))
+        best = i;
+    rows[1 + 3 * k] = best;
+  }
+  for (int k = 0; k < GRADED_ROWS; k++) {
+    size_t i = rows[k];
+    double sum = 0, err = 0, mag = 0, tail, d;
+    for (size_t e = 0; e + 1 < n; e++) {
+      interval_params q = {s->x[i], s->x[e], s->x[e + 1], p[e], p[e + 1]};
+      double v = 0, ve = 0;
+      /* a tolerance GSL cannot reach still returns its value and error
+       * estimate, which the allowance below includes */
+      int st = interval_integral(&q, w, tab, &v, &ve);
+      if (!isfinite(v) || !isfinite(ve) ||
+          (st != GSL_SUCCESS && st != GSL_EROUND && st != GSL_ETOL &&
+           st != GSL_EMAXITER)) {
+        snprintf(why, whylen, "quadrature of row %zu interval %zu: %s", i, e,
+                 gsl_strerror(st));
+        goto done;
+      }
+      sum += v;
+      err += ve;
+      mag += fabs(v);
+    }
+    tail = s->opt.farfield ? Lambda * s->tail_shape[i] : 0.0;
+    d = 2 / M_PI * sum + tail;
+    {
+      double hq = s->x2[i] - c - d, diff = fabs(hq - hd[i]);
+      double allow = b[i] + 2 / M_PI * (err + 64 * eps * mag);
+      if (!(diff <= allow)) {
+        snprintf(why, whylen,
+                 "graded film at node %zu (x = %.17g): kernel matrix %.17g, "
+                 "quadrature %.17g differ by %.2e > %.2e",
+                 i, s->x[i], hd[i], hq, diff, allow);
+        goto done;
+      }
+      b[i] = allow;
+    }
+  }
+  rc = 0;
+done:
+  gsl_integration_workspace_free(w);
+  gsl_integration_qaws_table_free(tab);
+  return rc;
+}
+
 /* Check the converged state of s at Lambda with rtol; 0 if verified, else
  * why in *why.  Work arrays are allocated per call (n <= 8192). */
 static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
@@ -183,6 +339,13 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
   if (!K || !dd || !pu || !dxf || !hd || !hf || !b || !iu) {
     snprintf(why, whylen, "out of memory in the test");
     goto done;
+  }
+  if (s->opt.grid == EHL_GRID_GRADED) {
+    rc = verify_graded_film(s, Lambda, hd, b, dxf, &pmax, why, whylen);
+    if (rc)
+      goto done;
+    rc = 1;
+    goto film_known;
   }
   /* the nodes' places on the uniform grid (all of it for EHL_GRID_UNIFORM;
    * a subset of its n_u points for EHL_GRID_CLUSTERED), and the face widths */
@@ -247,6 +410,7 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
       b[i] = 4 * eps * (s->x2[i] + fabs(c) + fabs(p[i]));
     }
   }
+film_known:
   /* the library's film of the same state (FFT for the thick substrate) */
   ehl_solver_profile(s, NULL, NULL, hf, NULL);
   for (size_t i = 0; i < n; i++) {
@@ -291,12 +455,19 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
       a0 = -r, a1 = 1 + r, a2 = 0;
     }
     H3 = 0.5 * (hd[i] * hd[i] * hd[i] + hd[i + 1] * hd[i + 1] * hd[i + 1]);
+    if (s->opt.scheme == EHL_MIDPOINT) { /* central, face film cubed */
+      double hm = 0.5 * (hd[i] + hd[i + 1]);
+      H3 = hm * hm * hm;
+    }
     g = (p[i + 1] - p[i]) / dxf[i];
     hc = (i >= 1 ? a0 * hd[i - 1] : 0) + a1 * hd[i] + a2 * hd[i + 1];
     Q = H3 * g - Lambda * hc;
     mag = fabs(H3 * g) + fabs(Lambda * hc);
+    /* (the rounding of p_{i+1} - p_i is the other part: 2 eps |p| over
+     * the face, which the graded grid's finest cells make count) */
     dQ = 1.5 * (hd[i] * hd[i] * b[i] + hd[i + 1] * hd[i + 1] * b[i + 1]) *
              fabs(g) * (1 + 1e-6) +
+         H3 * 2 * eps * (fabs(p[i]) + fabs(p[i + 1])) / dxf[i] +
          Lambda * ((i >= 1 ? fabs(a0) * b[i - 1] : 0) + a1 * b[i] + a2 * b[i + 1]);
     if (i >= 1) {
       double r = fabs(Q - Qprev) / (mag + magprev);
@@ -318,8 +489,17 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
   /* load (L): trapezoid plus the tails' load Lambda/6 (1/XL^2 - 1/XR^2) of
    * p ~ -+Lambda/(3 x^3) beyond the domain (FORMULATION.md sec. 4) */
   sum = 0.0;
-  for (size_t i = 0; i + 1 < n; i++)
-    sum += 0.5 * (p[i] + p[i + 1]) * dxf[i];
+  if (s->opt.grid == EHL_GRID_GRADED && !thick && (n - 1) % 2 == 0)
+    /* the thin graded grid's load is Simpson's rule on pairs of intervals,
+     * exact for quadratics (solver.c) */
+    for (size_t i = 0; i + 2 < n; i += 2) {
+      double h0 = dxf[i], h1 = dxf[i + 1], H = h0 + h1;
+      sum += H / 6 * ((2 - h1 / h0) * p[i] + H * H / (h0 * h1) * p[i + 1] +
+                      (2 - h0 / h1) * p[i + 2]);
+    }
+  else
+    for (size_t i = 0; i + 1 < n; i++)
+      sum += 0.5 * (p[i] + p[i + 1]) * dxf[i];
   if (s->opt.farfield)
     sum += Lambda / 6 *
            (1 / (s->x_min * s->x_min) - 1 / (s->x_max * s->x_max));
@@ -402,6 +582,16 @@ static void random_options(group_plan *g)
    * 40-vector Krylov basis one costs up to 1.6 ms here (measured, Gram-
    * Schmidt dominating), so 1e4 of them stay well inside EHL_STRESS_HANG */
   o->max_convolutions = (long)rng_logunif(1e3, 1e4);
+  /* the graded grid: n intervals, n + 1 nodes; thick at most 1024 (its
+   * dense LU), a third of them near dry */
+  if (rng_unif() < 0.25) {
+    o->grid = EHL_GRID_GRADED;
+    if (o->substrate == EHL_THICK && o->n > 1024)
+      o->n = 1024;
+    if (rng_unif() < 0.33)
+      g->hint = rng_logunif(1e-12, 1e-4);
+    return;
+  }
   /* n is then the intervals of the FFT grid; the nodes are fewer */
   if (rng_unif() < 0.3) {
     o->grid = EHL_GRID_CLUSTERED;
@@ -428,7 +618,9 @@ static void describe(char *buf, size_t len, long group, int k, int op,
            "domain_factor=%.17g x=[%.17g, %.17g] tol=%.3g max_n=%zu "
            "max_convolutions=%ld",
            group, k, op_name[op], o->substrate == EHL_THICK ? "thick" : "thin",
-           o->grid == EHL_GRID_CLUSTERED ? "clustered" : "uniform", o->n,
+           o->grid == EHL_GRID_CLUSTERED ? "clustered"
+           : o->grid == EHL_GRID_GRADED  ? "graded"
+                                         : "uniform", o->n,
            Lambda, T, o->rtol, (int)o->scheme, o->farfield, o->precond_band,
            o->precond_coarse, o->krylov_dim, o->max_newton, o->domain_factor, o->x_min, o->x_max,
            o->tol, o->max_n, o->max_convolutions);
@@ -543,7 +735,7 @@ static void run_group(long group, group_plan *g)
   int rc, have_good = 0, thick = g->o.substrate == EHL_THICK;
   size_t n;
 
-  cur_grid = g->o.grid == EHL_GRID_CLUSTERED;
+  cur_grid = g->o.grid == EHL_GRID_GRADED ? 3 : g->o.grid == EHL_GRID_CLUSTERED;
   describe(cnt->current_case, sizeof cnt->current_case, group, 0, OP_CONTINUATION, &g->o,
            g->hint, 0.0);
   rc = ehl_solver_create(&g->o, g->hint, &s);
@@ -555,7 +747,7 @@ static void run_group(long group, group_plan *g)
     return;
   }
   n = ehl_solver_size(s);
-  if (s->pc.dense)
+  if (s->pc.dense && !s->graded)
     cur_grid = 2;
   saved = malloc((n + 1) * sizeof *saved);
   for (int k = 0; k < g->ops; k++) {
@@ -701,6 +893,7 @@ int main(int argc, char **argv)
   long seed = env_or_arg(argc, argv, 2, "EHL_STRESS_SEED", 20240607);
   long only = env_or_arg(0, NULL, 0, "EHL_STRESS_GROUP", -1);
   double t_start = now_s();
+  gsl_set_error_handler_off(); /* the quadrature's statuses are checked */
 
   slow_limit = env_or_arg(0, NULL, 0, "EHL_STRESS_SLOW", slow_limit);
   hang_limit = env_or_arg(0, NULL, 0, "EHL_STRESS_HANG", hang_limit);
@@ -745,9 +938,11 @@ int main(int argc, char **argv)
   }
   diag("uniform grid: verified %ld, clean failures %ld; clustered grid: "
        "verified %ld, clean failures %ld; clustered with a coarse contact "
-       "(dense preconditioner): verified %ld, clean failures %ld",
+       "(dense preconditioner): verified %ld, clean failures %ld; graded "
+       "grid: verified %ld, clean failures %ld",
        cnt->by_grid[0][0], cnt->by_grid[0][1], cnt->by_grid[1][0],
-       cnt->by_grid[1][1], cnt->by_grid[2][0], cnt->by_grid[2][1]);
+       cnt->by_grid[1][1], cnt->by_grid[2][0], cnt->by_grid[2][1],
+       cnt->by_grid[3][0], cnt->by_grid[3][1]);
   for (int op = 0; op < 4; op++)
     diag("%-24s verified %ld, clean failures %ld", op_name[op],
          cnt->by_op[op][0], cnt->by_op[op][1]);
