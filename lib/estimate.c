@@ -148,12 +148,42 @@ static double worst_relative_error(const ehl_result *r)
   return isfinite(e) ? e : INFINITY;
 }
 
+/* The graded grid's first n.  A boundary layer holds a share 2 asinh(1) /
+ * range of the nodes, and the map's range grows like ln(1/d) as the
+ * layers thin (ehl_graded_range: 1.0 at Lambda = 1e-4, 1.2 at 1e-6, 1.4 at
+ * 1e-8, 1.6 at 1e-10, 1.8 at 1e-12 times that of 1e-4), so the first n
+ * grows with it, in steps whose n/8 level is in the asymptotic range:
+ * measured worst relative bars of c, A and B at tol 1e-6, n = 2400: 1.9e-7
+ * at 1e-9, 4.6e-6 at 1e-10; n = 3200: 1.0e-7 at 1e-10.  (Scaling n with
+ * the range exactly, rounded to 200, started 1e-10 at 2600, which missed
+ * tol and refined to 5200: 3.5 s against 1.3 s.) */
+static size_t graded_start(const ehl_options *o, double Lambda)
+{
+  ehl_grid_spec g = {0}, ref;
+  double X = ehl_domain_halfwidth(o, Lambda), ratio;
+  g.Lambda = Lambda;
+  g.Lh = ehl_horizontal_length(o->substrate, Lambda);
+  g.thin = o->substrate == EHL_THIN;
+  g.x_min = o->x_min != 0 || o->x_max != 0 ? o->x_min : -X;
+  g.x_max = o->x_min != 0 || o->x_max != 0 ? o->x_max : X;
+  ref = g;
+  ref.Lambda = 1e-4;
+  ref.Lh = ehl_horizontal_length(o->substrate, 1e-4);
+  X = ehl_domain_halfwidth(o, 1e-4);
+  ref.x_min = -X;
+  ref.x_max = X;
+  ratio = ehl_graded_range(&g) / ehl_graded_range(&ref);
+  return ratio <= 1.25 ? GRADED_START
+         : ratio <= 1.55 ? 3 * GRADED_START / 2
+                         : 2 * GRADED_START;
+}
+
 /* The first grid of the automatic refinement: its coarsest level (n/4)
  * must resolve the edge boundary layers, of width ~ Lambda^(2/5) (thick) or
  * Lambda^(1/2) (thin) (FORMULATION.md sec. 4), with about eight points. */
 static size_t starting_size(const ehl_options *o, double Lambda)
 {
-  size_t n = o->grid == EHL_GRID_GRADED ? GRADED_START
+  size_t n = o->grid == EHL_GRID_GRADED ? graded_start(o, Lambda)
                                         : 4 * ehl_grid_size_hint(o, Lambda);
   return n < o->max_n ? n : o->max_n;
 }
@@ -170,7 +200,7 @@ size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
   if (!(Lambda > 0) || !isfinite(Lambda))
     return 0;
   if (o.grid == EHL_GRID_GRADED)
-    return GRADED_START / 4; /* the same share of nodes in every layer */
+    return graded_start(&o, Lambda) / 4; /* as many nodes in every layer */
   width = fmin(1.0, pow(Lambda, o.substrate == EHL_THICK ? 0.4 : 0.5));
   coarse = 2 * ehl_domain_halfwidth(&o, Lambda) / (width / 8);
   n = o.substrate == EHL_THICK ? 512 : 256;

@@ -186,6 +186,14 @@ void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
   }
 }
 
+double ehl_graded_range(const ehl_grid_spec *g)
+{
+  map_params mp;
+  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha);
+  mp.target = 0.0;
+  return map_F(g->x_max, &mp) - map_F(g->x_min, &mp);
+}
+
 int ehl_grid_graded(const ehl_grid_spec *g, double *x)
 {
   map_params mp;

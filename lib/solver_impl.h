@@ -221,6 +221,10 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x);
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
                        double *alpha);
 void ehl_hat_integrals(double xi, double *g0, double *g01);
+/* graded.c: the range of the map F(x_max) - F(x_min): node i of N sits at
+ * the fraction i/N of it, so a boundary layer holds about 1.76 N / range
+ * nodes (the edge cluster's 2 asinh(1) of F). */
+double ehl_graded_range(const ehl_grid_spec *g);
 int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda);
