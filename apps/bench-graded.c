@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <fftw3.h>
 #include <gsl/gsl_cblas.h>
 
 #include "bench_table.h"
@@ -148,13 +149,19 @@ static void fixed_n_table(void)
                        g ? "clustered" : "graded");
     for (int q = 0; q < 4; q++) {
       double lo = INFINITY, hi = 0;
+      int solved = 0;
       for (int i = 0; i < 3; i++)
         if (isfinite(err[g][i][q])) {
           lo = fmin(lo, err[g][i][q]);
           hi = fmax(hi, err[g][i][q]);
+          solved++;
         }
-      len += snprintf(line + len, sizeof line - (size_t)len, " %s %.2g",
-                      names[q], hi > 0 && lo > 0 ? hi / lo : NAN);
+      if (solved < 3)
+        len += snprintf(line + len, sizeof line - (size_t)len,
+                        " %s n/a (%d of 3 solved)", names[q], solved);
+      else
+        len += snprintf(line + len, sizeof line - (size_t)len, " %s %.2g",
+                        names[q], hi / lo);
     }
     printf("# %s (flat within 3 is the target)\n", line);
     if (md)
@@ -213,14 +220,18 @@ static void deflection_table(void)
     bench_repeat(do_gemv, &a, 3, 0.1, &sg);
     for (size_t i = 0; i + 1 < n; i++)
       dxmin = fmin(dxmin, x[i + 1] - x[i]);
-    /* the uniform grid that holds this spacing everywhere; beyond 2^22
-     * points the FFT is timed at 2^22 and scaled by n log n */
+    /* the uniform grid that holds this spacing everywhere; the FFT is
+     * timed at the next power of two, at most 2^22, and scaled by n log n
+     * to nu points */
     nu = (size_t)ceil(16.0 / dxmin) + 1;
     {
-      size_t m = nu < ((size_t)1 << 22) ? nu : (size_t)1 << 22;
+      size_t m = 1024;
+      while (m < nu && m < ((size_t)1 << 22))
+        m *= 2; /* a power of two, at most 2^22 */
       double *pu = calloc(m, sizeof(double)), *du = malloc(m * sizeof(double));
       ehl_conv *c = NULL;
-      if (pu && du && ehl_conv_create(m, 16.0 / (double)(m - 1), 0, &c) == 0) {
+      if (pu && du &&
+          ehl_conv_create(m, 16.0 / (double)(m - 1), FFTW_ESTIMATE, &c) == 0) {
         apply_arg b = {m, NULL, pu, du, c};
         bench_repeat(do_fft, &b, 3, 0.1, &sf);
         fft_s = bench_min(&sf) * ((double)nu * log((double)nu)) /
@@ -304,8 +315,9 @@ int main(int argc, char **argv)
           "exact hat coefficients once per grid, gemv_s is one product "
           "(OpenBLAS dgemv, minimum of repeats); uniform_n is the FFT grid "
           "whose spacing equals the finest graded spacing, fft_s one "
-          "zero-padded convolution there (timed at up to 2^22 points, "
-          "scaled by n log n beyond).");
+          "zero-padded convolution there (FFTW_ESTIMATE, timed at the "
+          "next power of two up to 2^22 points, scaled by n log n to "
+          "uniform_n).");
   deflection_table();
   if (md)
     fclose(md);

@@ -47,7 +47,9 @@
  * influence.c's, which t-graded checks, with quadrature on graded nodes. */
 #include <float.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
@@ -113,13 +115,50 @@ void ehl_hat_integrals(double xi, double *g0, double *g01)
     hat_closed(xi, g0, g01);
 }
 
+/* Rows [lo, hi) of K: row by row (contiguous writes); interval e adds to
+ * hats e and e + 1. */
+typedef struct {
+  size_t n, lo, hi;
+  const double *x, *H, *lnH;
+  double *kmat;
+} kernel_rows;
+
+static void *fill_rows(void *arg)
+{
+  const kernel_rows *k = arg;
+  const size_t n = k->n;
+  for (size_t m = k->lo; m < k->hi; m++) {
+    double *row = k->kmat + m * n, xm = k->x[m], rise = 0.0;
+    for (size_t e = 0; e + 1 < n; e++) {
+      double h = k->H[e], dx = xm - k->x[e], g0, g01;
+      double w = TWO_OVER_PI * h, half_ln = 0.5 * k->lnH[e];
+      if (fabs(dx) >= SERIES_FROM * h)
+        hat_series(h / dx, log(fabs(dx)) - k->lnH[e], &g0, &g01);
+      else
+        hat_closed(dx / h, &g0, &g01);
+      row[e] = rise + w * (half_ln + g01); /* hat e falls on e      */
+      rise = w * (half_ln + g0 - g01);     /* hat e + 1 rises on e  */
+    }
+    row[n - 1] = rise;
+  }
+  return NULL;
+}
+
+/* Rows per thread below which one thread does it all (thread start-up
+ * against 1e5 entries). */
+#define ROWS_PER_THREAD 256
+#define MAX_THREADS 8
+
 int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
 {
   /* nodes symmetric about 0 (graded.c makes them so on a symmetric
    * domain): K(m, j) = K(n-1-m, n-1-j), so half the rows suffice */
-  int mirror = 1;
+  int mirror = 1, threads = 1;
   size_t rows;
   double *H = malloc(2 * n * sizeof(double)), *lnH = H + n;
+  kernel_rows part[MAX_THREADS];
+  pthread_t tid[MAX_THREADS];
+  int started[MAX_THREADS] = {0};
   if (!H)
     return EHL_ENOMEM;
   if (!series_c0[1])
@@ -131,20 +170,28 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
     H[e] = x[e + 1] - x[e];
     lnH[e] = log(H[e]);
   }
-  /* row by row (contiguous writes); interval e adds to hats e and e+1 */
-  for (size_t m = 0; m < rows; m++) {
-    double *row = kmat + m * n, xm = x[m], rise = 0.0;
-    for (size_t e = 0; e + 1 < n; e++) {
-      double h = H[e], dx = xm - x[e], g0, g01;
-      double w = TWO_OVER_PI * h, half_ln = 0.5 * lnH[e];
-      if (fabs(dx) >= SERIES_FROM * h)
-        hat_series(h / dx, log(fabs(dx)) - lnH[e], &g0, &g01);
-      else
-        hat_closed(dx / h, &g0, &g01);
-      row[e] = rise + w * (half_ln + g01); /* hat e falls on e      */
-      rise = w * (half_ln + g0 - g01);     /* hat e + 1 rises on e  */
-    }
-    row[n - 1] = rise;
+  /* the entries are independent: split the rows over the cores (each
+   * entry is computed the same way on any thread, so K does not depend on
+   * the split); n = 6401: 1.2 s on one core */
+  {
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    while (threads < MAX_THREADS && threads < cores &&
+           rows / (size_t)(threads + 1) >= ROWS_PER_THREAD)
+      threads++;
+  }
+  for (int t = 0; t < threads; t++) {
+    part[t] = (kernel_rows){n, rows * (size_t)t / (size_t)threads,
+                            rows * (size_t)(t + 1) / (size_t)threads, x, H,
+                            lnH, kmat};
+    if (t > 0)
+      started[t] = pthread_create(&tid[t], NULL, fill_rows, &part[t]) == 0;
+  }
+  fill_rows(&part[0]);
+  for (int t = 1; t < threads; t++) {
+    if (started[t])
+      pthread_join(tid[t], NULL);
+    else
+      fill_rows(&part[t]); /* no thread: do its rows here */
   }
   for (size_t m = rows; m < n; m++) {
     const double *src = kmat + (n - 1 - m) * n;
