@@ -32,6 +32,40 @@
 static FILE *md;
 static int quick;
 
+/* What the graded grid's design rests on, measured while it was built
+ * (not re-run here: the numbers are the commits' and the code's). */
+static const char DESIGN_NOTES[] =
+    "## Design notes (measured during development, not re-run by this "
+    "bench)\n\n"
+    "- Deflection: the dense product with the exact hat coefficients wins "
+    "on every graded grid (table above: 90x to 2000x fewer seconds per "
+    "product than one FFT on a uniform grid as fine as the finest graded "
+    "spacing; the FFT would also need an exact remap of a non-uniform "
+    "pressure). The coefficients cost one log per pair of node and "
+    "interval (series of 5 to 14 terms beyond 16 widths, centrosymmetry "
+    "halves the rows, rows split over the cores).\n"
+    "- Preconditioner: the LU of the whole Jacobian (LAPACK dgetrf), "
+    "reused for up to 10 Newton steps from 1000 nodes; a level usually "
+    "needs one. A single-precision LU (sgetrf, rows equilibrated) was 2x "
+    "faster to factor but, near dry, GMRES then needed 30 to 80 "
+    "iterations per Newton step (Lambda = 1e-12, n = 3200: 2.4 s -> 27 "
+    "s): rejected. The spectral (Chebyshev) and hierarchical (HODLR) "
+    "preconditioners of the issue were not tried.\n"
+    "- KINSOL's stopping target includes the residual's round-off level: "
+    "below it Newton only crawled (Lambda = 1e-12 on 3201 nodes: 9.7 s -> "
+    "2.1 s).\n"
+    "- Flux scheme: EHL_MIDPOINT (central, face film hm^3) against "
+    "UPWIND2 (mean of cubes), graded n = 800, Lambda = 1e-4: error of A "
+    "1.1e-4 against 2.7e-3, of B 5.5e-5 against 8.7e-4.\n"
+    "- Thin coating: Simpson's rule for the load (its c is the balance of "
+    "a parabolic pressure; the trapezoid's error exceeded 1 - c near "
+    "dry).\n"
+    "- Grading: edge clusters 1/sqrt(d^2 + s^2) with d = delta/4 were the "
+    "best of d = delta/32 .. delta and weights 0.5 .. 3 for A and B at "
+    "fixed n; edge densities that fall off faster (asinh(asinh(s/d)/k)) "
+    "bound the map's range but did not make A's error flat in Lambda "
+    "(ratio 4.1 to 4.4 from 1e-4 to 1e-12, against 5.8).\n";
+
 static double worst_bar(const ehl_result *r)
 {
   double e = r->c.error / fmax(fabs(r->c.value), 1.0);
@@ -319,7 +353,9 @@ int main(int argc, char **argv)
           "next power of two up to 2^22 points, scaled by n log n to "
           "uniform_n).");
   deflection_table();
-  if (md)
+  if (md) {
+    fputs(DESIGN_NOTES, md);
     fclose(md);
+  }
   return 0;
 }

@@ -167,8 +167,24 @@ static void text_number(FILE *out, const char *label, double v)
   fprintf(out, "  %-14s %s\n", label, buf);
 }
 
-void cli_print_text(FILE *out, const ehl_result *r, int status)
+/* A failed solve computed none of the quantities: they print as null in
+ * JSON and "undefined ± ?" in text, never as the zeros the library leaves
+ * in them (a script would read 0 +- 0 as exact). */
+static ehl_result shown_result(const ehl_result *r)
 {
+  ehl_result s = *r;
+  if (!r->converged)
+    for (size_t i = 0; i < N_ESTIMATES; i++) {
+      ehl_estimate *e = (ehl_estimate *)((char *)&s + estimates[i].offset);
+      e->value = e->error = NAN;
+    }
+  return s;
+}
+
+void cli_print_text(FILE *out, const ehl_result *res, int status)
+{
+  ehl_result shown = shown_result(res);
+  const ehl_result *r = &shown;
   char L[32], T[32];
   format_exact(L, sizeof L, r->Lambda);
   format_exact(T, sizeof T, r->T);
@@ -314,8 +330,10 @@ static void json_errors(FILE *out, const ehl_result *r)
   fputs("\n  }", out);
 }
 
-void cli_print_json(FILE *out, const ehl_result *r, int status)
+void cli_print_json(FILE *out, const ehl_result *res, int status)
 {
+  ehl_result shown = shown_result(res);
+  const ehl_result *r = &shown;
   json_object o = {out, "  ", 0};
   fputs("{", out);
   json_text(&o, "version", ehl_version());
