@@ -130,7 +130,7 @@ static double film_step(ehl_solver *s, const double *d, double *dh)
 int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
 {
   size_t n = s->n, N = n + 1;
-  double *u = N_VGetArrayPointer(s->u), r, t, target = s->opt.rtol;
+  double *u = N_VGetArrayPointer(s->u), r, t;
   double *J = malloc(N * N * sizeof(double));
   double *work = malloc(5 * N * sizeof(double));
   double *F = work, *d = work + N, *trial = work + 2 * N, *w = work + 3 * N;
@@ -149,10 +149,9 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
     rc = ehl_fail(s, EHL_ERESIDUAL, "dense Newton: h <= 0 at the start");
     goto done;
   }
-  /* the same test as the Newton-Krylov path: rtol plus the residual's
-   * round-off level (solver.c) */
-  target = s->opt.rtol + fmin(ehl_residual_floor(s, u), EHL_ROUNDOFF_MAX);
-  while (!(r <= target)) {
+  /* the same test as the Newton-Krylov path: every row within rtol plus
+   * its own round-off level (ehl_residual_excess) */
+  while (!(ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX) <= s->opt.rtol)) {
     double m0;
     if (*steps >= s->opt.max_newton) {
       rc = ehl_fail(s, EHL_ENOCONV, "dense Newton: %ld steps", *steps);
@@ -206,8 +205,6 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
     }
     memcpy(u, trial, N * sizeof(double));
     *resid = r = ehl_relative_residual(s, u);
-    if (isfinite(r))
-      target = s->opt.rtol + fmin(ehl_residual_floor(s, u), EHL_ROUNDOFF_MAX);
     ++*steps;
     if (s->opt.verbose >= 2)
       fprintf(stderr, "ehl: dense Newton %ld step %.3g residual %.2e\n",

@@ -295,7 +295,9 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
  * dQ = 1.5 (h_i^2 b_i + h_{i+1}^2 b_{i+1}) |p'| + Lambda sum |a_k| b_k.
  * Near-dry films (h ~ Lambda^(3/5) against x^2 ~ 1) make this exceed a
  * small rtol: at Lambda = 1e-8 it is ~5e-10. */
-double ehl_residual_floor(const ehl_solver *s, const double *u)
+/* The round-off level of each flux row i (into f[i], 0 < i < n-1, if f is
+ * not NULL); returns their maximum. */
+static double floor_rows(const ehl_solver *s, const double *u, double *f)
 {
   size_t n = s->n;
   const double *h = s->h, *d = s->delta, *p = u;
@@ -320,13 +322,54 @@ double ehl_residual_floor(const ehl_solver *s, const double *u)
          s->Lambda * ((i >= 1 ? fabs(a[0]) * B(i - 1) : 0.0) +
                       fabs(a[1]) * B(i) + fabs(a[2]) * B(i + 1));
     mag = fabs(pois) + fabs(cou);
-    if (i >= 1 && mag + prev_mag > 0)
-      worst = fmax(worst, (dq + prev_dq) / (mag + prev_mag));
+    if (i >= 1) {
+      double fi = mag + prev_mag > 0 ? (dq + prev_dq) / (mag + prev_mag) : 0.0;
+      fi = isfinite(fi) ? fi : 0.0;
+      worst = fmax(worst, fi);
+      if (f)
+        f[i] = fi;
+    }
     prev_dq = dq;
     prev_mag = mag;
   }
 #undef B
   return isfinite(worst) ? worst : 0.0;
+}
+
+double ehl_residual_floor(const ehl_solver *s, const double *u)
+{
+  return floor_rows(s, u, NULL);
+}
+
+double ehl_residual_excess(ehl_solver *s, const double *u, double cap)
+{
+  size_t n = s->n;
+  const double *p = u, *h = s->h;
+  double *f = s->dtmp, pL, pR, worst, pmax = 0.0, prev_Q = 0.0,
+         prev_mag = 0.0;
+  if (!isfinite(ehl_relative_residual(s, u))) /* fills the film of u */
+    return INFINITY;
+  floor_rows(s, u, f);
+  for (size_t i = 0; i < n; i++)
+    pmax = fmax(pmax, fabs(p[i]));
+  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, NULL, NULL);
+  worst = fmax(fabs(p[0] - pL), fabs(p[n - 1] - pR)) / fmax(pmax, 1e-300);
+  for (size_t i = 0; i + 1 < n; i++) {
+    double pois, cou, Q, mag;
+    ehl_face_terms(s, p, h, i, &pois, &cou);
+    Q = pois - cou;
+    mag = fabs(pois) + fabs(cou);
+    if (i >= 1) {
+      double src = s->source ? s->source[i] * s->Lambda * s->wcell[i] : 0.0;
+      worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag) -
+                              fmin(f[i], cap));
+    }
+    prev_Q = Q;
+    prev_mag = mag;
+  }
+  worst = fmax(worst, fabs(load_integral(s, p) + tail_load(s, s->Lambda) -
+                           s->load) / s->load);
+  return isfinite(worst) ? worst : INFINITY;
 }
 
 /* The parabola through (x_{i-1..i+1}, f) as f[i] + b t + a t^2, t = x - x_i. */

@@ -513,11 +513,28 @@ static int set_scaling(ehl_solver *s)
   return 0;
 }
 
+/* The stopping test on the state of s: every row within rtol plus its own
+ * round-off level (ehl_residual_excess); *resid is the plain relative
+ * residual, *target what the deciding row was allowed. */
+static int state_converged(ehl_solver *s, double *resid, double *target)
+{
+  const double *u = N_VGetArrayPointer(s->u);
+  double excess;
+  *resid = ehl_relative_residual(s, u);
+  if (!isfinite(*resid)) {
+    *target = s->opt.rtol;
+    return 0;
+  }
+  excess = ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX);
+  *target = s->opt.rtol + (*resid - excess);
+  return excess <= s->opt.rtol;
+}
+
 static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
   double t0 = now_s(), resid = INFINITY, target = s->opt.rtol;
   long nni = 0, nli = 0, evals0 = s ? s->residual_evals + s->jv_evals : 0;
-  int flag = 0, dense_rc = 0, rc, cautious = 0;
+  int flag = 0, dense_rc = 0, rc, cautious = 0, ok = 0;
   s->errmsg[0] = '\0';
   N_VScale(1.0, s->u, s->usave);
   s->Lambda = Lambda;
@@ -526,10 +543,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
 
   if (s->opt.method == EHL_DENSE) { /* the baseline of dense.c */
     dense_rc = ehl_dense_newton(s, &nni, &resid);
-    if (isfinite(resid))
-      target = s->opt.rtol +
-               fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
-                    EHL_ROUNDOFF_MAX);
+    ok = state_converged(s, &resid, &target);
   } else
   for (int attempt = 0; attempt < 3; attempt++) {
     long it = 0, li = 0;
@@ -550,13 +564,9 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     KINGetNumLinIters(s->kmem, &li);
     nni += it;
     nli += li;
-    resid = ehl_relative_residual(s, N_VGetArrayPointer(s->u));
-    /* what round-off lets the residual show, at most EHL_ROUNDOFF_MAX */
-    if (isfinite(resid))
-      target = s->opt.rtol +
-               fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
-                    EHL_ROUNDOFF_MAX);
-    if (flag < 0 && !(resid <= target) && !cautious &&
+    /* what round-off lets each row show, at most EHL_ROUNDOFF_MAX */
+    ok = state_converged(s, &resid, &target);
+    if (flag < 0 && !ok && !cautious &&
         (s->coarse.m || s->pc_reuse > 1) && !s->budget_hit) {
       /* a cruder inexact Newton step (fewer Krylov iterations, or a stale
        * LU) can lead where the fresh band alone would not (Lambda = 100,
@@ -574,21 +584,23 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
       attempt--;
       continue;
     }
-    if (resid <= target || flag < 0)
+    if (ok || flag < 0)
       break;
   }
   if (cautious) {
     s->coarse.off = 0;
     KINSetMaxSetupCalls(s->kmem, s->pc_reuse);
   }
-  if (!(resid <= target) && s->opt.method != EHL_DENSE && s->graded &&
+  if (!ok && s->opt.method != EHL_DENSE && s->graded && s->thick &&
       s->n <= DENSE_FALLBACK_NODES && !s->budget_hit && flag != 0) {
     /* Near dry a Newton step can thin the film below zero many times over
      * (c moves by more than the film), and KINSOL's line search gives up
      * after five cuts (flag -15, or -5).  The dense Newton of dense.c
      * limits each step to keep the film positive: once more from the
-     * start with it (thin coating, n = 401, Lambda = 1e-10: the cold
-     * continuation stalled at 2.4e-9 without it). */
+     * start with it.  Thick only: there its LU is the preconditioner's
+     * anyway, while the thin coating's Jacobian is banded (a dense LU per
+     * step made a thin continuation at n = 2133 run past 30 s) and its
+     * starts no longer need it (Simpson load, film hand-over). */
     long steps = 0;
     double r2 = INFINITY;
     if (s->have_solution)
@@ -597,15 +609,11 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
       ehl_initial_guess(s, Lambda, N_VGetArrayPointer(s->u));
     dense_rc = ehl_dense_newton(s, &steps, &r2);
     nni += steps;
-    resid = r2;
-    if (isfinite(resid))
-      target = s->opt.rtol +
-               fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
-                    EHL_ROUNDOFF_MAX);
-    if (resid <= target)
+    ok = state_converged(s, &resid, &target);
+    if (ok)
       dense_rc = 0;
   }
-  if (!(resid <= target)) {
+  if (!ok) {
     char kin[sizeof s->errmsg];
     memcpy(kin, s->errmsg, sizeof kin);
     N_VScale(1.0, s->usave, s->u); /* restore the previous state */

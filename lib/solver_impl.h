@@ -184,6 +184,12 @@ double ehl_relative_residual(ehl_solver *s, const double *u);
 /* Its round-off level at the film of its last call (the stopping test is
  * residual <= rtol + this). */
 double ehl_residual_floor(const ehl_solver *s, const double *u);
+/* The convergence test's measure: the relative residual with each flux
+ * row's own round-off level (at most cap) taken off, so that a row is
+ * allowed no more than its own round-off (a global level, the largest of
+ * any row, let rows near the graded grid's finest cells hide residuals of
+ * rows elsewhere); converged when <= rtol.  Uses s->dtmp. */
+double ehl_residual_excess(ehl_solver *s, const double *u, double cap);
 /* Fill the quantities of res from the state u (no error bars). */
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res);
 /* estimate.c: a quantity's value and error bar from its values on grids n,
