@@ -150,8 +150,9 @@ static double worst_relative_error(const ehl_result *r)
 
 /* The graded grid's first n.  A boundary layer holds a share 2 asinh(1) /
  * range of the nodes, and the map's range grows like ln(1/d) as the
- * layers thin (ehl_graded_range: 1.0 at Lambda = 1e-4, 1.2 at 1e-6, 1.4 at
- * 1e-8, 1.6 at 1e-10, 1.8 at 1e-12 times that of 1e-4), so the first n
+ * layers thin (ehl_graded_range on the default domain: 1.18 at Lambda =
+ * 1e-6, 1.36 at 1e-8, 1.54 at 1e-10, 1.72 at 1e-12 times that of 1e-4),
+ * so the first n
  * grows with it, in steps whose n/8 level is in the asymptotic range:
  * measured worst relative bars of c, A and B at tol 1e-6, n = 2400: 1.9e-7
  * at 1e-9, 4.6e-6 at 1e-10; n = 3200: 1.0e-7 at 1e-10.  (Scaling n with
@@ -174,7 +175,7 @@ static size_t graded_start(const ehl_options *o, double Lambda)
   ref.x_max = X;
   ratio = ehl_graded_range(&g) / ehl_graded_range(&ref);
   return ratio <= 1.25 ? GRADED_START
-         : ratio <= 1.55 ? 3 * GRADED_START / 2
+         : ratio <= 1.5  ? 3 * GRADED_START / 2
                          : 2 * GRADED_START;
 }
 

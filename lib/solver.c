@@ -106,6 +106,15 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
    * The thin coating tolerates smaller domains at small Lambda: A changes by
    * at most 6.7e-8 from 2 L below 1e-5 and 5.1e-8 from 4 L below 0.01. */
   int thin = o->substrate == EHL_THIN;
+  /* The graded grid's tails cost a few nodes per decade of distance, so
+   * its default domain is 4x (thin: 8x to 16x) longer and the truncation
+   * falls below its bars: at Lambda = 1e-4 (thick, n = 3200) E moves by
+   * 1.8e-9 (60x its bar) from 8 L to 32 L and by 3e-14 from 32 L to
+   * 128 L; at 10, c moves by 9.6e-7 from 32 L to 128 L and by 5.8e-9
+   * beyond; the thin coating's E at 3.16e-6 by 4.8e-5 relative from 2 L to
+   * 8 L, and by 1e-11 beyond. */
+  if (o->grid == EHL_GRID_GRADED && o->domain_factor == 0)
+    return (Lambda < 0.5 ? 16 : 128) * ehl_horizontal_length(o->substrate, Lambda);
   double f = o->domain_factor > 0  ? o->domain_factor
              : thin && Lambda < 1e-5 ? 2
              : thin && Lambda < 0.01 ? 4
