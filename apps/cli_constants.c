@@ -58,7 +58,7 @@ static double now_s(void)
 
 /* m log-spaced Lambda from lo to hi, each an ehl_compute() solve with o
  * (torque-free).  With domain_check, each is solved again on a domain
- * twice as long (domain_factor 64): that value is kept, and the change of
+ * twice as long (domain_factor 64, graded 256): that value is kept, and the change of
  * every quantity is added to its error bar.  0, or -1 after a failure
  * (reported on stderr). */
 static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
@@ -75,7 +75,9 @@ static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
     if (rc == EHL_SUCCESS && domain_check) {
       ehl_options o2 = *o;
       ehl_result r2;
-      o2.domain_factor = 64;
+      /* twice the default domain of these large-Lambda solves (32 L; the
+       * graded grid's 128 L) */
+      o2.domain_factor = o->grid == EHL_GRID_GRADED ? 256 : 64;
       rc = ehl_compute(&o2, L, 0.0, &r2, NULL);
       if (rc == EHL_SUCCESS) {
 #define DOM(q) r2.q.error += fabs(r2.q.value - r->q.value)

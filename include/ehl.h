@@ -140,7 +140,9 @@ typedef struct {
                                 L = max(1, sqrt|c_estimate|); 0 (default):
                                 f = 8 for Lambda < 0.05, 16 below 0.5,
                                 32 above (the tails' corrections grow
-                                with Lambda)                              */
+                                with Lambda); the thin coating 2 below
+                                1e-5 and 4 below 0.01; EHL_GRID_GRADED
+                                (cheap tails) 16 below 0.5, 128 above    */
   double tol;              /**< ehl_compute(): requested relative error of
                                 c, A and B; default 1e-6                  */
   ehl_method method;       /**< default EHL_NEWTON_KRYLOV                  */

@@ -6,6 +6,8 @@
  * reynolds.c, the derivatives of jacobian.h) and stops on the same test,
  * ehl_relative_residual <= rtol, so on one grid both must agree to solver
  * tolerance: an independent check of KINSOL, GMRES and the preconditioner.
+ * It is also the graded grid's fallback near dry (solver.c), for its step
+ * rule: no Newton step may thin the film below zero.
  *
  * The LU runs in the BLAS LAPACKE links against (OpenBLAS here), with as
  * many threads as it is allowed (OPENBLAS_NUM_THREADS; the tests set 1). */

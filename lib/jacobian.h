@@ -25,7 +25,8 @@ void ehl_row_derivatives(const ehl_solver *s, const double *p,
 void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J);
 
 /* dense.c: Newton-Raphson with the dense Jacobian and an LU solve, from
- * the state in s->u until ehl_relative_residual <= rtol.  Returns
+ * the state in s->u until ehl_residual_excess <= rtol (the stopping test
+ * of solver.c); each step keeps the film positive.  Returns
  * EHL_SUCCESS, EHL_ENOMEM, EHL_ERESIDUAL (h <= 0 at the start),
  * EHL_ELINSOLVE (singular LU) or EHL_ENOCONV, with s->errmsg set on
  * failure; *steps and *resid are the Newton steps taken and the final
