@@ -203,6 +203,23 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
   return EHL_SUCCESS;
 }
 
+double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
+                             double xq)
+{
+  double sum = 0.0;
+  if (!series_c0[1])
+    series_init();
+  for (size_t e = 0; e + 1 < n; e++) {
+    double h = x[e + 1] - x[e], ln_h = log(h), dx = xq - x[e], g0, g01;
+    if (fabs(dx) >= SERIES_FROM * h)
+      hat_series(h / dx, log(fabs(dx)) - ln_h, &g0, &g01);
+    else
+      hat_closed(dx / h, &g0, &g01);
+    sum += h * ((0.5 * ln_h + g01) * p[e] + (0.5 * ln_h + g0 - g01) * p[e + 1]);
+  }
+  return TWO_OVER_PI * sum;
+}
+
 /* ---- nodes ---------------------------------------------------------- */
 
 typedef struct {

@@ -33,6 +33,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_min.h>
 
 #include "solver_impl.h"
 
@@ -482,6 +483,64 @@ static double inlet_width(const ehl_solver *s, const double *p)
   return NAN;
 }
 
+/* The graded grid's film between the nodes is known exactly: the
+ * deflection of the piecewise-linear pressure at any x (graded.c).  Its
+ * minimum near node i, by GSL's Brent minimizer on [x_{i-1}, x_{i+1}],
+ * converges smoothly with n; the vertex of the nodal parabola jumps as the
+ * constriction moves between nodes (observed orders of h_min 5.5, 2.1,
+ * 1.4 at Lambda = 1e-12).  Falls back to the parabola's vertex (*xv in,
+ * the returned value computed here) if the minimizer cannot start. */
+typedef struct {
+  ehl_solver *s;
+  const double *p;
+  double c;
+} film_params;
+
+static double film_at(double xq, void *data)
+{
+  const film_params *f = data;
+  ehl_solver *s = f->s;
+  double tail = 0.0, d;
+  if (s->opt.farfield)
+    ehl_tail_shape(1, &xq, s->x_min, s->x_max, &tail);
+  d = ehl_hat_deflection_at(s->n, s->x, f->p, xq) + s->Lambda * tail;
+  return xq * xq - f->c - d;
+}
+
+static double film_minimum(ehl_solver *s, const double *p, double c,
+                           size_t i, double *xv)
+{
+  film_params fp = {s, p, c};
+  gsl_function F = {film_at, &fp};
+  gsl_min_fminimizer *m;
+  double a = s->x[i - 1], b = s->x[i + 1], xm = *xv, fm, best;
+  int status = GSL_CONTINUE;
+  if (!(xm > a && xm < b))
+    xm = s->x[i];
+  fm = film_at(xm, &fp);
+  best = fm;
+  if (!(fm < film_at(a, &fp) && fm < film_at(b, &fp)))
+    return fmin(best, s->h[i]); /* no interior minimum to bracket */
+  m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  if (!m || gsl_min_fminimizer_set_with_values(m, &F, xm, fm, a,
+                                               film_at(a, &fp), b,
+                                               film_at(b, &fp)) != GSL_SUCCESS) {
+    gsl_min_fminimizer_free(m);
+    return best;
+  }
+  for (int it = 0; it < 100 && status == GSL_CONTINUE; it++) {
+    if (gsl_min_fminimizer_iterate(m) != GSL_SUCCESS)
+      break;
+    status = gsl_min_test_interval(gsl_min_fminimizer_x_lower(m),
+                                   gsl_min_fminimizer_x_upper(m),
+                                   1e-300, 1e-14);
+  }
+  *xv = gsl_min_fminimizer_x_minimum(m);
+  best = gsl_min_fminimizer_f_minimum(m);
+  gsl_min_fminimizer_free(m);
+  return best;
+}
+
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
 {
   size_t n = s->n, imin = 1, imax = 1;
@@ -524,6 +583,8 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->B.value = B;
   res->E.value = E;
   res->h_min.value = parabola_vertex(x, h, imin, &res->x_h_min.value);
+  if (s->graded && s->thick)
+    res->h_min.value = film_minimum(s, p, u[n], imin, &res->x_h_min.value);
   res->p_max.value = parabola_vertex(x, p, imax, &res->x_p_max.value);
   res->h0.value = interp_at(s, h, 0.0);
   /* the thin film falls monotonically across the contact: no outlet

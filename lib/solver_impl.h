@@ -232,6 +232,10 @@ void ehl_hat_integrals(double xi, double *g0, double *g01);
  * nodes (the edge cluster's 2 asinh(1) of F). */
 double ehl_graded_range(const ehl_grid_spec *g);
 int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat);
+/* The deflection (2/pi) Int ln|xq - s| p(s) ds of the piecewise-linear p on
+ * the nodes x, at any point xq (the row of K at xq: O(n)). */
+double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
+                             double xq);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 /* delta = K p at the nodes (thick): the FFT convolution, through the exact
