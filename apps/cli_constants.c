@@ -14,7 +14,7 @@
  * spread), thin small Lambda 1e-3..1e-12 (10); the small-Lambda limits are
  * degree-3 fits checked against degree 2 and 4 (over 1e-2..1e-4, the reach
  * of the clustered grid, degree 2 against 1 left H_star at 0.388 +- 0.0036;
- * now 0.3881181 +- 2.8e-6, thin_H_star 0.2721621 +- 6.8e-6 against the
+ * now 0.3881181 +- 3.3e-6, thin_H_star 0.2721621 +- 6.8e-6 against the
  * closed form 0.2721655),
  * large Lambda 1e2..1e5 (4 per substrate, each solved with the default
  * domain and with one twice as long: their difference is the domain
