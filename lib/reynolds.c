@@ -259,12 +259,14 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
   s->jv_evals++;
 }
 
-double ehl_relative_residual(ehl_solver *s, const double *u)
+/* The largest relative residual of the rows at the film in s->h, each
+ * flux row less min(floor[i], cap) where floor is given. */
+static double residual_rows(const ehl_solver *s, const double *u,
+                            const double *floor, double cap)
 {
   size_t n = s->n;
   const double *p = u, *h = s->h;
   double pL, pR, worst, pmax = 0.0, prev_Q = 0.0, prev_mag = 0.0;
-  ehl_film(s, p, u[n], s->delta, s->h);
   for (size_t i = 0; i < n; i++) {
     if (!(h[i] > 0) || !isfinite(p[i]))
       return INFINITY;
@@ -280,7 +282,8 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
     mag = fabs(pois) + fabs(cou);
     if (i >= 1) {
       double src = s->source ? s->source[i] * s->Lambda * s->wcell[i] : 0.0;
-      worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag));
+      worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag) -
+                              (floor ? fmin(floor[i], cap) : 0.0));
     }
     prev_Q = Q;
     prev_mag = mag;
@@ -288,6 +291,12 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
   worst = fmax(worst, fabs(load_integral(s, p) + tail_load(s, s->Lambda) -
                            s->load) / s->load);
   return isfinite(worst) ? worst : INFINITY;
+}
+
+double ehl_relative_residual(ehl_solver *s, const double *u)
+{
+  ehl_film(s, u, u[s->n], s->delta, s->h);
+  return residual_rows(s, u, NULL, 0.0);
 }
 
 /* The round-off level of ehl_relative_residual at the film of its last
@@ -344,33 +353,9 @@ double ehl_residual_floor(const ehl_solver *s, const double *u)
 
 double ehl_residual_excess(ehl_solver *s, const double *u, double cap)
 {
-  size_t n = s->n;
-  const double *p = u, *h = s->h;
-  double *f = s->dtmp, pL, pR, worst, pmax = 0.0, prev_Q = 0.0,
-         prev_mag = 0.0;
-  if (!isfinite(ehl_relative_residual(s, u))) /* fills the film of u */
-    return INFINITY;
-  floor_rows(s, u, f);
-  for (size_t i = 0; i < n; i++)
-    pmax = fmax(pmax, fabs(p[i]));
-  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, NULL, NULL);
-  worst = fmax(fabs(p[0] - pL), fabs(p[n - 1] - pR)) / fmax(pmax, 1e-300);
-  for (size_t i = 0; i + 1 < n; i++) {
-    double pois, cou, Q, mag;
-    ehl_face_terms(s, p, h, i, &pois, &cou);
-    Q = pois - cou;
-    mag = fabs(pois) + fabs(cou);
-    if (i >= 1) {
-      double src = s->source ? s->source[i] * s->Lambda * s->wcell[i] : 0.0;
-      worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag) -
-                              fmin(f[i], cap));
-    }
-    prev_Q = Q;
-    prev_mag = mag;
-  }
-  worst = fmax(worst, fabs(load_integral(s, p) + tail_load(s, s->Lambda) -
-                           s->load) / s->load);
-  return isfinite(worst) ? worst : INFINITY;
+  ehl_film(s, u, u[s->n], s->delta, s->h);
+  floor_rows(s, u, s->dtmp);
+  return residual_rows(s, u, s->dtmp, cap);
 }
 
 /* The parabola through (x_{i-1..i+1}, f) as f[i] + b t + a t^2, t = x - x_i. */
