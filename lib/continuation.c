@@ -52,6 +52,10 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
   ehl_boundary_pressure(s, Lambda, u[n], &u[0], &u[n - 1], NULL, NULL);
 }
 
+/* films below this (contact units a^2/2R) are aimed at by film_guess: the
+ * contact's near dry, not the tails' */
+#define THIN_FILM 1e-2
+
 /* Near dry the linear interpolant of the coarser grid's pressure is no
  * start for Newton: its film matches the coarse one only at the shared
  * nodes, and between them the kinks of p bend the deflection by more than
@@ -64,10 +68,6 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
  *
  * (eqs. E and L) by one LU (the dense preconditioner's storage: its next
  * setup overwrites it).  The flux rows are then the only ones off. */
-/* films below this (contact units a^2/2R) are aimed at: the contact's
- * near dry, not the tails' */
-#define THIN_FILM 1e-2
-
 static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
 {
   size_t n = s->n, N = n + 1;
@@ -171,12 +171,11 @@ int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src)
   u[s->n] = us[src->n];
   gsl_interp_free(interp);
   gsl_interp_accel_free(acc);
-  s->Lambda = src->sol_Lambda;
+  s->sol_Lambda = s->Lambda = src->sol_Lambda; /* film_guess's Lambda */
   if (s->graded && src->graded && (!s->thick || (s->pc.dense && s->kmat)))
     film_guess(s, src, u);
   s->have_solution = 1;
   s->have_prev = 0;
-  s->sol_Lambda = s->Lambda = src->sol_Lambda;
   return EHL_SUCCESS;
 }
 

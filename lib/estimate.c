@@ -10,12 +10,12 @@
 #include "solver_impl.h"
 
 #define LEVELS 4
-/* The first grid of the automatic refinement on the graded grid, whatever
- * Lambda is (graded.c keeps the nodes per boundary layer fixed): its n/8
- * level, 200 intervals, is the coarsest whose error is in the asymptotic
- * range at Lambda = 1e-12 (observed orders of A from 200, 400, 800: 2.07;
- * from 100: 3.1).  Measured at n = 1600: relative errors of A and B about
- * 1e-6 after extrapolation, so a tol of 1e-6 mostly refines to 3200. */
+/* The first grid of the automatic refinement on the graded grid where its
+ * layers are thickest (graded_start below scales it for thinner ones): its
+ * n/8 level, 200 intervals, is the coarsest whose error is in the
+ * asymptotic range (observed orders of A at 1e-12 from 200, 400, 800: 2.07;
+ * from 100: 3.1).  With EHL_MIDPOINT it meets tol 1e-6 on c, A and B down
+ * to Lambda ~ 1e-6 (worst bar 2.9e-7 there). */
 #define GRADED_START ((size_t)1600)
 
 static double now_s(void)
