@@ -39,7 +39,7 @@ lib_libehl_la_SOURCES = \
 	lib/sweep.c \
 	lib/solver.c \
 	lib/continuation.c \
-	lib/estimate.c \
+	lib/estimate.c lib/budget.c \
 	lib/study.c \
 	lib/units.c \
 	lib/coupling.c \
@@ -138,6 +138,7 @@ check_PROGRAMS = \
 	tests/t-grid \
 	tests/t-graded \
 	tests/t-estimate \
+	tests/t-coverage \
 	tests/t-coarse \
 	tests/t-dense \
 	tests/t-sweep \
@@ -162,6 +163,7 @@ tests_t_grid_SOURCES = tests/t-grid.c
 tests_t_graded_SOURCES = tests/t-graded.c
 # The error bars: the four-grid rule in closed form and against 8x finer grids.
 tests_t_estimate_SOURCES = tests/t-estimate.c
+tests_t_coverage_SOURCES = tests/t-coverage.c
 # Issue 6: the two-level preconditioner (Galerkin property, iterations).
 tests_t_coarse_SOURCES = tests/t-coarse.c
 tests_t_sweep_SOURCES = tests/t-sweep.c

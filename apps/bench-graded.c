@@ -233,7 +233,7 @@ static void deflection_table(void)
   table_begin(&t, NULL, NULL, md, 7, cols);
   for (int k = 0; k < (quick ? 2 : 4); k++) {
     size_t N = ns[k], n = N + 1, nu;
-    ehl_grid_spec g = {1e-8, 1.0, 0, -8.0, 8.0, N, N, 0};
+    ehl_grid_spec g = {1e-8, 1.0, 0, -8.0, 8.0, N, N, 0, 0, 0, 0};
     double *x = malloc(n * sizeof(double)), *K = malloc(n * n * sizeof(double));
     double *p = malloc(n * sizeof(double)), *out = malloc(n * sizeof(double));
     double t0, kmat_s, dxmin = INFINITY, fft_s = NAN;

@@ -714,32 +714,32 @@ static void print_state_json(const ehl_state *s, const ehl_scales *sc)
   if (sc) {
     printf(", \"si\": {");
     json_est(stdout, "omega_rad_s",
-             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_ROTATION,
+             (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_ROTATION,
                                             r->Omega.value),
-                            ehl_units_to_si(sc, EHL_UNIT_ROTATION,
+                            .error = ehl_units_to_si(sc, EHL_UNIT_ROTATION,
                                             r->Omega.error)}, 1);
     json_num(stdout, "entrainment_speed_m_s",
              ehl_units_to_si(sc, EHL_UNIT_SPEED, s->Lambda.value), 1);
     json_est(stdout, "h_min_m",
-             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.value),
-                            ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.error)},
+             (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.value),
+                            .error = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.error)},
              1);
     json_est(stdout, "h0_m",
-             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.value),
-                            ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.error)},
+             (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.value),
+                            .error = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.error)},
              1);
     json_est(stdout, "indentation_m",
-             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.value),
-                            ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.error)},
+             (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.value),
+                            .error = ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.error)},
              1);
     json_est(stdout, "p_max_Pa",
-             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
+             (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
                                             r->p_max.value),
-                            ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
+                            .error = ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
                                             r->p_max.error)}, 1);
     json_est(stdout, "drag_N_per_m",
-             (ehl_estimate){ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.value),
-                            ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.error)},
+             (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.value),
+                            .error = ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.error)},
              0);
     printf("}");
   }

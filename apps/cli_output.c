@@ -330,6 +330,25 @@ static void json_errors(FILE *out, const ehl_result *r)
   fputs("\n  }", out);
 }
 
+/* "error_budget": {"c": {"discretization": .., "domain": .., "solver": ..},
+ * ...}: the three parts whose sum is each error_estimate entry */
+static void json_budget(FILE *out, const ehl_result *r)
+{
+  json_object b = {out, "    ", 0};
+  fputs("{", out);
+  for (size_t i = 0; i < N_ESTIMATES; i++) {
+    const ehl_estimate *q = estimate(r, i);
+    json_object parts = {out, "      ", 0};
+    json_key(&b, estimates[i].key);
+    fputs("{", out);
+    json_number(&parts, "discretization", q->discretization);
+    json_number(&parts, "domain", q->domain);
+    json_number(&parts, "solver", q->solver);
+    fputs("\n    }", out);
+  }
+  fputs("\n  }", out);
+}
+
 void cli_print_json(FILE *out, const ehl_result *res, int status)
 {
   ehl_result shown = shown_result(res);
@@ -344,6 +363,8 @@ void cli_print_json(FILE *out, const ehl_result *res, int status)
     json_number(&o, estimates[i].key, estimate(r, i)->value);
   json_key(&o, "error_estimate");
   json_errors(out, r);
+  json_key(&o, "error_budget");
+  json_budget(out, r);
   json_key(&o, "n");
   fprintf(out, "%zu", r->n);
   json_key(&o, "nodes");

@@ -222,10 +222,17 @@ typedef struct {
 /** @brief Fill *opts with the defaults documented above. */
 void ehl_options_default(ehl_options *opts);
 
-/** A value with its estimated absolute error (from grid refinement). */
+/** A value with its estimated absolute error, and that error's budget
+ * (ehl_compute(); a single solve reports no estimate: all 0).  error is
+ * the sum of the three parts. */
 typedef struct {
   double value;
-  double error;
+  double error;          /**< discretization + domain + solver         */
+  double discretization; /**< grid refinement: Richardson on n, n/2, ... */
+  double domain;         /**< truncation of the domain: a solve on one 4x
+                              longer at equal spacing in the overlap    */
+  double solver;         /**< the finest grid's Newton tolerance and
+                              round-off: one more Newton step's effect  */
 } ehl_estimate;
 
 /** Everything a solve reports (FORMULATION.md section 3). */

@@ -30,14 +30,22 @@ void ehl_apply_torque(ehl_result *r, double T)
   int thick = r->substrate == EHL_THICK;
   double L = r->Lambda, A = r->A.value, B = r->B.value;
   double kT = thick ? 6 * M_PI : 16.0, kE = thick ? 2 / M_PI : 0.75;
-  double dA = -1.5 * L / B, dB = 0.5 * L * (3 * A - kT * T) / (B * B);
+  double dA = fabs(-1.5 * L / B), dB = fabs(0.5 * L * (3 * A - kT * T) / (B * B));
   r->T = T;
   r->Omega.value = 0.5 * L * (1 - (3 * A - kT * T) / B);
-  r->Omega.error = fabs(dA) * r->A.error + fabs(dB) * r->B.error;
+  /* each part of the budget propagates on its own (linearized) */
+  r->Omega.error = dA * r->A.error + dB * r->B.error;
+  r->Omega.discretization = dA * r->A.discretization + dB * r->B.discretization;
+  r->Omega.domain = dA * r->A.domain + dB * r->B.domain;
+  r->Omega.solver = dA * r->A.solver + dB * r->B.solver;
+  r->lambda = r->Omega;
   r->lambda.value = L - r->Omega.value;
-  r->lambda.error = r->Omega.error;
+  r->D = r->E;
   r->D.value = kE * r->E.value + T;
-  r->D.error = kE * r->E.error;
+  r->D.error *= kE;
+  r->D.discretization *= kE;
+  r->D.domain *= kE;
+  r->D.solver *= kE;
 }
 
 /* Raw differences d and d_coarse (= q(n/2) - q(n/4) for d = q(n) - q(n/2))
@@ -92,9 +100,10 @@ double ehl_richardson(const double *q, int levels, ehl_estimate *out)
       double r = e1 != 0 && fabs(e2) <= 16 * fabs(e1) ? fabs(e2 / e1)
                                                       : INFINITY;
       out->value = q[0] + d01 / 3;
-      out->error = 1.25 * (isfinite(r) ? fabs(e1) / (fmin(r, 8.0) - 1)
-                                       : fmax(fabs(e1), fabs(e2) / 8)) +
-                   1e-13 * fabs(q[0]);
+      out->discretization =
+          1.25 * (isfinite(r) ? fabs(e1) / (fmin(r, 8.0) - 1)
+                              : fmax(fabs(e1), fabs(e2) / 8));
+      out->error = out->discretization + 1e-13 * fabs(q[0]);
       return order;
     }
   }
@@ -104,14 +113,16 @@ double ehl_richardson(const double *q, int levels, ehl_estimate *out)
      * bounds that of the finer one */
     double d12 = q[1] - q[2];
     out->value = q[0] + d01 / 3;
-    out->error = fabs(4 * d01 - d12) / 3;
+    out->discretization = fabs(4 * d01 - d12) / 3;
   } else {
     out->value = q[0];
-    out->error = levels >= 3 ? fmax(fabs(d01), 0.5 * fabs(q[1] - q[2]))
-                             : fabs(d01);
+    out->discretization = levels >= 3
+                              ? fmax(fabs(d01), 0.5 * fabs(q[1] - q[2]))
+                              : fabs(d01);
   }
-  /* the solver tolerance and round-off bound what refinement can show */
-  out->error += 1e-13 * fabs(q[0]);
+  /* the solver tolerance and round-off bound what refinement can show
+   * (ehl_compute replaces this by the budget of budget.c) */
+  out->error = out->discretization + 1e-13 * fabs(q[0]);
   return order;
 }
 
@@ -140,13 +151,31 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
   out->observed_order = ehl_richardson(q, levels, &out->c);
 }
 
-static double worst_relative_error(const ehl_result *r)
+/* The error that tol bounds: relative to max(|q|, q_scale), with q_scale 1
+ * for c (its size in both limits: c_dry = 1.19 thick, 1 thin; so that
+ * its zero near Lambda = 4.62 asks for an absolute 1e-6 there) and 0 for A
+ * and B, which never vanish. */
+static double relative_error(const ehl_result *r, double ec, double eA,
+                             double eB)
 {
-  double e = r->c.error / fmax(fabs(r->c.value), 1.0);
-  e = fmax(e, r->A.error / fabs(r->A.value));
-  e = fmax(e, r->B.error / fabs(r->B.value));
+  double e = ec / fmax(fabs(r->c.value), EHL_C_SCALE);
+  e = fmax(e, eA / fabs(r->A.value));
+  e = fmax(e, eB / fabs(r->B.value));
   return isfinite(e) ? e : INFINITY;
 }
+
+static double worst_relative_error(const ehl_result *r)
+{
+  return relative_error(r, r->c.error, r->A.error, r->B.error);
+}
+
+/* the part of it that refinement cannot reduce */
+static double fixed_relative_error(const ehl_result *r)
+{
+  return relative_error(r, r->c.domain + r->c.solver,
+                        r->A.domain + r->A.solver, r->B.domain + r->B.solver);
+}
+
 
 /* The graded grid's first n.  A boundary layer holds a share 2 asinh(1) /
  * range of the nodes, and the map's range grows like ln(1/d) as the
@@ -223,12 +252,78 @@ static int solve_level(ehl_solver *s, ehl_solver *coarse, double Lambda,
   return ehl_solve_continuation(s, Lambda, T, res);
 }
 
+/* The truncation pair of budget.c: a graded grid's solution on the
+ * domain of the call (base) against one on the extended domain from it
+ * (ext).  The truncation is a property of the continuous problem on that
+ * domain, so the pair is graded whatever the call's grid: its nodes
+ * coincide on the overlap (a uniform or clustered pair at the coarsest
+ * level differed by the coarse grid's own boundary error: thin, Lambda =
+ * 0.01, uniform n = 1024, B by 1.4e-4 against 5e-10 at n = 8192).  On a
+ * graded call the base is its coarsest level.  A failed solve leaves the
+ * truncation unknown, and the call fails. */
+static int domain_truncation(const ehl_options *o, ehl_solver *coarse,
+                             const ehl_result *coarse_res, double Lambda,
+                             double T, ehl_result *base, ehl_result ext[2],
+                             int *steps)
+{
+  ehl_options oe, og = *o;
+  ehl_grid_spec nodes;
+  ehl_solver *g = coarse, *e = NULL;
+  int rc = EHL_SUCCESS, k;
+  memset(ext, 0, 2 * sizeof *ext);
+  if (coarse->graded) {
+    *base = *coarse_res;
+  } else {
+    og.grid = EHL_GRID_GRADED;
+    og.scheme = EHL_SCHEME_AUTO;
+    og.x_min = coarse->x_min;
+    og.x_max = coarse->x_max;
+    og.n = graded_start(&og, Lambda) / 8;
+    og.max_n = og.n;
+    og.grid_ref_n = 0;
+    rc = ehl_solver_create(&og, Lambda, &g);
+    if (rc == EHL_SUCCESS) {
+      g->budget = coarse->budget;
+      rc = ehl_solve_continuation(g, Lambda, T, base);
+      *steps += base->continuation_steps;
+    }
+  }
+  for (k = 0; k < 2 && rc == EHL_SUCCESS; k++) {
+    rc = ehl_extended_options(g, ehl_tail_refine(g) << k, &oe, &nodes);
+    if (rc == EHL_SUCCESS)
+      rc = ehl_solver_create_on(&oe, Lambda, &nodes, &e);
+    if (rc == EHL_SUCCESS) {
+      e->budget = coarse->budget;
+      rc = solve_level(e, g, Lambda, T, &ext[k]);
+      *steps += ext[k].continuation_steps;
+    }
+    ehl_solver_free(e);
+    e = NULL;
+  }
+  if (rc != EHL_SUCCESS) {
+    const char *m = k > 0 && ext[k - 1].message[0] ? ext[k - 1].message
+                    : base->message[0] && !coarse->graded ? base->message
+                                                          : ehl_strerror(rc);
+    char why[sizeof ext->message];
+    snprintf(why, sizeof why, "%s", m);
+    snprintf(ext->message, sizeof ext->message,
+             "the truncation estimate on a %gx longer domain failed: %.180s",
+             EHL_DOMAIN_FACTOR, why);
+    if (rc > 0)
+      rc = EHL_EACCURACY;
+  }
+  if (g != coarse)
+    ehl_solver_free(g);
+  return rc;
+}
+
 int ehl_compute(const ehl_options *opts, double Lambda, double T,
                 ehl_result *res, ehl_solver **finest)
 {
   ehl_options o;
   ehl_solver *s[LEVELS] = {NULL};
   ehl_result lv[LEVELS];
+  ehl_result dom_base, dom_ext[2];
   double t0 = now_s();
   int rc = EHL_SUCCESS, levels, automatic, steps = 0;
   size_t n;
@@ -330,12 +425,38 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
              "use a larger n", n / 2);
     goto fail;
   }
+  /* the domain's truncation, once: it does not shrink with n */
+  rc = domain_truncation(&o, s[levels - 1], &lv[levels - 1], Lambda, T,
+                         &dom_base, dom_ext, &steps);
+  if (rc != EHL_SUCCESS) {
+    *res = dom_ext[0];
+    goto fail;
+  }
   for (;;) {
+    ehl_result next;
     *res = lv[0];
     combine_levels(lv, levels, res);
     res->error_levels = levels;
+    ehl_apply_torque(res, T); /* Omega, lambda, D and their discretization */
+    ehl_budget_domain(res, &dom_base, &dom_ext[0], &dom_ext[1]);
+    if (ehl_solver_step_effect(s[0], &next) == EHL_SUCCESS) {
+      ehl_apply_torque(&next, T);
+      ehl_budget_solver(res, &lv[0], &next);
+    }
+    else /* unknown: NAN makes the call fail */
+      ehl_budget_solver(res, &lv[0], &(ehl_result){.c = {NAN, 0, 0, 0, 0}});
+    ehl_budget_total(res);
     if (!automatic || worst_relative_error(res) <= o.tol)
       break;
+    if (fixed_relative_error(res) > o.tol) {
+      rc = EHL_EACCURACY;
+      snprintf(res->message, sizeof res->message,
+               "estimated relative error %.1e > tol %.1e, of which the "
+               "domain's truncation and the solver's tolerance are %.1e "
+               "whatever n: use a longer domain or a smaller rtol",
+               worst_relative_error(res), o.tol, fixed_relative_error(res));
+      break;
+    }
     if (2 * n > o.max_n) {
       rc = EHL_EACCURACY;
       snprintf(res->message, sizeof res->message,
@@ -384,7 +505,6 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
       lv[0] = lv_next;
     }
   }
-  ehl_apply_torque(res, T);
   res->converged = 1;
   res->continuation_steps = steps;
   res->n = n;

@@ -258,40 +258,104 @@ double ehl_graded_range(const ehl_grid_spec *g)
   return map_F(g->x_max, &mp) - map_F(g->x_min, &mp);
 }
 
+/* x in [lo, hi] with F(x) = target, to rounding (GSL's Brent) */
+static double map_inverse(gsl_root_fsolver *solver, map_params *mp,
+                          double target, double lo, double hi)
+{
+  gsl_function f = {map_F, mp};
+  int status = GSL_CONTINUE;
+  mp->target = target;
+  gsl_root_fsolver_set(solver, &f, lo, hi);
+  for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
+    if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS)
+      break;
+    lo = gsl_root_fsolver_x_lower(solver);
+    hi = gsl_root_fsolver_x_upper(solver);
+    status = gsl_root_test_interval(lo, hi, 1e-300, 2 * DBL_EPSILON);
+  }
+  return gsl_root_fsolver_root(solver);
+}
+
+int ehl_graded_extend(const ehl_grid_spec *g, double factor, int refine,
+                      ehl_grid_spec *out)
+{
+  map_params mp;
+  double step, ends[2] = {g->x_min, g->x_max};
+  size_t add[2] = {0, 0};
+  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha);
+  mp.target = 0.0;
+  step = (map_F(g->x_max, &mp) - map_F(g->x_min, &mp)) / (double)g->N;
+  /* each end moves out by whole steps of F, at least to factor times its
+   * distance from the contact's centre (the map is odd: symmetric domains
+   * stay symmetric) */
+  for (int k = 0; k < 2; k++) {
+    double dF = fabs(map_F(factor * ends[k], &mp) - map_F(ends[k], &mp));
+    add[k] = (size_t)ceil(dF / step - 1e-9);
+  }
+  if (g->x_min == -g->x_max)
+    add[0] = add[1] = add[0] > add[1] ? add[0] : add[1];
+  *out = *g;
+  out->ext_left = add[0];
+  out->ext_right = add[1];
+  out->ext_refine = refine > 1 ? refine : 1;
+  return EHL_SUCCESS;
+}
+
+size_t ehl_graded_intervals(const ehl_grid_spec *g)
+{
+  size_t r = g->ext_refine > 1 ? (size_t)g->ext_refine : 1;
+  return g->N + r * (g->ext_left + g->ext_right);
+}
+
 int ehl_grid_graded(const ehl_grid_spec *g, double *x)
 {
   map_params mp;
-  double F0, F1;
+  double F0, F1, step, lo, hi;
   gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  gsl_function f = {map_F, &mp};
-  size_t N = g->N, half;
+  size_t N = ehl_graded_intervals(g), half, r = (size_t)g->ext_refine;
+  size_t l = r > 1 ? r * g->ext_left : g->ext_left;
   int symmetric;
   if (!solver)
     return EHL_ENOMEM;
+  if (r < 1)
+    r = 1;
   ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha);
   mp.target = 0.0;
   F0 = map_F(g->x_min, &mp);
   F1 = map_F(g->x_max, &mp);
-  x[0] = g->x_min;
-  x[N] = g->x_max;
+  step = (F1 - F0) / (double)g->N;
+  /* the extension's ends (none: the domain's) bracket its nodes */
+  lo = g->x_min;
+  hi = g->x_max;
+  if (g->ext_left)
+    lo = map_inverse(solver, &mp, F0 - (double)g->ext_left * step,
+                     8 * g->x_min * (double)(g->ext_left + 1), g->x_min);
+  if (g->ext_right)
+    hi = map_inverse(solver, &mp, F1 + (double)g->ext_right * step, g->x_max,
+                     8 * g->x_max * (double)(g->ext_right + 1));
   /* a symmetric domain gets mirror-image nodes (the map is odd), solved
    * for the left half: the kernel matrix is then centrosymmetric */
-  symmetric = g->x_min == -g->x_max;
+  symmetric = g->x_min == -g->x_max && g->ext_left == g->ext_right;
+  if (symmetric)
+    lo = -hi;
+  x[0] = lo;
+  x[N] = hi;
   half = symmetric ? N / 2 : N - 1;
   for (size_t i = 1; i <= half && i < N; i++) {
-    double lo = g->x_min, hi = g->x_max;
-    int status = GSL_CONTINUE;
-    /* the same bracket for every node and every N: nested bit for bit */
-    mp.target = F0 + ((double)i / (double)N) * (F1 - F0);
-    gsl_root_fsolver_set(solver, &f, lo, hi);
-    for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
-      if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS)
-        break;
-      lo = gsl_root_fsolver_x_lower(solver);
-      hi = gsl_root_fsolver_x_upper(solver);
-      status = gsl_root_test_interval(lo, hi, 1e-300, 2 * DBL_EPSILON);
-    }
-    x[i] = gsl_root_fsolver_root(solver);
+    if (i < l) /* the left extension, r times finer */
+      x[i] = map_inverse(solver, &mp,
+                         F0 - (double)(l - i) * step / (double)r, lo,
+                         g->x_min);
+    else if (i - l <= g->N) /* the same bracket for every node and every
+                               N: nested bit for bit */
+      x[i] = map_inverse(
+          solver, &mp,
+          F0 + ((double)(i - l) / (double)g->N) * (F1 - F0), g->x_min,
+          g->x_max);
+    else
+      x[i] = map_inverse(solver, &mp,
+                         F1 + (double)(i - l - g->N) * step / (double)r,
+                         g->x_max, hi);
   }
   if (symmetric) {
     for (size_t i = 1; i <= half; i++)

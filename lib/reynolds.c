@@ -526,6 +526,28 @@ static double film_minimum(ehl_solver *s, const double *p, double c,
   return best;
 }
 
+/* The thin coating's film between nodes, x^2 - c + p(x) with p linear on
+ * each cell (eq. W): its minimum on the cells around node i, where
+ * h' = 2x + p' vanishes, exact for the discrete pressure (the nodal
+ * parabola's vertex missed its bar 4x at Lambda = 4.62). */
+static double thin_film_minimum(const ehl_solver *s, const double *p,
+                                double c, size_t i, double *xv)
+{
+  double best = s->h[i];
+  *xv = s->x[i];
+  for (size_t e = i - 1; e <= i && e + 1 < s->n; e++) {
+    double slope = (p[e + 1] - p[e]) / s->dxf[e], xs = -0.5 * slope;
+    if (xs > s->x[e] && xs < s->x[e + 1]) {
+      double h = xs * xs - c + p[e] + slope * (xs - s->x[e]);
+      if (h < best) {
+        best = h;
+        *xv = xs;
+      }
+    }
+  }
+  return best;
+}
+
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
 {
   size_t n = s->n, imin = 1, imax = 1;
@@ -570,6 +592,8 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->h_min.value = parabola_vertex(x, h, imin, &res->x_h_min.value);
   if (s->graded && s->thick)
     res->h_min.value = film_minimum(s, p, u[n], imin, &res->x_h_min.value);
+  else if (s->graded)
+    res->h_min.value = thin_film_minimum(s, p, u[n], imin, &res->x_h_min.value);
   res->p_max.value = parabola_vertex(x, p, imax, &res->x_p_max.value);
   res->h0.value = interp_at(s, h, 0.0);
   /* the thin film falls monotonically across the contact: no outlet

@@ -210,6 +210,12 @@ static sunrealtype dot4(N_Vector x, N_Vector y)
 int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
                       ehl_solver **out)
 {
+  return ehl_solver_create_on(opts, Lambda_hint, NULL, out);
+}
+
+int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
+                         const ehl_grid_spec *nodes, ehl_solver **out)
+{
   ehl_options o;
   ehl_solver *s = NULL;
   int rc = EHL_SUCCESS, thick, retval, dense_pc = 0;
@@ -270,7 +276,7 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
                        s->x_max,
                        o.n,
                        o.grid_ref_n ? o.grid_ref_n : o.n / 4,
-                       0};
+                       0, 0, 0, 0};
     if (thick && o.precond_band >= 0 && Lambda_hint < 0.5) {
       /* A coarse contact, with the whole Jacobian as preconditioner, when
        * even the finest grid these options allow (max_n, or n) keeps at
@@ -317,9 +323,16 @@ int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
   if (s->graded) {
     ehl_grid_spec g = {Lambda_hint,
                        ehl_horizontal_length(o.substrate, Lambda_hint),
-                       !thick, s->x_min, s->x_max, o.n, o.n, 0};
+                       !thick, s->x_min, s->x_max, o.n, o.n, 0, 0, 0, 0};
+    if (nodes) /* a domain's extension (budget.c): its ends are the map's */
+      g = *nodes;
+    CHECK(ehl_graded_intervals(&g) == o.n, EHL_EINVAL,
+          "graded nodes for %zu intervals, not %zu", ehl_graded_intervals(&g),
+          o.n);
     rc = ehl_grid_graded(&g, s->x);
     CHECK(rc == EHL_SUCCESS, rc, "cannot place %zu graded nodes", n);
+    s->x_min = s->x[0];
+    s->x_max = s->x[n - 1];
   } else {
     for (size_t i = 0; i < n; i++)
       s->x[i] = s->x_min + (double)(s->iu ? s->iu[i] : i) * s->dx;

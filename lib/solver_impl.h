@@ -216,6 +216,10 @@ typedef struct {
   size_t N, N_ref;
   int free_contact;     /* 1: the spacing keeps growing into the
                            contact (no cap there; dense preconditioner) */
+  /* graded only: ext_left and ext_right more steps of the map beyond
+   * x_min and x_max, each cut into ext_refine intervals (0: none) */
+  size_t ext_left, ext_right;
+  int ext_refine;
 } ehl_grid_spec;
 size_t ehl_grid_cluster(const ehl_grid_spec *g, size_t *iu);
 /* graded.c: the N + 1 graded nodes x[0..N] of g (EHL_SUCCESS, EHL_ENOMEM,
@@ -231,11 +235,25 @@ void ehl_hat_integrals(double xi, double *g0, double *g01);
  * the fraction i/N of it, so a boundary layer holds about 1.76 N / range
  * nodes (the edge cluster's 2 asinh(1) of F). */
 double ehl_graded_range(const ehl_grid_spec *g);
+/* graded.c: the grid out that extends g's domain by whole steps of its
+ * map, to at least factor times each end's distance from 0, with refine
+ * nodes per step beyond g's ends (their discretization error then falls
+ * refine^2 times below that of g's own tails): its nodes in g's domain are
+ * g's, so a solve on it differs from one on g by the domain's truncation
+ * and that small error.  ehl_graded_intervals: the intervals of a grid
+ * with such an extension (g->N without). */
+int ehl_graded_extend(const ehl_grid_spec *g, double factor, int refine,
+                      ehl_grid_spec *out);
+size_t ehl_graded_intervals(const ehl_grid_spec *g);
 int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat);
 /* The deflection (2/pi) Int ln|xq - s| p(s) ds of the piecewise-linear p on
  * the nodes x, at any point xq (the row of K at xq: O(n)). */
 double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
                              double xq);
+/* solver.c: ehl_solver_create, with the graded nodes of `nodes` if not
+ * NULL (opts->grid EHL_GRID_GRADED, opts->n its intervals). */
+int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
+                         const ehl_grid_spec *nodes, ehl_solver **out);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 /* delta = K p at the nodes (thick): the FFT convolution, through the exact
@@ -265,6 +283,27 @@ void ehl_coarse_store_row(ehl_solver *s, size_t i, const double Fp[3],
 int ehl_coarse_setup(ehl_solver *s);
 int ehl_coarse_pre(ehl_solver *s, const double *u, double *v);
 void ehl_coarse_post(ehl_solver *s, double *v);
+
+/* budget.c: the error budget beyond discretization.  The options of the
+ * graded domain EHL_DOMAIN_FACTOR times longer with s's nodes where they
+ * overlap and refine nodes per step of the map beyond (ehl_tail_refine:
+ * the first of the two refinements);
+ * the quantities one more Newton step from s's state would give; and the
+ * domain, solver and total parts of res from those. */
+#define EHL_DOMAIN_FACTOR 4.0
+/* the scale of c below which its tolerance is absolute */
+#define EHL_C_SCALE 1.0
+int ehl_tail_refine(const ehl_solver *s);
+int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
+                         ehl_grid_spec *nodes);
+int ehl_solver_step_effect(ehl_solver *s, ehl_result *next);
+void ehl_budget_domain(ehl_result *res, const ehl_result *base,
+                       const ehl_result *ext, const ehl_result *ext2);
+/* state: the raw quantities of the solver's state; next: those one Newton
+ * step on (ehl_solver_step_effect) */
+void ehl_budget_solver(ehl_result *res, const ehl_result *state,
+                       const ehl_result *next);
+void ehl_budget_total(ehl_result *res);
 
 /* continuation.c: initial guesses and the state of another grid. */
 void ehl_initial_guess(ehl_solver *s, double Lambda, double *u);

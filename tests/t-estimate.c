@@ -79,9 +79,11 @@ static void closed_forms(void)
   }
 }
 
-/* ehl_compute at n against ehl_compute at 8n: every bar covers the
- * difference (with the reference's own bar), the reference is the more
- * accurate one, and the bars are not far above the true errors. */
+/* ehl_compute at n against ehl_compute at 8n on the same domain: every
+ * bar's discretization part covers the difference (with the reference's
+ * own), the reference is the more accurate one, and those parts are not
+ * far above the true errors.  (The domain part, the same for both, is
+ * t-coverage's.) */
 static double log_overstatement = 0.0;
 static int overstatement_count = 0;
 
@@ -109,11 +111,12 @@ static void against_finer(ehl_substrate sub, double Lambda, size_t n)
     const ehl_estimate *a = k == 0 ? &r.c : k == 1 ? &r.A : &r.B;
     const ehl_estimate *b = k == 0 ? &f.c : k == 1 ? &f.A : &f.B;
     double diff = fabs(a->value - b->value);
-    ok(diff <= a->error + b->error && b->error <= 0.25 * a->error,
+    double ea = a->discretization + a->solver, eb = b->discretization + b->solver;
+    ok(diff <= ea + eb && eb <= 0.25 * ea,
        "%s Lambda=%g n=%zu: %s bar %.2e covers |q - q(8n)| = %.2e (its "
        "bar %.1e, %.0fx smaller)", sub == EHL_THIN ? "thin" : "thick",
-       Lambda, n, names[k], a->error, diff, b->error, a->error / b->error);
-    log_overstatement += log(a->error / (diff + b->error));
+       Lambda, n, names[k], ea, diff, eb, ea / eb);
+    log_overstatement += log(ea / (diff + eb));
     overstatement_count++;
   }
 }
@@ -133,8 +136,12 @@ static void refinement_fails(void)
   o.precond_coarse = 0;
   o.tol = 1e-10;
   rc = ehl_compute(&o, 1e-2, 0.0, &r, NULL);
+  /* at tol 1e-10 the domain's truncation (8 L: 4.7e-7 on A) alone may
+   * exceed tol, which ends the refinement as surely, with its own message */
   ok(rc == EHL_EACCURACY && r.converged && r.n < o.max_n &&
-         r.error_levels == 4 && strstr(r.message, "did not converge"),
+         r.error_levels >= 3 &&
+         (strstr(r.message, "did not converge") ||
+          strstr(r.message, "whatever n")),
      "refinement failure: status %d, n = %zu < max_n, %d grids, \"%s\"", rc,
      r.n, r.error_levels, r.message);
   o.tol = 1e-6; /* the same solver on the grids n to n/8 alone */

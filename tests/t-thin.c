@@ -94,6 +94,11 @@ static int compute(double Lambda, double T, ehl_result *r)
   ehl_options o;
   ehl_options_default(&o);
   o.substrate = EHL_THIN;
+  /* the default domain of the uniform grid (32 L) truncates Omega by
+   * ~1e-3 at Lambda = 1e5 (its error budget's domain part, and the graded
+   * grid's 128 L): more than the deviations below resolve */
+  if (Lambda >= 100)
+    o.domain_factor = 128;
   return ehl_compute(&o, Lambda, T, r, NULL);
 }
 

@@ -1,0 +1,104 @@
+/* t-coverage.c -- the error bars cover the truth (the error budget of
+ * budget.c and estimate.c: discretization + domain + solver).
+ *
+ * At 16 (Lambda, substrate) points from 1e-8 to 1e6, among them the
+ * truncation-sensitive Lambda = 10, 100 and 1e4, the thin coating's
+ * 3.16e-6 (an E bias of 4.8e-5 once) and c's zero near 4.62, the default
+ * solve (the command line's: graded grid, tol 1e-6) is compared with a
+ * reference on a grid 4x finer AND a domain 4x longer, which sees the
+ * discretization and the truncation the default's bar must cover.  Over
+ * c, A, B, E, h_min and h0 (96 values):
+ *   - the bar covers |q - q_ref| (with the reference's own bar) in at
+ *     least 95% of the values, and never misses by more than 3x;
+ *   - the median bar is at most 10x the difference (or the reference's
+ *     bar, where the difference is below it): bars are not inflated.
+ * The thick points stop at 1e-6: the 4x finer reference of a smaller
+ * Lambda (default n >= 2400) exceeds EHL_GRADED_MAX_N. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ehl.h"
+#include "tap.h"
+
+#define NQ 6
+
+static const struct {
+  ehl_substrate sub;
+  double Lambda;
+} points[] = {
+    {EHL_THICK, 1e-6}, {EHL_THICK, 1e-4}, {EHL_THICK, 1e-2},
+    {EHL_THICK, 1},    {EHL_THICK, 4.62}, {EHL_THICK, 10},
+    {EHL_THICK, 100},  {EHL_THICK, 1e4},  {EHL_THICK, 1e6},
+    {EHL_THIN, 1e-8},  {EHL_THIN, 3.16e-6}, {EHL_THIN, 1e-4},
+    {EHL_THIN, 1e-2},  {EHL_THIN, 4.62},  {EHL_THIN, 100},
+    {EHL_THIN, 1e6},
+};
+
+static const char *names[NQ] = {"c", "A", "B", "E", "h_min", "h0"};
+
+static const ehl_estimate *quantity(const ehl_result *r, int k)
+{
+  const ehl_estimate *q[NQ] = {&r->c, &r->A, &r->B, &r->E, &r->h_min, &r->h0};
+  return q[k];
+}
+
+static int cmp(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : x > y;
+}
+
+int main(void)
+{
+  enum { NP = sizeof points / sizeof points[0] };
+  double ratio[NP * NQ], worst_miss = 0.0;
+  int covered = 0, values = 0, solved = 1;
+  for (int i = 0; i < NP; i++) {
+    ehl_options o;
+    ehl_result r, f;
+    int rc, rf;
+    ehl_options_default(&o);
+    o.substrate = points[i].sub;
+    o.grid = EHL_GRID_GRADED;
+    rc = ehl_compute(&o, points[i].Lambda, 0.0, &r, NULL);
+    o.n = 4 * r.n;
+    o.x_min = 4 * r.x_min;
+    o.x_max = 4 * r.x_max;
+    rf = rc == EHL_SUCCESS ? ehl_compute(&o, points[i].Lambda, 0.0, &f, NULL)
+                           : rc;
+    solved = solved && rc == EHL_SUCCESS && rf == EHL_SUCCESS;
+    if (rc != EHL_SUCCESS || rf != EHL_SUCCESS) {
+      diag("%s Lambda=%g: status %d, reference %d (%s%s)",
+           o.substrate == EHL_THIN ? "thin" : "thick", points[i].Lambda, rc,
+           rf, r.message, f.message);
+      continue;
+    }
+    for (int k = 0; k < NQ; k++) {
+      const ehl_estimate *a = quantity(&r, k), *b = quantity(&f, k);
+      double diff = fabs(a->value - b->value);
+      int cover = diff <= a->error + b->error;
+      double miss = diff / (a->error + b->error);
+      covered += cover;
+      ratio[values++] = a->error / fmax(diff, b->error);
+      worst_miss = fmax(worst_miss, miss);
+      diag("%s Lambda=%-8g n %5zu %-6s %+.12e bar %.1e (disc %.1e dom "
+           "%.1e sol %.1e) |q - q_ref| %.1e (ref bar %.1e)%s",
+           o.substrate == EHL_THIN ? "thin" : "thick", points[i].Lambda, r.n,
+           names[k], a->value, a->error, a->discretization, a->domain,
+           a->solver, diff, b->error, cover ? "" : "  MISSED");
+    }
+  }
+  ok(solved, "all %d default solves and their references succeed", NP);
+  ok(values > 0 && covered >= 0.95 * values,
+     "bars cover |q - q_ref| in %d of %d values (at least 95%%)", covered,
+     values);
+  ok(values > 0 && worst_miss <= 3,
+     "no bar misses by more than 3x: worst |q - q_ref| / bars = %.2f",
+     worst_miss);
+  qsort(ratio, (size_t)values, sizeof ratio[0], cmp);
+  ok(values > 0 && ratio[values / 2] <= 10,
+     "median bar / max(|q - q_ref|, ref bar) = %.2f (at most 10)",
+     values ? ratio[values / 2] : NAN);
+  return tap_done();
+}
