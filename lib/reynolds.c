@@ -306,15 +306,22 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
  * Near-dry films (h ~ Lambda^(3/5) against x^2 ~ 1) make this exceed a
  * small rtol: at Lambda = 1e-8 it is ~5e-10. */
 /* The round-off level of each flux row i (into f[i], 0 < i < n-1, if f is
- * not NULL); returns their maximum. */
-static double floor_rows(const ehl_solver *s, const double *u, double *f)
+ * not NULL); returns their maximum.  far_field adds, beyond the contact,
+ * the precision the Newton steps leave in p (below): the per-row test
+ * allows it, but not KINSOL's one stopping target for all rows, which
+ * would then stop the contact rows early too. */
+#define FAR_FIELD_FROM 2.0
+static double floor_rows(const ehl_solver *s, const double *u, double *f,
+                         int far_field)
 {
   size_t n = s->n;
   const double *h = s->h, *d = s->delta, *p = u;
-  double eps = DBL_EPSILON, dmax = 0.0, fft, worst = 0.0, prev_dq = 0.0,
-         prev_mag = 0.0, c = fabs(u[n]);
-  for (size_t i = 0; i < n; i++)
+  double eps = DBL_EPSILON, dmax = 0.0, pmax = 0.0, fft, worst = 0.0,
+         prev_dq = 0.0, prev_mag = 0.0, c = fabs(u[n]);
+  for (size_t i = 0; i < n; i++) {
     dmax = fmax(dmax, fabs(d[i]));
+    pmax = fmax(pmax, fabs(p[i]));
+  }
   fft = eps * log2(2.0 * (double)s->nu) * dmax;
 #define B(k) (4 * eps * (s->x2[k] + c + fabs(d[k])) + fft)
   for (size_t i = 0; i + 1 < n; i++) {
@@ -325,10 +332,16 @@ static double floor_rows(const ehl_solver *s, const double *u, double *f)
     ehl_face_h3(s, h, i, &H3, w3);
     /* ... and the difference p_{i+1} - p_i itself, known to 2 eps |p|:
      * over the graded grid's finest cells (1e-8 wide near dry) this is the
-     * larger part */
+     * larger part.  Beyond the contact (|x| > FAR_FIELD_FROM) p ~
+     * Lambda/x^3 lies many decades below max|p|, and the Newton steps,
+     * driven by the contact rows' round-off, fix it only to about eps
+     * max|p|: Lambda = 1e-12 on a 4x longer domain (|x| <= 64), the last
+     * rows stalled at 2e-9 against a floor of 1e-14 */
+    double pe = fabs(p[i]) + fabs(p[i + 1]) +
+                (far_field && fabs(s->x[i]) > FAR_FIELD_FROM ? pmax : 0.0);
     dq = (w3[0] * B(i) + w3[1] * B(i + 1)) *
              fabs(p[i + 1] - p[i]) / s->dxf[i] +
-         H3 * 2 * eps * (fabs(p[i]) + fabs(p[i + 1])) / s->dxf[i] +
+         H3 * 2 * eps * pe / s->dxf[i] +
          s->Lambda * ((i >= 1 ? fabs(a[0]) * B(i - 1) : 0.0) +
                       fabs(a[1]) * B(i) + fabs(a[2]) * B(i + 1));
     mag = fabs(pois) + fabs(cou);
@@ -348,13 +361,13 @@ static double floor_rows(const ehl_solver *s, const double *u, double *f)
 
 double ehl_residual_floor(const ehl_solver *s, const double *u)
 {
-  return floor_rows(s, u, NULL);
+  return floor_rows(s, u, NULL, 0);
 }
 
 double ehl_residual_excess(ehl_solver *s, const double *u, double cap)
 {
   ehl_film(s, u, u[s->n], s->delta, s->h);
-  floor_rows(s, u, s->dtmp);
+  floor_rows(s, u, s->dtmp, 1);
   return residual_rows(s, u, s->dtmp, cap);
 }
 

@@ -569,6 +569,11 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
   } else
   for (int attempt = 0; attempt < 3; attempt++) {
     long it = 0, li = 0;
+    /* KINSOL's test takes the largest row's round-off level for every
+     * row; when it passes and a row with a smaller level does not
+     * (Lambda = 1e-12, n = 593: 1.32e-8 against 1.30e-8), the next
+     * attempt allows a tenth of it */
+    double floor_share = attempt == 0 ? 1.0 : attempt == 1 ? 0.1 : 0.01;
     if (set_scaling(s)) {
       flag = KIN_FIRST_SYSFUNC_ERR;
       break;
@@ -579,8 +584,9 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
      * for 4 useful ones) */
     KINSetFuncNormTol(s->kmem,
                       FNORM_SHARE * s->opt.rtol +
-                          fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
-                               EHL_ROUNDOFF_MAX));
+                          floor_share *
+                              fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
+                                   EHL_ROUNDOFF_MAX));
     flag = KINSol(s->kmem, s->u, KIN_LINESEARCH, s->uscale, s->fscale);
     KINGetNumNonlinSolvIters(s->kmem, &it);
     KINGetNumLinIters(s->kmem, &li);
