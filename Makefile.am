@@ -147,6 +147,7 @@ check_PROGRAMS = \
 	tests/t-stress \
 	tests/t-coupling \
 	tests/t-constants \
+	tests/t-json \
 	tests/fuzz/replay-cli \
 	tests/fuzz/replay-sweep
 tests_t_convolution_SOURCES = tests/t-convolution.c
@@ -171,6 +172,9 @@ tests_t_sweep_SOURCES = tests/t-sweep.c
 tests_t_coupling_SOURCES = tests/t-coupling.c
 # --constants: extrapolation, the zero of c, the back-spin torque bound.
 tests_t_constants_SOURCES = tests/t-constants.c
+# Every JSON mode of the CLI parses, with quotes, backslashes and control
+# characters in the strings it echoes (a strict parser of its own).
+tests_t_json_SOURCES = tests/t-json.c
 # Issue 7 (reliability): bad API input, threads, random stress, and the
 # replay of the CLI parser's fuzzing corpus (no libFuzzer needed).
 tests_t_api_SOURCES = tests/t-api.c
@@ -229,7 +233,7 @@ EXTRA_DIST += tests/cli-lib.sh
 
 clean-local: clean-local-tests
 clean-local-tests:
-	-rm -rf tests/pkgconfig.tmp
+	-rm -rf tests/pkgconfig.tmp tests/json.tmp
 	-rm -f tests/*.vg.log
 
 # ---------------------------------------------------------------- valgrind

@@ -364,8 +364,9 @@ static void print_json(const constant *c, size_t n)
   for (size_t i = 0; i < n; i++) {
     if (!c[i].have)
       continue;
-    printf("%s  \"%s\": {\"value\": %.12g, \"error\": %.3g", first ? "" : ",\n",
-           c[i].name, c[i].e.value, c[i].e.error);
+    printf("%s  ", first ? "" : ",\n");
+    cli_json_string(stdout, c[i].name);
+    printf(": {\"value\": %.12g, \"error\": %.3g", c[i].e.value, c[i].e.error);
     if (c[i].has_closed)
       printf(", \"closed_form\": %.12g", c[i].closed);
     printf(", \"method\": ");

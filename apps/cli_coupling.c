@@ -34,22 +34,6 @@ static const char *substrate_name(ehl_substrate s)
   return s == EHL_THIN ? "thin" : "thick";
 }
 
-static void json_num(FILE *out, const char *key, double v, int comma)
-{
-  if (isfinite(v))
-    fprintf(out, "\"%s\": %.17g%s", key, v, comma ? ", " : "");
-  else
-    fprintf(out, "\"%s\": null%s", key, comma ? ", " : "");
-}
-
-static void json_est(FILE *out, const char *key, ehl_estimate e, int comma)
-{
-  fprintf(out, "\"%s\": {", key);
-  json_num(out, "value", e.value, 1);
-  json_num(out, "error", e.error, 0);
-  fprintf(out, "}%s", comma ? ", " : "");
-}
-
 /* -------------------------------------------------------- sweep file */
 
 #define SWEEP_VERSION 1
@@ -536,10 +520,13 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   sigprocmask(SIG_SETMASK, &old, NULL);
   if (a->curves)
     code = write_curves(a, sf.row, a->sweep_points);
-  else if (a->format == CLI_FORMAT_JSON)
-    printf("{\"sweep\": \"%s\", \"points\": %zu, \"failed\": %d, "
-           "\"resumed_at\": %zu}\n", target, a->sweep_points, failed, start);
-  else
+  else if (a->format == CLI_FORMAT_JSON) {
+    /* target is the user's path: escaped like every JSON string */
+    printf("{");
+    cli_json_text(stdout, "sweep", target, 1);
+    printf("\"points\": %zu, \"failed\": %d, \"resumed_at\": %zu}\n",
+           a->sweep_points, failed, start);
+  } else
     printf("# sweep of %zu Lambda from %g to %g (%s substrate) written to "
            "%s%s; %d failed\n", a->sweep_points, a->sweep_lo, a->sweep_hi,
            substrate_name(o->substrate), target,
@@ -682,62 +669,62 @@ static void print_state_json(const ehl_state *s, const ehl_scales *sc)
 {
   const ehl_result *r = &s->result;
   printf("\n    {");
-  json_num(stdout, "Lambda", s->Lambda.value, 1);
-  json_num(stdout, "Omega", r->Omega.value, 1);
-  json_num(stdout, "lambda", r->lambda.value, 1);
-  json_num(stdout, "D", r->D.value, 1);
-  json_num(stdout, "c", r->c.value, 1);
-  json_num(stdout, "A", r->A.value, 1);
-  json_num(stdout, "B", r->B.value, 1);
-  json_num(stdout, "E", r->E.value, 1);
-  json_num(stdout, "h_min", r->h_min.value, 1);
-  json_num(stdout, "x_h_min", r->x_h_min.value, 1);
-  json_num(stdout, "h0", r->h0.value, 1);
-  json_num(stdout, "p_max", r->p_max.value, 1);
+  cli_json_num(stdout, "Lambda", s->Lambda.value, 1);
+  cli_json_num(stdout, "Omega", r->Omega.value, 1);
+  cli_json_num(stdout, "lambda", r->lambda.value, 1);
+  cli_json_num(stdout, "D", r->D.value, 1);
+  cli_json_num(stdout, "c", r->c.value, 1);
+  cli_json_num(stdout, "A", r->A.value, 1);
+  cli_json_num(stdout, "B", r->B.value, 1);
+  cli_json_num(stdout, "E", r->E.value, 1);
+  cli_json_num(stdout, "h_min", r->h_min.value, 1);
+  cli_json_num(stdout, "x_h_min", r->x_h_min.value, 1);
+  cli_json_num(stdout, "h0", r->h0.value, 1);
+  cli_json_num(stdout, "p_max", r->p_max.value, 1);
   printf("\"error_estimate\": {");
-  json_num(stdout, "Lambda", s->Lambda.error, 1);
-  json_num(stdout, "Omega", r->Omega.error, 1);
-  json_num(stdout, "D", r->D.error, 1);
-  json_num(stdout, "c", r->c.error, 1);
-  json_num(stdout, "A", r->A.error, 1);
-  json_num(stdout, "B", r->B.error, 1);
-  json_num(stdout, "E", r->E.error, 1);
-  json_num(stdout, "h_min", r->h_min.error, 1);
-  json_num(stdout, "x_h_min", r->x_h_min.error, 1);
-  json_num(stdout, "h0", r->h0.error, 1);
-  json_num(stdout, "p_max", r->p_max.error, 0);
+  cli_json_num(stdout, "Lambda", s->Lambda.error, 1);
+  cli_json_num(stdout, "Omega", r->Omega.error, 1);
+  cli_json_num(stdout, "D", r->D.error, 1);
+  cli_json_num(stdout, "c", r->c.error, 1);
+  cli_json_num(stdout, "A", r->A.error, 1);
+  cli_json_num(stdout, "B", r->B.error, 1);
+  cli_json_num(stdout, "E", r->E.error, 1);
+  cli_json_num(stdout, "h_min", r->h_min.error, 1);
+  cli_json_num(stdout, "x_h_min", r->x_h_min.error, 1);
+  cli_json_num(stdout, "h0", r->h0.error, 1);
+  cli_json_num(stdout, "p_max", r->p_max.error, 0);
   printf("}, ");
-  json_num(stdout, "slope", s->slope, 1);
-  printf("\"branch\": \"%s\", \"back_spin\": %s, \"brent_iterations\": %d, "
-         "\"n\": %zu", s->slope > 0 ? "rising" : "falling",
+  cli_json_num(stdout, "slope", s->slope, 1);
+  cli_json_text(stdout, "branch", s->slope > 0 ? "rising" : "falling", 1);
+  printf("\"back_spin\": %s, \"brent_iterations\": %d, \"n\": %zu",
          r->Omega.value < 0 ? "true" : "false", s->iterations, r->n);
   if (sc) {
     printf(", \"si\": {");
-    json_est(stdout, "omega_rad_s",
+    cli_json_est(stdout, "omega_rad_s",
              (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_ROTATION,
                                             r->Omega.value),
                             .error = ehl_units_to_si(sc, EHL_UNIT_ROTATION,
                                             r->Omega.error)}, 1);
-    json_num(stdout, "entrainment_speed_m_s",
+    cli_json_num(stdout, "entrainment_speed_m_s",
              ehl_units_to_si(sc, EHL_UNIT_SPEED, s->Lambda.value), 1);
-    json_est(stdout, "h_min_m",
+    cli_json_est(stdout, "h_min_m",
              (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.value),
                             .error = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h_min.error)},
              1);
-    json_est(stdout, "h0_m",
+    cli_json_est(stdout, "h0_m",
              (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.value),
                             .error = ehl_units_to_si(sc, EHL_UNIT_FILM, r->h0.error)},
              1);
-    json_est(stdout, "indentation_m",
+    cli_json_est(stdout, "indentation_m",
              (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.value),
                             .error = ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.error)},
              1);
-    json_est(stdout, "p_max_Pa",
+    cli_json_est(stdout, "p_max_Pa",
              (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
                                             r->p_max.value),
                             .error = ehl_units_to_si(sc, EHL_UNIT_PRESSURE,
                                             r->p_max.error)}, 1);
-    json_est(stdout, "drag_N_per_m",
+    cli_json_est(stdout, "drag_N_per_m",
              (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.value),
                             .error = ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.error)},
              0);
@@ -812,10 +799,10 @@ int cli_run_sliding(const cli_args *a, const ehl_options *o)
   }
   if (a->format == CLI_FORMAT_JSON) {
     printf("{");
-    json_num(stdout, "lambda_s", lambda_s, 1);
-    json_num(stdout, "T", T, 1);
-    printf("\"version\": \"%s\", \"substrate\": \"%s\", ", ehl_version(),
-           substrate_name(a->substrate));
+    cli_json_num(stdout, "lambda_s", lambda_s, 1);
+    cli_json_num(stdout, "T", T, 1);
+    cli_json_text(stdout, "version", ehl_version(), 1);
+    cli_json_text(stdout, "substrate", substrate_name(a->substrate), 1);
     printf("\"Lambda_range\": [%.17g, %.17g], \"scan_points\": %zu, ",
            so.Lambda_min, so.Lambda_max, st.scan_points);
     printf("\"count\": %zu, \"states\": [", st.count);
@@ -827,33 +814,33 @@ int cli_run_sliding(const cli_args *a, const ehl_options *o)
     printf("%s], ", st.count ? "\n  " : "");
     printf("\"state_below_range\": %s, \"state_above_range\": %s, ",
            st.below ? "true" : "false", st.above ? "true" : "false");
-    json_num(stdout, "lambda_at_Lambda_min", st.lambda_at_min, 1);
-    json_num(stdout, "lambda_at_Lambda_max", st.lambda_at_max, 1);
-    json_num(stdout, "lambda_min_in_range", st.lambda_extremum, 1);
-    json_num(stdout, "lambda_min_in_range_error", st.lambda_extremum_error, 1);
+    cli_json_num(stdout, "lambda_at_Lambda_min", st.lambda_at_min, 1);
+    cli_json_num(stdout, "lambda_at_Lambda_max", st.lambda_at_max, 1);
+    cli_json_num(stdout, "lambda_min_in_range", st.lambda_extremum, 1);
+    cli_json_num(stdout, "lambda_min_in_range_error", st.lambda_extremum_error, 1);
     if (scp) {
       printf("\"si\": {");
-      json_num(stdout, "radius_m", a->radius, 1);
-      json_num(stdout, "load_N_per_m", a->load, 1);
-      json_num(stdout, "shear_modulus_Pa", a->shear_modulus, 1);
-      json_num(stdout, "poisson", a->poisson, 1);
-      json_num(stdout, "viscosity_Pa_s", a->viscosity, 1);
-      json_num(stdout, "speed_m_s", a->speed, 1);
-      json_num(stdout, "torque_N", a->torque_si, 1);
+      cli_json_num(stdout, "radius_m", a->radius, 1);
+      cli_json_num(stdout, "load_N_per_m", a->load, 1);
+      cli_json_num(stdout, "shear_modulus_Pa", a->shear_modulus, 1);
+      cli_json_num(stdout, "poisson", a->poisson, 1);
+      cli_json_num(stdout, "viscosity_Pa_s", a->viscosity, 1);
+      cli_json_num(stdout, "speed_m_s", a->speed, 1);
+      cli_json_num(stdout, "torque_N", a->torque_si, 1);
       if (a->substrate == EHL_THIN)
-        json_num(stdout, "thickness_m", a->thickness, 1);
-      json_num(stdout, "half_width_m", sc.a, 1);
-      json_num(stdout, "p_hertz_Pa", sc.p_max, 1);
-      json_num(stdout, "film_scale_m", sc.film, 1);
-      json_num(stdout, "speed_scale_m_s", sc.speed, 1);
-      json_num(stdout, "torque_scale_N", sc.torque, 1);
-      json_num(stdout, "force_scale_N_per_m", sc.force, 0);
+        cli_json_num(stdout, "thickness_m", a->thickness, 1);
+      cli_json_num(stdout, "half_width_m", sc.a, 1);
+      cli_json_num(stdout, "p_hertz_Pa", sc.p_max, 1);
+      cli_json_num(stdout, "film_scale_m", sc.film, 1);
+      cli_json_num(stdout, "speed_scale_m_s", sc.speed, 1);
+      cli_json_num(stdout, "torque_scale_N", sc.torque, 1);
+      cli_json_num(stdout, "force_scale_N_per_m", sc.force, 0);
       printf("}, ");
     }
     printf("\"converged\": %s, \"message\": ", rc ? "false" : "true");
     cli_json_string(stdout, st.message);
     printf(", ");
-    json_num(stdout, "wall_s", st.wall_s, 0);
+    cli_json_num(stdout, "wall_s", st.wall_s, 0);
     printf("}\n");
   } else {
     printf(CLI_PROGRAM " %s: %s substrate, sliding speed lambda = %.10g, "

@@ -289,6 +289,32 @@ void cli_json_string(FILE *out, const char *s)
   fputc('"', out);
 }
 
+void cli_json_num(FILE *out, const char *key, double v, int comma)
+{
+  cli_json_string(out, key);
+  if (isfinite(v))
+    fprintf(out, ": %.17g%s", v, comma ? ", " : "");
+  else
+    fprintf(out, ": null%s", comma ? ", " : "");
+}
+
+void cli_json_est(FILE *out, const char *key, ehl_estimate e, int comma)
+{
+  cli_json_string(out, key);
+  fputs(": {", out);
+  cli_json_num(out, "value", e.value, 1);
+  cli_json_num(out, "error", e.error, 0);
+  fprintf(out, "}%s", comma ? ", " : "");
+}
+
+void cli_json_text(FILE *out, const char *key, const char *text, int comma)
+{
+  cli_json_string(out, key);
+  fputs(": ", out);
+  cli_json_string(out, text);
+  fputs(comma ? ", " : "", out);
+}
+
 /* An object being written: one key per line at one indentation. */
 typedef struct {
   FILE *out;

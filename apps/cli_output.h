@@ -26,6 +26,17 @@ void cli_print_json(FILE *out, const ehl_result *r, int status);
  * invalid UTF-8 becomes U+FFFD so the output stays valid JSON. */
 void cli_json_string(FILE *out, const char *s);
 
+/** @brief Write "key": v (v with %.17g, or null if not finite), then ", "
+ * if comma: the number form of the one-line JSON modes (--sweep,
+ * --sliding, the studies).  The key is escaped like any string. */
+void cli_json_num(FILE *out, const char *key, double v, int comma);
+
+/** @brief Write "key": {"value": .., "error": ..}, then ", " if comma. */
+void cli_json_est(FILE *out, const char *key, ehl_estimate e, int comma);
+
+/** @brief Write "key": "text" (both escaped), then ", " if comma. */
+void cli_json_text(FILE *out, const char *key, const char *text, int comma);
+
 /** A --profile file being prepared. */
 typedef struct {
   const char *path;        /**< the target, as given (for messages)      */

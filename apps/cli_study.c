@@ -25,14 +25,6 @@
 
 /* ---------------------------------------------------------- helpers */
 
-static void json_num(FILE *out, const char *key, double v, int comma)
-{
-  if (isfinite(v))
-    fprintf(out, "\"%s\": %.17g%s", key, v, comma ? ", " : "");
-  else
-    fprintf(out, "\"%s\": null%s", key, comma ? ", " : "");
-}
-
 static double order_of(double d_prev, double d)
 {
   if (d_prev == 0 || d == 0 || !isfinite(d_prev) || !isfinite(d))
@@ -93,23 +85,25 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     }
   }
   if (a->format == CLI_FORMAT_JSON) {
-    fprintf(out, "{\"study\": \"convergence\", \"substrate\": \"%s\", ",
-            o->substrate == EHL_THICK ? "thick" : "thin");
-    json_num(out, "Lambda", a->Lambda, 1);
-    json_num(out, "T", a->T, 1);
+    fputs("{", out);
+    cli_json_text(out, "study", "convergence", 1);
+    cli_json_text(out, "substrate",
+                  o->substrate == EHL_THICK ? "thick" : "thin", 1);
+    cli_json_num(out, "Lambda", a->Lambda, 1);
+    cli_json_num(out, "T", a->T, 1);
     fprintf(out, "\"rows\": [");
     for (int k = 0; k < ok_rows; k++) {
       const ehl_result *r = &rows[k];
       fprintf(out, "%s\n  {\"n\": %zu, ", k ? "," : "", r->n);
-      json_num(out, "dx", r->dx_min, 1);
+      cli_json_num(out, "dx", r->dx_min, 1);
       for (int q = 0; q < CONV_QUANTITIES; q++)
-        json_num(out, conv_names[q], conv_value(r, q), 1);
-      json_num(out, "h0", r->h0.value, 1);
-      json_num(out, "x_h_min", r->x_h_min.value, 1);
-      json_num(out, "E", r->E.value, 1);
+        cli_json_num(out, conv_names[q], conv_value(r, q), 1);
+      cli_json_num(out, "h0", r->h0.value, 1);
+      cli_json_num(out, "x_h_min", r->x_h_min.value, 1);
+      cli_json_num(out, "E", r->E.value, 1);
       fprintf(out, "\"newton_iterations\": %d, \"krylov_iterations\": %d, ",
               r->newton_iterations, r->krylov_iterations);
-      json_num(out, "wall_s", r->wall_s, 0);
+      cli_json_num(out, "wall_s", r->wall_s, 0);
       fputc('}', out);
     }
     fprintf(out, "\n], ");
@@ -117,7 +111,7 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     for (int q = 0; q < CONV_QUANTITIES; q++) {
       char key[32];
       snprintf(key, sizeof key, q ? "order_%s" : "order", conv_names[q]);
-      json_num(out, key, ok_rows >= 3 ? ord[ok_rows - 1][q] : NAN, 1);
+      cli_json_num(out, key, ok_rows >= 3 ? ord[ok_rows - 1][q] : NAN, 1);
     }
     fprintf(out, "\"converged\": %s, \"message\": ", rc ? "false" : "true");
     cli_json_string(out, rc ? rows[ok_rows < levels ? ok_rows : 0].message : "");
@@ -391,55 +385,57 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
           fit_limit((limit_model)model, k, x, y, &lim[2 * which + model]) == 0;
   }
   if (a->format == CLI_FORMAT_JSON) {
-    fprintf(out, "{\"study\": \"boundary-layer\", \"substrate\": \"%s\", ",
-            o->substrate == EHL_THICK ? "thick" : "thin");
-    json_num(out, "T", a->T, 1);
+    fputs("{", out);
+    cli_json_text(out, "study", "boundary-layer", 1);
+    cli_json_text(out, "substrate",
+                  o->substrate == EHL_THICK ? "thick" : "thin", 1);
+    cli_json_num(out, "T", a->T, 1);
     fprintf(out, "\"rows\": [");
     for (size_t j = 0; j < m; j++) {
       const ehl_result *r = &res[j];
       ehl_estimate C, K;
       paper_prefactors(r, &C, &K);
       fprintf(out, "%s\n  {", j ? "," : "");
-      json_num(out, "Lambda", r->Lambda, 1);
+      cli_json_num(out, "Lambda", r->Lambda, 1);
       fprintf(out, "\"converged\": %s, \"tol_met\": %s, \"n\": %zu, ",
               bl_usable(r, status[j]) ? "true" : "false",
               status[j] == EHL_SUCCESS ? "true" : "false", r->n);
       for (size_t q = 0; q < BL_N; q++) {
         char key[48];
-        json_num(out, bl_quantities[q].name, bl_value(r, q)->value, 1);
+        cli_json_num(out, bl_quantities[q].name, bl_value(r, q)->value, 1);
         snprintf(key, sizeof key, "%s_error", bl_quantities[q].name);
-        json_num(out, key, bl_value(r, q)->error, 1);
+        cli_json_num(out, key, bl_value(r, q)->error, 1);
       }
-      json_num(out, "C_A", C.value, 1);
-      json_num(out, "C_A_error", C.error, 1);
-      json_num(out, "K_B", K.value, 1);
-      json_num(out, "K_B_error", K.error, 1);
-      json_num(out, "wall_s", r->wall_s, 0);
+      cli_json_num(out, "C_A", C.value, 1);
+      cli_json_num(out, "C_A_error", C.error, 1);
+      cli_json_num(out, "K_B", K.value, 1);
+      cli_json_num(out, "K_B_error", K.error, 1);
+      cli_json_num(out, "wall_s", r->wall_s, 0);
       fputc('}', out);
     }
     fprintf(out, "\n], \"fits\": [");
     for (size_t q = 0; q < BL_N; q++) {
-      fprintf(out, "%s\n  {\"quantity\": \"%s\", ", q ? "," : "",
-              bl_quantities[q].name);
-      json_num(out, "exponent", fit_ok[q] ? fits[q].exponent : NAN, 1);
-      json_num(out, "exponent_ci", fit_ok[q] ? fits[q].exponent_ci : NAN, 1);
-      json_num(out, "prefactor", fit_ok[q] ? fits[q].prefactor : NAN, 1);
-      json_num(out, "prefactor_ci", fit_ok[q] ? fits[q].prefactor_ci : NAN, 1);
-      json_num(out, "theory_exponent", bl_theory(o, q), 1);
+      fprintf(out, "%s\n  {", q ? "," : "");
+      cli_json_text(out, "quantity", bl_quantities[q].name, 1);
+      cli_json_num(out, "exponent", fit_ok[q] ? fits[q].exponent : NAN, 1);
+      cli_json_num(out, "exponent_ci", fit_ok[q] ? fits[q].exponent_ci : NAN, 1);
+      cli_json_num(out, "prefactor", fit_ok[q] ? fits[q].prefactor : NAN, 1);
+      cli_json_num(out, "prefactor_ci", fit_ok[q] ? fits[q].prefactor_ci : NAN, 1);
+      cli_json_num(out, "theory_exponent", bl_theory(o, q), 1);
       fprintf(out, "\"points\": %zu}", fit_ok[q] ? fits[q].points : 0);
     }
     fprintf(out, "\n], \"prefactor_limits\": [");
     for (int i = 0; i < 4; i++) {
       const limit_fit *f = &lim[i];
-      fprintf(out, "%s\n  {\"quantity\": \"%s\", \"form\": \"%s\", ",
-              i ? "," : "", i >= 2 ? "K_B" : "C_A",
-              limit_form((limit_model)(i % 2)));
-      json_num(out, "limit", lim_ok[i] ? f->coef[0] : NAN, 1);
-      json_num(out, "limit_ci", lim_ok[i] ? f->ci[0] : NAN, 1);
-      json_num(out, i % 2 ? "qL" : "q1", lim_ok[i] ? f->coef[1] : NAN, 1);
-      json_num(out, i % 2 ? "qL_ci" : "q1_ci", lim_ok[i] ? f->ci[1] : NAN, 1);
-      json_num(out, i % 2 ? "q1" : "q2", lim_ok[i] ? f->coef[2] : NAN, 1);
-      json_num(out, "max_residual", lim_ok[i] ? f->max_residual : NAN, 0);
+      fprintf(out, "%s\n  {", i ? "," : "");
+      cli_json_text(out, "quantity", i >= 2 ? "K_B" : "C_A", 1);
+      cli_json_text(out, "form", limit_form((limit_model)(i % 2)), 1);
+      cli_json_num(out, "limit", lim_ok[i] ? f->coef[0] : NAN, 1);
+      cli_json_num(out, "limit_ci", lim_ok[i] ? f->ci[0] : NAN, 1);
+      cli_json_num(out, i % 2 ? "qL" : "q1", lim_ok[i] ? f->coef[1] : NAN, 1);
+      cli_json_num(out, i % 2 ? "qL_ci" : "q1_ci", lim_ok[i] ? f->ci[1] : NAN, 1);
+      cli_json_num(out, i % 2 ? "q1" : "q2", lim_ok[i] ? f->coef[2] : NAN, 1);
+      cli_json_num(out, "max_residual", lim_ok[i] ? f->max_residual : NAN, 0);
       fputc('}', out);
     }
     fprintf(out, "\n], \"converged\": %s}\n", failed ? "false" : "true");
