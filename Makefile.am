@@ -22,7 +22,7 @@ EHL_DEPS_LIBS = $(SUNDIALS_LIBS) $(LAPACKE_LIBS) $(BLAS_LIBS) $(GSL_LIBS) \
 LDADD = lib/libehl.la $(EHL_DEPS_LIBS)
 
 CLEANFILES =
-EXTRA_DIST = README.md bootstrap .ci/run .ci/deps
+EXTRA_DIST = README.md bootstrap .ci/run .ci/deps lib/README
 
 # ---------------------------------------------------------------- library
 
@@ -30,6 +30,7 @@ lib_LTLIBRARIES = lib/libehl.la
 lib_libehl_la_SOURCES = \
 	lib/status.c \
 	lib/influence.c \
+	lib/model.c \
 	lib/convolution.c \
 	lib/reynolds.c \
 	lib/grid.c \
@@ -44,7 +45,7 @@ lib_libehl_la_SOURCES = \
 	lib/units.c \
 	lib/coupling.c \
 	lib/constants.c
-noinst_HEADERS = lib/kernel.h lib/solver_impl.h lib/jacobian.h tests/tap.h
+noinst_HEADERS = lib/kernel.h lib/model.h lib/solver_impl.h lib/jacobian.h tests/tap.h
 lib_libehl_la_LIBADD = $(EHL_DEPS_LIBS)
 # -version-info: see the table and the update rule in configure.ac.
 lib_libehl_la_LDFLAGS = -version-info $(EHL_LT_VERSION) -no-undefined $(EHL_LIB_LDFLAGS)

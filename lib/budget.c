@@ -54,7 +54,7 @@
 
 int ehl_tail_refine(const ehl_solver *s)
 {
-  int r = (int)((s->thick ? TAIL_RESOLUTION : TAIL_RESOLUTION_THIN) /
+  int r = (int)((s->kernel ? TAIL_RESOLUTION : TAIL_RESOLUTION_THIN) /
                  (s->n - 1));
   return r < 4 ? 4 : r;
 }
@@ -65,7 +65,8 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
   size_t N = s->n - 1;
   ehl_grid_spec g = {s->grid_Lambda,
                      ehl_horizontal_length(s->opt.substrate, s->grid_Lambda),
-                     !s->thick, s->x_min, s->x_max, N, N, 0, 0, 0, 0};
+                     s->opt.substrate == EHL_THIN, s->x_min, s->x_max, N, N,
+                     0, 0, 0, 0};
   int rc;
   if (!s->graded)
     return EHL_EINVAL;
@@ -78,7 +79,7 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
   o->x_max = s->x_max;
   if (o->n > o->max_n)
     o->max_n = o->n;
-  return s->thick && o->n > EHL_GRADED_MAX_N ? EHL_EINVAL : EHL_SUCCESS;
+  return s->kernel && o->n > EHL_GRADED_MAX_N ? EHL_EINVAL : EHL_SUCCESS;
 }
 
 /* GMRES (SUNDIALS SPGMR) on J d = -F at the state, right-preconditioned

@@ -29,20 +29,15 @@
 void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
 {
   size_t n = s->n;
-  int thick = s->opt.substrate == EHL_THICK;
+  const ehl_model *m = s->model;
   if (Lambda <= GUESS_SWITCH) {
     /* dry contact + flat film: h = film inside |x| < 1 (sec. 4) */
-    double film = thick ? 0.7 * pow(Lambda, 0.6) : 0.7 * sqrt(Lambda);
-    double c_dry = thick ? 0.5 + M_LN2 : 1.0;
-    for (size_t i = 0; i < n; i++) {
-      double x = s->x[i], q = 1 - x * x;
-      u[i] = q > 0 ? (thick ? sqrt(q) : q) : 0.0;
-    }
-    u[n] = c_dry - film;
+    for (size_t i = 0; i < n; i++)
+      u[i] = m->dry_pressure(s->x[i]);
+    u[n] = m->c_dry - m->dry_film(Lambda);
   } else {
     /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c */
-    double h0 = thick ? pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3)
-                      : pow(M_PI / 128, 2.0 / 7) * pow(Lambda, 4.0 / 7);
+    double h0 = m->rigid_h0(Lambda);
     for (size_t i = 0; i < n; i++) {
       double x = s->x[i], d = h0 + x * x;
       u[i] = -(Lambda / 3) * x / (d * d);
@@ -92,7 +87,7 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
     if (!(rhs[i] > 0))
       return; /* no positive film to aim at: keep the interpolant */
   }
-  if (!s->thick) {
+  if (!s->kernel) {
     /* (W) is local: the pressure that gives the aimed film, node by node
      * (c stays; the load row is Newton's to correct) */
     for (size_t i = 1; i + 1 < n; i++)
@@ -172,7 +167,7 @@ int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src)
   gsl_interp_free(interp);
   gsl_interp_accel_free(acc);
   s->sol_Lambda = s->Lambda = src->sol_Lambda; /* film_guess's Lambda */
-  if (s->graded && src->graded && (!s->thick || (s->pc.dense && s->kmat)))
+  if (s->graded && src->graded && (!s->kernel || (s->pc.dense && s->kmat)))
     film_guess(s, src, u);
   s->have_solution = 1;
   s->have_prev = 0;

@@ -26,6 +26,7 @@
 #include <gsl/gsl_roots.h>
 
 #include "ehl.h"
+#include "model.h"
 
 static double now_s(void)
 {
@@ -36,7 +37,8 @@ static double now_s(void)
 
 double ehl_torque_factor(ehl_substrate substrate)
 {
-  return substrate == EHL_THIN ? 16.0 : 6 * M_PI;
+  const ehl_model *m = ehl_model_of(substrate);
+  return m ? m->k_T : NAN;
 }
 
 double ehl_sliding_speed(ehl_substrate substrate, double Lambda, double A,
@@ -315,9 +317,8 @@ static int solve_root(const ehl_options *o, const ehl_sliding_options *so,
   st->result.lambda.value = lambda_s;
   st->result.lambda.error = 0;
   st->result.D.value =
-      (o->substrate == EHL_THIN ? 0.75 : 2 / M_PI) * st->result.E.value + T;
-  st->result.D.error =
-      (o->substrate == EHL_THIN ? 0.75 : 2 / M_PI) * st->result.E.error;
+      ehl_model_of(o->substrate)->k_E * st->result.E.value + T;
+  st->result.D.error = ehl_model_of(o->substrate)->k_E * st->result.E.error;
   gsl_root_fsolver_free(rs);
   ehl_solver_free(f.s);
   return EHL_SUCCESS;

@@ -28,7 +28,7 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
   size_t n = s->n, N = n + 1;
   const double *h = s->hj;
   double pL, pR, dL, dR;
-  int thick = s->thick;
+  int kernel = s->kernel;
 
   ehl_film(s, u, u[n], s->deltaj, s->hj);
   s->hj_valid = 0; /* KINSOL's cached point is not this one */
@@ -46,7 +46,7 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
     for (int k = (i < 2); k < 4; k++) {
       size_t m = i - 2 + k;
       row[n] -= Fh[k]; /* dh/dc = -1 */
-      if (!thick) {
+      if (!kernel) {
         row[m] += Fh[k]; /* dh/dp = +I (W) */
         continue;
       }
@@ -116,7 +116,7 @@ static double film_step(ehl_solver *s, const double *d, double *dh)
 {
   size_t n = s->n;
   double t = 1.0;
-  if (s->thick)
+  if (s->kernel)
     ehl_deflection(s, d, dh);
   else
     for (size_t i = 0; i < n; i++)

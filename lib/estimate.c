@@ -27,9 +27,9 @@ static double now_s(void)
 
 void ehl_apply_torque(ehl_result *r, double T)
 {
-  int thick = r->substrate == EHL_THICK;
+  const ehl_model *m = ehl_model_of(r->substrate);
   double L = r->Lambda, A = r->A.value, B = r->B.value;
-  double kT = thick ? 6 * M_PI : 16.0, kE = thick ? 2 / M_PI : 0.75;
+  double kT = m ? m->k_T : NAN, kE = m ? m->k_E : NAN;
   double dA = fabs(-1.5 * L / B), dB = fabs(0.5 * L * (3 * A - kT * T) / (B * B));
   r->T = T;
   r->Omega.value = 0.5 * L * (1 - (3 * A - kT * T) / B);
@@ -231,7 +231,7 @@ size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
     return 0;
   if (o.grid == EHL_GRID_GRADED)
     return graded_start(&o, Lambda) / 4; /* as many nodes in every layer */
-  width = fmin(1.0, pow(Lambda, o.substrate == EHL_THICK ? 0.4 : 0.5));
+  width = fmin(1.0, pow(Lambda, ehl_model_of(o.substrate)->layer_exponent));
   coarse = 2 * ehl_domain_halfwidth(&o, Lambda) / (width / 8);
   n = o.substrate == EHL_THICK ? 512 : 256;
   while (n < coarse && n < ((size_t)1 << 24))

@@ -26,11 +26,11 @@
 #include "jacobian.h"
 #include "solver_impl.h"
 
-int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick,
+int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int kernel,
                       int dense)
 {
   memset(pc, 0, sizeof *pc);
-  if (dense && thick) {
+  if (dense && kernel) {
     pc->dense = 1;
     pc->a = malloc((n + 1) * (n + 1) * sizeof(double));
     pc->ipiv = calloc(n + 1, sizeof(int));
@@ -40,7 +40,7 @@ int ehl_precond_alloc(ehl_precond *pc, size_t n, int band, int thick,
     }
     return EHL_SUCCESS;
   }
-  if (!thick)
+  if (!kernel)
     band = 0;
   pc->kl = 2 + band;
   pc->ku = 1 + band;
@@ -139,7 +139,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   size_t n = s->n;
   const double *p = u;
   double Lam = s->Lambda;
-  int band = pc->ku - 1, thick = s->thick;
+  int band = pc->ku - 1, kernel = s->kernel;
   lapack_int info;
 
   if (pc->dense)
@@ -149,7 +149,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
     s->hj_valid = 1;
   }
   const double *h = s->hj;
-  if (thick && s->iu && !pc->kband) {
+  if (kernel && s->iu && !pc->kband) {
     /* the clustered grid's near-field coefficients depend on the grid
      * alone: computed once (each is a sum over a hat's uniform points) */
     size_t w = 2 * (size_t)band + 1;
@@ -177,7 +177,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   for (size_t i = 1; i + 1 < n; i++) {
     double Fp[3], Fh[4];
     ehl_row_derivatives(s, p, h, i, Fp, Fh);
-    if (thick)
+    if (kernel)
       ehl_coarse_store_row(s, i, Fp, Fh);
     add_entry(pc, n, (long)i, (long)i + 1, Fp[2]);
     add_entry(pc, n, (long)i, (long)i - 1, Fp[0]);
@@ -187,7 +187,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
       if (Fh[k] == 0.0 || m < 0)
         continue;
       s->pc.col_c[i] -= Fh[k]; /* dh/dc = -1 */
-      if (!thick) {
+      if (!kernel) {
         add_entry(pc, n, (long)i, m, Fh[k]); /* dh/dp = +1 (W) */
         continue;
       }
@@ -218,7 +218,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   pc->schur = load_row(s, pc->col_c);
   pc->factored = info == 0 && pc->schur != 0 && isfinite(pc->schur);
   s->pc_setups++;
-  if (pc->factored && thick && ehl_coarse_setup(s))
+  if (pc->factored && kernel && ehl_coarse_setup(s))
     pc->factored = 0;
   return pc->factored ? 0 : 1;
 }

@@ -125,7 +125,7 @@ void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
                            double *p_left, double *p_right, double *dleft_dc,
                            double *dright_dc)
 {
-  double kappa = s->thick ? 1.0 : 0.0, dl = 0.0, dr = 0.0;
+  double kappa = s->model->far_log, dl = 0.0, dr = 0.0;
   double XL = -s->x_min, XR = s->x_max;
   if (!s->opt.farfield) {
     *p_left = *p_right = 0.0;
@@ -165,15 +165,10 @@ void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
               double *h)
 {
   size_t n = s->n;
-  if (s->thick) {
-    ehl_deflection(s, p, delta);
-    if (s->opt.farfield)
-      for (size_t i = 0; i < n; i++)
-        delta[i] += s->Lambda * s->tail_shape[i];
-  } else {
+  s->model->deflect(s, p, delta); /* (E) or (W) */
+  if (s->model->nonlocal && s->opt.farfield) /* the tails beyond the ends */
     for (size_t i = 0; i < n; i++)
-      delta[i] = -p[i]; /* Winkler: deflection equals pressure (W) */
-  }
+      delta[i] += s->Lambda * s->tail_shape[i];
   for (size_t i = 0; i < n; i++)
     h[i] = s->x2[i] - c - delta[i];
 }
@@ -228,15 +223,10 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
     ehl_film(s, p, u[n], s->deltaj, s->hj);
     s->hj_valid = 1;
   }
-  /* dh = -dc - d(delta) */
-  if (s->thick) {
-    ehl_deflection(s, v, s->dtmp);
-    for (size_t i = 0; i < n; i++)
-      dh[i] = -v[n] - s->dtmp[i];
-  } else {
-    for (size_t i = 0; i < n; i++)
-      dh[i] = -v[n] + v[i];
-  }
+  /* dh = -dc - d(delta), the deflection being linear in p */
+  s->model->deflect(s, v, s->dtmp);
+  for (size_t i = 0; i < n; i++)
+    dh[i] = -v[n] - s->dtmp[i];
   {
     double pL, pR, dL, dR;
     ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, &dL, &dR);
@@ -442,7 +432,7 @@ static void far_tails(const ehl_solver *s, double c, double hs, double X,
                       double p_X, int right, double *A, double *B, double *E,
                       gsl_integration_workspace *w)
 {
-  tail_params t = {c, s->thick ? 1.0 : 0.0, hs, 0};
+  tail_params t = {c, s->model->far_log, hs, 0};
   gsl_function f = {tail_integrand, &t};
   double val[3], err, Lam = s->Lambda;
   for (t.what = 0; t.what < 3; t.what++)
@@ -603,7 +593,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->B.value = B;
   res->E.value = E;
   res->h_min.value = parabola_vertex(x, h, imin, &res->x_h_min.value);
-  if (s->graded && s->thick)
+  if (s->graded && s->kernel)
     res->h_min.value = film_minimum(s, p, u[n], imin, &res->x_h_min.value);
   else if (s->graded)
     res->h_min.value = thin_film_minimum(s, p, u[n], imin, &res->x_h_min.value);
@@ -611,7 +601,8 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->h0.value = interp_at(s, h, 0.0);
   /* the thin film falls monotonically across the contact: no outlet
    * constriction, and its minimum does not converge with n */
-  res->outlet_offset.value = s->thick ? res->x_h_min.value - 1.0 : NAN;
+  res->outlet_offset.value =
+      s->model->outlet_constriction ? res->x_h_min.value - 1.0 : NAN;
   res->inlet_width.value = inlet_width(s, p);
   res->load_error =
       fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;

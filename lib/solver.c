@@ -91,9 +91,8 @@ static void kin_errhandler(int error_code, const char *module,
  * Lambda ~ 10, where the length is 1 anyway). */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda)
 {
-  double c = sub == EHL_THICK ? pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3)
-                              : pow(M_PI / 128, 2.0 / 7) * pow(Lambda, 4.0 / 7);
-  return fmax(1.0, sqrt(c));
+  const ehl_model *m = ehl_model_of(sub);
+  return m ? fmax(1.0, sqrt(m->rigid_h0(Lambda))) : 1.0;
 }
 
 double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
@@ -218,7 +217,7 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
 {
   ehl_options o;
   ehl_solver *s = NULL;
-  int rc = EHL_SUCCESS, thick, retval, dense_pc = 0;
+  int rc = EHL_SUCCESS, kernel, retval, dense_pc = 0;
   size_t n;
 
   if (!out)
@@ -246,8 +245,9 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
   if (!s)
     return EHL_ENOMEM;
   s->opt = o;
-  thick = o.substrate == EHL_THICK;
-  s->load = thick ? M_PI / 2 : 4.0 / 3;
+  s->model = ehl_model_of(o.substrate);
+  kernel = s->model->nonlocal;
+  s->load = s->model->load;
   if (o.x_min == 0 && o.x_max == 0) {
     double X = ehl_domain_halfwidth(&o, Lambda_hint);
     s->x_min = -X;
@@ -257,27 +257,27 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
     s->x_max = o.x_max;
   }
   s->Lambda = s->grid_Lambda = Lambda_hint;
-  s->thick = thick;
+  s->kernel = kernel;
   if (o.grid == EHL_GRID_GRADED) {
     /* n intervals, n + 1 nodes of the smooth map of graded.c; the
      * deflection is the dense product with the exact hat coefficients */
     s->graded = 1;
     n = s->n = s->nu = o.n + 1;
     s->dx = 0.0; /* set below: the finest spacing */
-    dense_pc = thick;
+    dense_pc = kernel;
   } else if (o.grid == EHL_GRID_CLUSTERED) {
     /* nodes on a uniform grid of n intervals (grid.c) */
     s->nu = o.n + 1;
     s->dx = (s->x_max - s->x_min) / (double)o.n;
     ehl_grid_spec g = {Lambda_hint,
                        ehl_horizontal_length(o.substrate, Lambda_hint),
-                       !thick,
+                       o.substrate == EHL_THIN,
                        s->x_min,
                        s->x_max,
                        o.n,
                        o.grid_ref_n ? o.grid_ref_n : o.n / 4,
                        0, 0, 0, 0};
-    if (thick && o.precond_band >= 0 && Lambda_hint < 0.5) {
+    if (kernel && o.precond_band >= 0 && Lambda_hint < 0.5) {
       /* A coarse contact, with the whole Jacobian as preconditioner, when
        * even the finest grid these options allow (max_n, or n) keeps at
        * most DENSE_PC_NODES nodes so, and saves nodes on it: every grid of
@@ -323,7 +323,7 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
   if (s->graded) {
     ehl_grid_spec g = {Lambda_hint,
                        ehl_horizontal_length(o.substrate, Lambda_hint),
-                       !thick, s->x_min, s->x_max, o.n, o.n, 0, 0, 0, 0};
+                       o.substrate == EHL_THIN, s->x_min, s->x_max, o.n, o.n, 0, 0, 0, 0};
     if (nodes) /* a domain's extension (budget.c): its ends are the map's */
       g = *nodes;
     CHECK(ehl_graded_intervals(&g) == o.n, EHL_EINVAL,
@@ -353,7 +353,7 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
   for (size_t i = 0; i < n; i++)
     s->wcell[i] = 0.5 * ((i > 0 ? s->dxf[i - 1] : 0.0) + s->dxf[i]);
   s->wload = s->wcell;
-  if (s->graded && !thick && (n - 1) % 2 == 0) {
+  if (s->graded && !kernel && (n - 1) % 2 == 0) {
     /* The thin coating's c is the load balance of a parabolic contact
      * pressure, 1 - c ~ Lambda^(1/2): the trapezoid rule's dx^2 p''/12
      * over the contact is larger than that near dry (Lambda = 1e-12,
@@ -375,7 +375,7 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
       s->wcell[i] = s->dx;
   ehl_tail_shape(n, s->x, s->x_min, s->x_max, s->tail_shape);
 
-  if (thick && !s->graded) {
+  if (kernel && !s->graded) {
     rc = ehl_conv_create(s->nu, s->dx, o.fftw_flags, &s->conv);
     CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", s->nu);
     s->K = ehl_conv_coefficients(s->conv);
@@ -398,9 +398,9 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
     }
   }
   rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
-                         thick, dense_pc);
+                         kernel, dense_pc);
   CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the preconditioner");
-  if (thick && !dense_pc && o.precond_band >= 0 && o.precond_coarse != 0 &&
+  if (kernel && !dense_pc && o.precond_band >= 0 && o.precond_coarse != 0 &&
       !(o.precond_coarse < 0 && s->iu)) {
     /* the hats span the contact and a quarter beyond (coarse.c) */
     double X = 1.25 * ehl_horizontal_length(o.substrate, Lambda_hint);
@@ -430,14 +430,14 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
   retval = KINInit(s->kmem, kin_func, s->u);
   retval |= KINSetUserData(s->kmem, s);
   retval |= KINSetErrHandlerFn(s->kmem, kin_errhandler, s);
-  s->ls = SUNLinSol_SPGMR(s->u, o.precond_band >= 0 || !thick ? SUN_PREC_RIGHT
+  s->ls = SUNLinSol_SPGMR(s->u, o.precond_band >= 0 || !kernel ? SUN_PREC_RIGHT
                                                              : SUN_PREC_NONE,
                           o.krylov_dim, s->ctx);
   CHECK(s->ls, EHL_EEXTERNAL, "SUNLinSol_SPGMR failed");
   retval |= KINSetLinearSolver(s->kmem, s->ls, NULL);
   if (o.exact_jv)
     retval |= KINSetJacTimesVecFn(s->kmem, kin_jtimes);
-  if (o.precond_band >= 0 || !thick)
+  if (o.precond_band >= 0 || !kernel)
     retval |= KINSetPreconditioner(s->kmem, kin_psetup, kin_psolve);
   s->pc_reuse = dense_pc && n >= DENSE_PC_REUSE_NODES ? DENSE_PC_REUSE : 1;
   retval |= KINSetMaxSetupCalls(s->kmem, s->pc_reuse);
@@ -619,7 +619,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     s->coarse.off = 0;
     KINSetMaxSetupCalls(s->kmem, s->pc_reuse);
   }
-  if (!ok && s->opt.method != EHL_DENSE && s->graded && s->thick &&
+  if (!ok && s->opt.method != EHL_DENSE && s->graded && s->kernel &&
       s->n <= DENSE_FALLBACK_NODES && !s->budget_hit && flag != 0) {
     /* Near dry a Newton step can thin the film below zero many times over
      * (c moves by more than the film), and KINSOL's line search gives up

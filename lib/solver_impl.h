@@ -12,6 +12,7 @@
 
 #include "ehl.h"
 #include "kernel.h"
+#include "model.h"
 
 /* The banded preconditioner of precond.c. */
 typedef struct {
@@ -72,7 +73,9 @@ struct ehl_solver {
   int hj_valid;
   double *source;      /* manufactured source of (R), NULL normally   */
 
-  int thick;           /* half-space (E); 0: Winkler coating (W)       */
+  const ehl_model *model; /* the substrate's constants and operations */
+  int kernel;          /* model->nonlocal: the deflection is a kernel over
+                        * the grid (dense or FFT); 0: local, banded     */
   int graded;          /* EHL_GRID_GRADED: nodes of graded.c, no FFT   */
   double grid_Lambda;  /* the Lambda the nodes were placed for         */
   ehl_conv *conv;      /* FFT convolution: uniform and clustered thick */

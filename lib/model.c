@@ -1,0 +1,100 @@
+/* model.c -- the two substrates as tables of model.h: the half-space
+ * (thick, eq. E) and the thin Winkler coating (thin, eq. W).  Their
+ * constants were written out at each place that used them; they live here
+ * alone now. */
+#include <math.h>
+
+#include "model.h"
+#include "solver_impl.h"
+
+static double hertz_pressure(double x)
+{
+  double q = 1 - x * x;
+  return q > 0 ? sqrt(q) : 0.0;
+}
+
+static double parabolic_pressure(double x)
+{
+  double q = 1 - x * x;
+  return q > 0 ? q : 0.0;
+}
+
+/* the near-dry film, h ~ Lambda^(3/5) (thick) or Lambda^(1/2) (thin), with
+ * the prefactor of the continuation's first guess */
+static double thick_dry_film(double Lambda)
+{
+  return 0.7 * pow(Lambda, 0.6);
+}
+
+static double thin_dry_film(double Lambda)
+{
+  return 0.7 * sqrt(Lambda);
+}
+
+/* h0 of the rigid cylinder over the deformable substrate at large Lambda
+ * (the model manual, large-Lambda limits) */
+static double thick_rigid_h0(double Lambda)
+{
+  return pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3);
+}
+
+static double thin_rigid_h0(double Lambda)
+{
+  return pow(M_PI / 128, 2.0 / 7) * pow(Lambda, 4.0 / 7);
+}
+
+/* (E): delta = K p, by the cheapest exact product of grid.c */
+static void kernel_deflect(struct ehl_solver *s, const double *p,
+                           double *delta)
+{
+  ehl_deflection(s, p, delta);
+}
+
+/* (W): the coating yields by the pressure itself */
+static void winkler_deflect(struct ehl_solver *s, const double *p,
+                            double *delta)
+{
+  for (size_t i = 0; i < s->n; i++)
+    delta[i] = -p[i];
+}
+
+static const ehl_model half_space = {
+    .substrate = EHL_THICK,
+    .name = "thick",
+    .load = M_PI / 2,
+    .k_T = 6 * M_PI,
+    .k_E = 2 / M_PI,
+    .c_dry = 0.5 + M_LN2,
+    .dry_pressure = hertz_pressure,
+    .dry_film = thick_dry_film,
+    .layer_exponent = 0.4,
+    .rigid_h0 = thick_rigid_h0,
+    .far_log = 1.0,
+    .outlet_constriction = 1,
+    .nonlocal = 1,
+    .deflect = kernel_deflect,
+};
+
+static const ehl_model winkler_coating = {
+    .substrate = EHL_THIN,
+    .name = "thin",
+    .load = 4.0 / 3,
+    .k_T = 16.0,
+    .k_E = 0.75,
+    .c_dry = 1.0,
+    .dry_pressure = parabolic_pressure,
+    .dry_film = thin_dry_film,
+    .layer_exponent = 0.5,
+    .rigid_h0 = thin_rigid_h0,
+    .far_log = 0.0,
+    .outlet_constriction = 0,
+    .nonlocal = 0,
+    .deflect = winkler_deflect,
+};
+
+const ehl_model *ehl_model_of(ehl_substrate sub)
+{
+  return sub == EHL_THICK ? &half_space
+         : sub == EHL_THIN ? &winkler_coating
+                           : NULL;
+}

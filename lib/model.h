@@ -1,0 +1,49 @@
+/* model.h -- the substrate model interface: everything a substrate adds
+ * to the equations, as one table of constants and operations.  The solver
+ * and the drivers ask the table; a new substrate is a new table.
+ *
+ *   (E) thick: h = x^2 - c - delta,  delta = K p  (the half-space kernel)
+ *   (W) thin:  h = x^2 - c + p       (the Winkler coating)
+ *
+ * The tables are in model.c; ehl_model_of() finds one. */
+#ifndef EHL_MODEL_H
+#define EHL_MODEL_H
+
+#include "ehl.h"
+
+struct ehl_solver;
+
+typedef struct ehl_model {
+  ehl_substrate substrate;
+  const char *name;
+  /* (L): Int p dx = load */
+  double load;
+  /* the torque balance: Omega = (Lambda/2) (1 - (3 A - k_T T) / B), and
+   * the horizontal force D = k_E E + T */
+  double k_T, k_E;
+  /* the dry contact: c_dry, and the pressure profile's shape in |x| < 1 */
+  double c_dry;
+  double (*dry_pressure)(double x);
+  /* near dry: the film inside the contact (a first guess), and the edge
+   * layers' width Lambda^layer_exponent */
+  double (*dry_film)(double Lambda);
+  double layer_exponent;
+  /* the rigid (large-Lambda) law of the film h0 = -c */
+  double (*rigid_h0)(double Lambda);
+  /* the far field: h = x^2 - c - far_log ln|x| beyond the domain */
+  double far_log;
+  /* 1: the film has its constriction at the outlet edge (outlet_offset =
+   * x_h_min - 1); 0: it falls monotonically across the contact */
+  int outlet_constriction;
+  /* 1: the deflection is a kernel over the whole grid (dense or FFT);
+   * 0: it is local, delta = -p, and every Jacobian is banded */
+  int nonlocal;
+  /* the deflection of pressure p, without the far tails' share, and its
+   * action on a direction v (the same linear map for both substrates) */
+  void (*deflect)(struct ehl_solver *s, const double *p, double *delta);
+} ehl_model;
+
+/** The table of substrate sub, or NULL if there is none. */
+const ehl_model *ehl_model_of(ehl_substrate sub);
+
+#endif /* EHL_MODEL_H */
