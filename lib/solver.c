@@ -40,7 +40,7 @@ static int kin_func(N_Vector u, N_Vector F, void *data)
   return ehl_residual(data, N_VGetArrayPointer(u), N_VGetArrayPointer(F));
 }
 
-static int kin_jtimes(N_Vector v, N_Vector Jv, N_Vector u, booleantype *new_u,
+static int kin_jtimes(N_Vector v, N_Vector Jv, N_Vector u, sunbooleantype *new_u,
                       void *data)
 {
   ehl_solver *s = data;
@@ -75,6 +75,21 @@ static int kin_psolve(N_Vector u, N_Vector uscale, N_Vector fval,
   return ehl_precond_solve(data, N_VGetArrayPointer(u), N_VGetArrayPointer(v));
 }
 
+#if SUNDIALS_VERSION_MAJOR >= 7
+/* SUNDIALS 7 reports every error through the context's handler stack
+ * (KINSetErrHandlerFn is gone); ours replaces the default logger's */
+static void kin_errhandler(int line, const char *function, const char *file,
+                           const char *msg, SUNErrCode error_code, void *data,
+                           SUNContext ctx)
+{
+  ehl_solver *s = data;
+  (void)line;
+  (void)file;
+  (void)ctx;
+  if (error_code < 0)
+    snprintf(s->errmsg, sizeof s->errmsg, "KINSOL %s: %s", function, msg);
+}
+#else
 static void kin_errhandler(int error_code, const char *module,
                            const char *function, char *msg, void *data)
 {
@@ -83,6 +98,7 @@ static void kin_errhandler(int error_code, const char *module,
   if (error_code < 0)
     snprintf(s->errmsg, sizeof s->errmsg, "KINSOL %s: %s", function, msg);
 }
+#endif
 
 /* ---- domain ------------------------------------------------------------- */
 
@@ -429,7 +445,12 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
   CHECK(s->kmem, EHL_EEXTERNAL, "KINCreate failed");
   retval = KINInit(s->kmem, kin_func, s->u);
   retval |= KINSetUserData(s->kmem, s);
+#if SUNDIALS_VERSION_MAJOR >= 7
+  retval |= SUNContext_ClearErrHandlers(s->ctx);
+  retval |= SUNContext_PushErrHandler(s->ctx, kin_errhandler, s);
+#else
   retval |= KINSetErrHandlerFn(s->kmem, kin_errhandler, s);
+#endif
   s->ls = SUNLinSol_SPGMR(s->u, o.precond_band >= 0 || !kernel ? SUN_PREC_RIGHT
                                                              : SUN_PREC_NONE,
                           o.krylov_dim, s->ctx);
