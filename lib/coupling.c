@@ -316,9 +316,11 @@ static int solve_root(const ehl_options *o, const ehl_sliding_options *so,
   st->result.Omega.error = sigma;
   st->result.lambda.value = lambda_s;
   st->result.lambda.error = 0;
-  st->result.D.value =
-      ehl_model_of(o->substrate)->k_E * st->result.E.value + T;
-  st->result.D.error = ehl_model_of(o->substrate)->k_E * st->result.E.error;
+  {
+    double kE = ehl_model_of(o->substrate)->k_E;
+    st->result.D.value = kE * st->result.E.value + T;
+    st->result.D.error = kE * st->result.E.error;
+  }
   gsl_root_fsolver_free(rs);
   ehl_solver_free(f.s);
   return EHL_SUCCESS;

@@ -116,11 +116,7 @@ static double film_step(ehl_solver *s, const double *d, double *dh)
 {
   size_t n = s->n;
   double t = 1.0;
-  if (s->kernel)
-    ehl_deflection(s, d, dh);
-  else
-    for (size_t i = 0; i < n; i++)
-      dh[i] = -d[i];
+  s->model->deflect(s, d, dh);
   for (size_t i = 0; i < n; i++) {
     double change = -d[n] - dh[i]; /* h = x^2 - c - delta */
     if (change < 0 && s->h[i] > 0)

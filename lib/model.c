@@ -32,7 +32,7 @@ static double thin_dry_film(double Lambda)
 }
 
 /* h0 of the rigid cylinder over the deformable substrate at large Lambda
- * (the model manual, large-Lambda limits) */
+ * (README, The model: the limits) */
 static double thick_rigid_h0(double Lambda)
 {
   return pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3);
@@ -60,7 +60,6 @@ static void winkler_deflect(struct ehl_solver *s, const double *p,
 
 static const ehl_model half_space = {
     .substrate = EHL_THICK,
-    .name = "thick",
     .load = M_PI / 2,
     .k_T = 6 * M_PI,
     .k_E = 2 / M_PI,
@@ -77,7 +76,6 @@ static const ehl_model half_space = {
 
 static const ehl_model winkler_coating = {
     .substrate = EHL_THIN,
-    .name = "thin",
     .load = 4.0 / 3,
     .k_T = 16.0,
     .k_E = 0.75,

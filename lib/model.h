@@ -15,7 +15,6 @@ struct ehl_solver;
 
 typedef struct ehl_model {
   ehl_substrate substrate;
-  const char *name;
   /* (L): Int p dx = load */
   double load;
   /* the torque balance: Omega = (Lambda/2) (1 - (3 A - k_T T) / B), and
@@ -38,8 +37,8 @@ typedef struct ehl_model {
   /* 1: the deflection is a kernel over the whole grid (dense or FFT);
    * 0: it is local, delta = -p, and every Jacobian is banded */
   int nonlocal;
-  /* the deflection of pressure p, without the far tails' share, and its
-   * action on a direction v (the same linear map for both substrates) */
+  /* the deflection of pressure p, without the far tails' share; being
+   * linear, the same call gives the Jacobian's action on a direction */
   void (*deflect)(struct ehl_solver *s, const double *p, double *delta);
 } ehl_model;
 

@@ -75,6 +75,14 @@ static int kin_psolve(N_Vector u, N_Vector uscale, N_Vector fval,
   return ehl_precond_solve(data, N_VGetArrayPointer(u), N_VGetArrayPointer(v));
 }
 
+/* KINSOL's last error, for the solver's message */
+static void keep_kinsol_error(ehl_solver *s, long code, const char *function,
+                              const char *msg)
+{
+  if (code < 0)
+    snprintf(s->errmsg, sizeof s->errmsg, "KINSOL %s: %s", function, msg);
+}
+
 #if SUNDIALS_VERSION_MAJOR >= 7
 /* SUNDIALS 7 reports every error through the context's handler stack
  * (KINSetErrHandlerFn is gone); ours replaces the default logger's */
@@ -82,21 +90,17 @@ static void kin_errhandler(int line, const char *function, const char *file,
                            const char *msg, SUNErrCode error_code, void *data,
                            SUNContext ctx)
 {
-  ehl_solver *s = data;
   (void)line;
   (void)file;
   (void)ctx;
-  if (error_code < 0)
-    snprintf(s->errmsg, sizeof s->errmsg, "KINSOL %s: %s", function, msg);
+  keep_kinsol_error(data, (long)error_code, function, msg);
 }
 #else
 static void kin_errhandler(int error_code, const char *module,
                            const char *function, char *msg, void *data)
 {
-  ehl_solver *s = data;
   (void)module;
-  if (error_code < 0)
-    snprintf(s->errmsg, sizeof s->errmsg, "KINSOL %s: %s", function, msg);
+  keep_kinsol_error(data, error_code, function, msg);
 }
 #endif
 

@@ -509,6 +509,47 @@ static void cold_starts(ehl_substrate sub)
     diag("first failure: \"%s\"", first);
 }
 
+/* The truncation pair of budget.c near dry: Lambda = 1e-12, base graded n
+ * = 400, its 4x longer domain (|x| <= 65) solved by Newton from the base's
+ * state alone (no continuation).  Its last rows, where p ~ Lambda/x^3 ~
+ * 1e-18, stalled at 2e-9 while the per-row test asked 1e-14, and KINSOL
+ * stopped at its own target just above the per-row one (3.89e-9 against
+ * 3.8e-9), so the call fell back to a continuation.  Two remedies: the
+ * per-row test allows the far field's precision (reynolds.c), and KINSOL
+ * runs again with a smaller round-off share (solver.c); either alone
+ * passes here, neither fails. */
+static void far_field_handover(void)
+{
+  ehl_options o, oe;
+  ehl_grid_spec nodes;
+  ehl_solver *s = NULL, *e = NULL;
+  ehl_result r, re;
+  int rc;
+  ehl_options_default(&o);
+  o.grid = EHL_GRID_GRADED;
+  o.n = 400;
+  o.max_n = 3200;
+  o.grid_ref_n = 400;
+  rc = ehl_solver_create(&o, 1e-12, &s);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solve_continuation(s, 1e-12, 0.0, &r);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_extended_options(s, ehl_tail_refine(s), &oe, &nodes);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solver_create_on(&oe, 1e-12, &nodes, &e);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solver_guess_from(e, s);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solve(e, 1e-12, 0.0, &re);
+  ok(rc == EHL_SUCCESS && e && e->x_max > 60,
+     "Lambda = 1e-12: the 4x longer domain (x_max %.1f, %zu nodes) converges "
+     "by Newton from its base's state (status %d%s%s)",
+     e ? e->x_max : 0.0, e ? e->n : (size_t)0, rc, rc ? ": " : "",
+     rc ? re.message : "");
+  ehl_solver_free(e);
+  ehl_solver_free(s);
+}
+
 int main(void)
 {
   double t0 = now_s(), t;
@@ -542,6 +583,9 @@ int main(void)
   cold_starts(EHL_THICK);
   cold_starts(EHL_THIN);
   diag("(d) %.2f s", now_s() - t);
+  t = now_s();
+  far_field_handover();
+  diag("(e) %.2f s", now_s() - t);
   diag("total %.2f s", now_s() - t0);
   return tap_done();
 }
