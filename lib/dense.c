@@ -33,7 +33,7 @@ void ehl_dense_jacobian(ehl_solver *s, const double *u, double *J)
   ehl_film(s, u, u[n], s->deltaj, s->hj);
   s->hj_valid = 0; /* KINSOL's cached point is not this one */
   memset(J, 0, N * N * sizeof(double));
-  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, &dL, &dR);
+  ehl_boundary_pressure(s, s->Lambda, ehl_state_c(s, u), &pL, &pR, &dL, &dR);
   J[0] = 1.0;
   J[n] = -dL;
   J[(n - 1) * N + n - 1] = 1.0;

@@ -206,7 +206,10 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
 double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
                              double xq)
 {
-  double sum = 0.0;
+  /* summed in long double: the O(1) terms of a deflection whose film,
+   * x^2 - c - delta, is 1e-8 of it near dry (h0 at Lambda = 1e-12 moved
+   * by 2e-6 of itself between n = 6400 and 8192 with a double sum) */
+  long double sum = 0.0L;
   if (!series_c0[1])
     series_init();
   for (size_t e = 0; e + 1 < n; e++) {
@@ -217,7 +220,7 @@ double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
       hat_closed(dx / h, &g0, &g01);
     sum += h * ((0.5 * ln_h + g01) * p[e] + (0.5 * ln_h + g0 - g01) * p[e + 1]);
   }
-  return TWO_OVER_PI * sum;
+  return (double)(TWO_OVER_PI * sum);
 }
 
 /* ---- nodes ---------------------------------------------------------- */

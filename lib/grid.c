@@ -141,6 +141,21 @@ void ehl_deflection(ehl_solver *s, const double *p, double *delta)
     delta[i] = s->pu[s->iu[i]];
 }
 
+void ehl_deflection_extended(ehl_solver *s, const double *p, double *delta)
+{
+  if (!s->kmat_deflection) {
+    ehl_deflection(s, p, delta);
+    return;
+  }
+  for (size_t i = 0; i < s->n; i++) {
+    const double *row = s->kmat + i * s->n;
+    long double sum = 0.0L;
+    for (size_t j = 0; j < s->n; j++)
+      sum += (long double)row[j] * p[j];
+    delta[i] = (double)sum;
+  }
+}
+
 double ehl_kernel_entry(const ehl_solver *s, size_t m, size_t j)
 {
   size_t r, a, b, c;

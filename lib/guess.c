@@ -24,7 +24,7 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
     /* dry contact + flat film: h = film inside |x| < 1 (sec. 4) */
     for (size_t i = 0; i < n; i++)
       u[i] = m->dry_pressure(s->x[i]);
-    u[n] = m->c_dry - m->dry_film(Lambda);
+    u[n] = m->c_dry - m->dry_film(Lambda) - s->c_ref; /* c - c_ref */
   } else {
     /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c */
     double h0 = m->rigid_h0(Lambda);
@@ -32,9 +32,10 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
       double x = s->x[i], d = h0 + x * x;
       u[i] = -(Lambda / 3) * x / (d * d);
     }
-    u[n] = -h0;
+    u[n] = -h0 - s->c_ref;
   }
-  ehl_boundary_pressure(s, Lambda, u[n], &u[0], &u[n - 1], NULL, NULL);
+  ehl_boundary_pressure(s, Lambda, ehl_state_c(s, u), &u[0], &u[n - 1], NULL,
+                        NULL);
 }
 
 /* films below this (contact units a^2/2R) are aimed at by film_guess: the
@@ -82,7 +83,7 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
      * (c stays; the load row is Newton's to correct) */
     for (size_t i = 1; i + 1 < n; i++)
       if (film[i] < THIN_FILM)
-        u[i] = film[i] - s->x2[i] + u[n];
+        u[i] = film[i] - s->x2[i] + ehl_state_c(s, u);
     return;
   }
   /* row-major bordered matrix, solved as its transpose (dense.c), in the
@@ -93,7 +94,7 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
   for (size_t i = 0; i < n; i++) {
     memcpy(a + i * N, s->kmat + i * n, n * sizeof(double));
     a[i * N + n] = 1.0;
-    rhs[i] = s->x2[i] - rhs[i] -
+    rhs[i] = s->x2[i] - s->c_ref - rhs[i] - /* unknowns p and c - c_ref */
              (s->opt.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
   }
   for (size_t j = 0; j < n; j++)

@@ -182,7 +182,7 @@ int ehl_hodlr_jacobian_setup(ehl_solver *s, const double *u, double tol)
   }
   ehl_film(s, u, u[n], s->deltaj, s->hj);
   s->hj_valid = 1; /* the film at u, the J*v point */
-  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, &dL, &dR);
+  ehl_boundary_pressure(s, s->Lambda, ehl_state_c(s, u), &pL, &pR, &dL, &dR);
   memset(pc->rowd, 0, n * ROW * sizeof(double));
   pc->col_c[0] = -dL;
   pc->col_c[n - 1] = -dR;

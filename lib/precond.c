@@ -168,7 +168,7 @@ int ehl_precond_setup(ehl_solver *s, const double *u)
   add_entry(pc, n, (long)n - 1, (long)n - 1, 1.0);
   {
     double pL, pR, dL, dR; /* the far-field boundary values depend on c */
-    ehl_boundary_pressure(s, Lam, u[n], &pL, &pR, &dL, &dR);
+    ehl_boundary_pressure(s, Lam, ehl_state_c(s, u), &pL, &pR, &dL, &dR);
     pc->col_c[0] = -dL;
     pc->col_c[n - 1] = -dR;
   }

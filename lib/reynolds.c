@@ -163,16 +163,58 @@ static double load_integral(const ehl_solver *s, const double *p)
   return sum;
 }
 
-void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
+/* Near dry h = x^2 - c - delta is a difference of O(1) terms a thousandth
+ * of a millionth its size (h ~ Lambda^(3/5): 2e-8 at Lambda = 1e-12), and
+ * their round-off, a few eps each, changed from one evaluation to the next:
+ * the residual stalled at 6e-8 (n = 6401), and the Newton states it
+ * accepted scattered A by 2e-6 relative.  On the half-space the dry
+ * contact's part of the film is computed once to extended precision
+ * instead, gap_ref = x^2 - c_dry - delta(p_ref), p_ref the Hertz pressure;
+ * each evaluation deflects only p - p_ref, small near dry (the layers'
+ * Lambda^(1/5), the interior's Lambda^(3/5)), and the state holds c -
+ * c_dry, resolved to eps of the film where c's own last bit was 1e-8 of
+ * it.  The same discrete film, now known to eps of h and of delta(p -
+ * p_ref): the residual's floor at n = 6401, Lambda = 1e-12 fell to 3e-11.
+ * The local coating (W), h = x^2 - c + p, is left as it was: its film is
+ * 50x thicker at 1e-12, and the pressure's own last bit (eps of p ~ 1)
+ * sets its floor whatever the reference. */
+void ehl_film(ehl_solver *s, const double *p, double dc, double *delta,
               double *h)
 {
   size_t n = s->n;
-  s->model->deflect(s, p, delta); /* (E) or (W) */
+  for (size_t i = 0; i < n; i++)
+    s->q[i] = p[i] - s->p_ref[i];
+  s->model->deflect(s, s->q, delta); /* (E) or (W) */
   if (s->model->nonlocal && s->opt.farfield) /* the tails beyond the ends */
     for (size_t i = 0; i < n; i++)
       delta[i] += s->Lambda * s->tail_shape[i];
   for (size_t i = 0; i < n; i++)
-    h[i] = s->x2[i] - c - delta[i];
+    h[i] = (s->gap_ref[i] - dc) - delta[i];
+}
+
+int ehl_film_reference(ehl_solver *s)
+{
+  size_t n = s->n;
+  s->p_ref = calloc(4 * n, sizeof(double));
+  if (!s->p_ref)
+    return EHL_ENOMEM;
+  s->defl_ref = s->p_ref + n;
+  s->gap_ref = s->p_ref + 2 * n;
+  s->q = s->p_ref + 3 * n;
+  s->c_ref = s->model->nonlocal ? s->model->c_dry : 0.0;
+  for (size_t i = 0; i < n; i++) {
+    s->p_ref[i] = s->model->nonlocal ? s->model->dry_pressure(s->x[i]) : 0.0;
+    s->defl_ref[i] = 0.0;
+  }
+  if (s->model->nonlocal)
+    ehl_deflection_extended(s, s->p_ref, s->defl_ref);
+  for (size_t i = 0; i < n; i++)
+    s->gap_ref[i] = s->model->nonlocal
+                        ? (double)((long double)s->x[i] * s->x[i] -
+                                   (long double)s->c_ref -
+                                   (long double)s->defl_ref[i])
+                        : s->x2[i];
+  return EHL_SUCCESS;
 }
 
 void ehl_face_terms(const ehl_solver *s, const double *p, const double *h,
@@ -234,7 +276,7 @@ int ehl_residual(ehl_solver *s, const double *u, double *F)
   for (size_t i = 0; i < n; i++)
     if (!(s->h[i] > 0))
       return 1; /* recoverable: KINSOL shortens the step */
-  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, NULL, NULL);
+  ehl_boundary_pressure(s, s->Lambda, ehl_state_c(s, u), &pL, &pR, NULL, NULL);
   F[0] = p[0] - pL;
   F[n - 1] = p[n - 1] - pR;
   Qprev = face_flux(s, p, s->h, 0);
@@ -264,7 +306,7 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
     dh[i] = -v[n] - s->dtmp[i];
   {
     double pL, pR, dL, dR;
-    ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, &dL, &dR);
+    ehl_boundary_pressure(s, s->Lambda, ehl_state_c(s, u), &pL, &pR, &dL, &dR);
     Jv[0] = v[0] - dL * v[n];
     Jv[n - 1] = v[n - 1] - dR * v[n];
   }
@@ -297,7 +339,7 @@ static double residual_rows(const ehl_solver *s, const double *u,
       return INFINITY;
     pmax = fmax(pmax, fabs(p[i]));
   }
-  ehl_boundary_pressure(s, s->Lambda, u[n], &pL, &pR, NULL, NULL);
+  ehl_boundary_pressure(s, s->Lambda, ehl_state_c(s, u), &pL, &pR, NULL, NULL);
   worst = fmax(fabs(p[0] - pL), fabs(p[n - 1] - pR)) / fmax(pmax, 1e-300);
   /* each cell: flux imbalance relative to the size of the flux terms */
   for (size_t i = 0; i + 1 < n; i++) {
@@ -325,11 +367,13 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
 }
 
 /* The round-off level of ehl_relative_residual at the film of its last
- * call: h = x^2 - c - delta is known to b = 4 eps (x^2 + |c| + |delta|)
- * plus the FFT's eps log2(2 n_u) max|delta|, which moves face i's flux by
- * dQ = 1.5 (h_i^2 b_i + h_{i+1}^2 b_{i+1}) |p'| + Lambda sum |a_k| b_k.
- * Near-dry films (h ~ Lambda^(3/5) against x^2 ~ 1) make this exceed a
- * small rtol: at Lambda = 1e-8 it is ~5e-10. */
+ * call: h = (gap_ref - dc) - delta (ehl_film) is known to b = 4 eps
+ * (|gap_ref - dc| + |delta|) plus the FFT's eps log2(2 n_u) max|delta|,
+ * which moves face i's flux by dQ = 1.5 (h_i^2 b_i + h_{i+1}^2 b_{i+1})
+ * |p'| + Lambda sum |a_k| b_k.  (Summed as x^2 - c - delta, b was 4 eps
+ * (x^2 + |c| + |delta|): 5e-10 at Lambda = 1e-8, 6e-8 at 1e-12.)  The
+ * local coating (W) keeps that film, h = x^2 - c + p, whose p ~ 1 carries
+ * its own 2 eps (ehl_film_reference): b = 4 eps (x^2 + |c| + |p|). */
 /* The round-off level of each flux row i (into f[i], 0 < i < n-1, if f is
  * not NULL); returns their maximum.  far_field adds, beyond the contact,
  * the precision the Newton steps leave in p (below): the per-row test
@@ -342,13 +386,16 @@ static double floor_rows(const ehl_solver *s, const double *u, double *f,
   size_t n = s->n;
   const double *h = s->h, *d = s->delta, *p = u;
   double eps = DBL_EPSILON, dmax = 0.0, pmax = 0.0, fft, worst = 0.0,
-         prev_dq = 0.0, prev_mag = 0.0, c = fabs(u[n]);
+         prev_dq = 0.0, prev_mag = 0.0, dc = u[n];
   for (size_t i = 0; i < n; i++) {
     dmax = fmax(dmax, fabs(d[i]));
     pmax = fmax(pmax, fabs(p[i]));
   }
   fft = eps * log2(2.0 * (double)s->nu) * dmax;
-#define B(k) (4 * eps * (s->x2[k] + c + fabs(d[k])) + fft)
+#define B(k)                                                                 \
+  (4 * eps *                                                                 \
+       (s->kernel ? fabs(s->gap_ref[k] - dc) : s->x2[k] + fabs(dc)) +        \
+   4 * eps * fabs(d[k]) + fft)
   for (size_t i = 0; i + 1 < n; i++) {
     double pois, cou, a[3], dq, mag;
     ehl_face_terms(s, p, h, i, &pois, &cou);
@@ -597,7 +644,7 @@ static double inlet_width(const ehl_solver *s, const double *p)
 typedef struct {
   ehl_solver *s;
   const double *p;
-  double c;
+  double c; /* the indentation; the film takes it as c_ref + (c - c_ref) */
 } film_params;
 
 static double film_at(double xq, void *data)
@@ -608,7 +655,11 @@ static double film_at(double xq, void *data)
   if (s->opt.farfield)
     ehl_tail_shape(1, &xq, s->x_min, s->x_max, &tail);
   d = s->model->deflection_at(s->n, s->x, f->p, xq) + s->Lambda * tail;
-  return xq * xq - f->c - d;
+  /* near dry x^2, c and d are ~1e8 times the film: the sum in long double,
+   * with c - c_ref exact (Sterbenz), so that the film is known to eps of
+   * itself plus the deflection sum's own rounding (ehl_film) */
+  return (double)((long double)xq * xq - (long double)s->c_ref -
+                  (long double)(f->c - s->c_ref) - (long double)d);
 }
 
 /* The film's minimum near node i.  Its value is the exact film's minimum
@@ -710,6 +761,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   const double *p = u, *x = s->x;
   double *h = s->h, A = 0, B = 0, E = 0, Lam = s->Lambda;
   double XL = -s->x_min, XR = s->x_max, Qmin = INFINITY, Qmax = -INFINITY;
+  double c = ehl_state_c(s, u);
   ehl_film(s, p, u[n], s->delta, h);
   for (size_t i = 0; i + 1 < n; i++) {
     double Q = face_flux(s, p, h, i), dx = s->dxf[i];
@@ -723,10 +775,10 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   if (s->opt.farfield) {
     double pL, pR, hs = -face_flux(s, p, h, n - 2) / Lam;
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
-    ehl_boundary_pressure(s, Lam, u[n], &pL, &pR, NULL, NULL);
+    ehl_boundary_pressure(s, Lam, c, &pL, &pR, NULL, NULL);
     if (w) {
-      far_tails(s, u[n], hs, XL, pL, 0, &A, &B, &E, w);
-      far_tails(s, u[n], hs, XR, pR, 1, &A, &B, &E, w);
+      far_tails(s, c, hs, XL, pL, 0, &A, &B, &E, w);
+      far_tails(s, c, hs, XR, pR, 1, &A, &B, &E, w);
       gsl_integration_workspace_free(w);
     } else {
       A = B = E = NAN;
@@ -741,17 +793,17 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   memset(res, 0, sizeof *res);
   res->substrate = s->opt.substrate;
   res->Lambda = Lam;
-  res->c.value = u[n];
+  res->c.value = c;
   res->A.value = A;
   res->B.value = B;
   res->E.value = E;
   res->h_min.value = parabola_vertex(x, h, imin, &res->x_h_min.value);
   if (s->graded && s->kernel)
-    res->h_min.value = film_minimum(s, p, u[n], imin, &res->x_h_min.value);
+    res->h_min.value = film_minimum(s, p, c, imin, &res->x_h_min.value);
   else if (s->graded)
-    res->h_min.value = thin_film_minimum(s, p, u[n], imin, &res->x_h_min.value);
+    res->h_min.value = thin_film_minimum(s, p, c, imin, &res->x_h_min.value);
   res->p_max.value = local_extremum(s, p, imax, 1.0, &res->x_p_max.value);
-  res->h0.value = h0_at(s, p, u[n]);
+  res->h0.value = h0_at(s, p, c);
   /* the thin film falls monotonically across the contact: no outlet
    * constriction, and its minimum does not converge with n */
   res->outlet_offset.value =

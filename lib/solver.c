@@ -524,6 +524,7 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
   if ((rc = choose_grid(s, Lambda_hint, &dense_pc)) != EHL_SUCCESS ||
       (rc = place_nodes(s, Lambda_hint, nodes)) != EHL_SUCCESS ||
       (rc = plan_deflection(s, Lambda_hint, dense_pc)) != EHL_SUCCESS ||
+      (rc = ehl_film_reference(s)) != EHL_SUCCESS ||
       (rc = plan_kinsol(s, dense_pc)) != EHL_SUCCESS)
     goto fail;
   *out = s;
@@ -560,6 +561,7 @@ void ehl_solver_free(ehl_solver *s)
   free(s->x);
   free(s->x2);
   free(s->tail_shape);
+  free(s->p_ref); /* with defl_ref, gap_ref and q */
   free(s->delta);
   free(s->h);
   free(s->deltaj);
@@ -612,7 +614,7 @@ static int set_scaling(ehl_solver *s)
   fs[n] = 1.0;
   for (size_t i = 0; i < n; i++)
     us[i] = 1.0 / pmax;
-  us[n] = 1.0 / fmax(1.0, fabs(u[n]));
+  us[n] = 1.0 / fmax(1.0, fabs(ehl_state_c(s, u)));
   return 0;
 }
 
@@ -857,7 +859,7 @@ int ehl_solver_profile(const ehl_solver *s, double *x, double *p, double *h,
     if (h)
       h[i] = s->h[i];
     if (delta)
-      delta[i] = s->delta[i];
+      delta[i] = s->defl_ref[i] + s->delta[i];
   }
   return EHL_SUCCESS;
 }

@@ -73,9 +73,18 @@ struct ehl_solver {
   double *x;           /* nodes                                        */
   double *x2;          /* x^2                                          */
   double *tail_shape;  /* deflection of the unit far-field tails       */
+  double c_ref;        /* c = c_ref + u[n]: the state holds c - c_dry,
+                          resolved to eps of the near-dry film (reynolds.c,
+                          ehl_film) where c itself is ~1e8 times larger */
+  double *p_ref;       /* the film's reference pressure: the dry contact's
+                          (ehl_film_reference)                          */
+  double *defl_ref;    /* its deflection, to extended precision         */
+  double *gap_ref;     /* x^2 - c_ref - defl_ref, to extended precision */
+  double *q;           /* work: p - p_ref                               */
 
   /* Work arrays of the residual (state of the last evaluation). */
-  double *delta, *h;   /* at the last residual evaluation            */
+  double *delta, *h;   /* at the last residual evaluation; delta is the
+                          deflection by p - p_ref (and the far tails)  */
   double *deltaj, *hj; /* at the point J*v and the preconditioner use */
   double *dh, *dtmp;   /* J*v work                                     */
   int hj_valid;
@@ -183,9 +192,19 @@ void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
                            double *dright_dc);
 void ehl_tail_shape(size_t n, const double *x, double x_min, double x_max,
                     double *shape);
-/* Film h = x^2 - c - delta(p) (eq. E or W); fills delta and h. */
-void ehl_film(ehl_solver *s, const double *p, double c, double *delta,
+/* Film h = x^2 - c - delta(p) (eq. E or W) of the state (p, dc = u[n] =
+ * c - c_ref), evaluated as (gap_ref - dc) - delta(p - p_ref); fills h and
+ * delta = delta(p - p_ref) plus the far tails. */
+void ehl_film(ehl_solver *s, const double *p, double dc, double *delta,
               double *h);
+/* The indentation c of a state u */
+static inline double ehl_state_c(const ehl_solver *s, const double *u)
+{
+  return s->c_ref + u[s->n];
+}
+/* The reference of ehl_film: p_ref, defl_ref and gap_ref (allocated here,
+ * once the nodes and the deflection's operator are planned). */
+int ehl_film_reference(ehl_solver *s);
 /* Couette face weights: face i (between nodes i and i+1) carries
  * Lambda * (a[0] h[i-1] + a[1] h[i] + a[2] h[i+1]). */
 void ehl_face_weights(const ehl_solver *s, size_t i, double a[3]);
@@ -277,6 +296,9 @@ double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 /* delta = K p at the nodes (thick): the FFT convolution, through the exact
  * remap to the uniform grid for the clustered grid. */
 void ehl_deflection(ehl_solver *s, const double *p, double *delta);
+/* The same product summed in long double where it is the dense matrix
+ * (once per grid: the film's reference) */
+void ehl_deflection_extended(ehl_solver *s, const double *p, double *delta);
 /* d delta_m / d p_j (thick). */
 double ehl_kernel_entry(const ehl_solver *s, size_t m, size_t j);
 /* Every ehl_kernel_entry of a clustered grid, n x n row major (BLAS dot

@@ -550,6 +550,55 @@ static void far_field_handover(void)
   ehl_solver_free(s);
 }
 
+/* Near dry at the default tolerance (graded grid, as ehl-spectral
+ * chooses for one Lambda): Lambda = 1e-12 meets tol 1e-6 (its
+ * film is 2e-8 against x^2 ~ c ~ 1.19: the round-off of x^2 - c - delta
+ * had stalled the residual at 6e-8 on n = 6401, the Newton states it
+ * accepted scattered A by 2e-6, and the call ended short of tol), its
+ * finest level meets rtol without a round-off allowance, and every bar
+ * covers the same quantity on an independent family, n = 8192 (levels
+ * 8192 .. 1024, none nested in the default's 6400 .. 800), within the sum
+ * of the two bars. */
+static void near_dry_default(void)
+{
+  ehl_options o;
+  ehl_result r, f;
+  int rc, rf, all = 1;
+  double worst = 0.0;
+  ehl_options_default(&o);
+  o.grid = EHL_GRID_GRADED; /* the command line's choice for one Lambda */
+  rc = ehl_compute(&o, 1e-12, 0.0, &r, NULL);
+  ok(rc == EHL_SUCCESS && r.residual <= o.rtol,
+     "Lambda = 1e-12, default options: tolerance met (status %d, n = %zu, "
+     "%.2f s), finest residual %.1e <= rtol %.0e%s%s", rc, r.n, r.wall_s,
+     r.residual, o.rtol, rc ? ": " : "", rc ? r.message : "");
+  o.n = 8192;
+  rf = ehl_compute(&o, 1e-12, 0.0, &f, NULL);
+#define COVERS(q)                                                            \
+  do {                                                                       \
+    double d = fabs(r.q.value - f.q.value), b = r.q.error + f.q.error;       \
+    all &= d <= b;                                                           \
+    worst = fmax(worst, d / b);                                              \
+    diag("  " #q " %.12g +- %.1e, n = 8192: %.12g +- %.1e (difference "     \
+         "%.2f of the bars)", r.q.value, r.q.error, f.q.value, f.q.error,    \
+         d / b);                                                             \
+  } while (0)
+  COVERS(c);
+  COVERS(A);
+  COVERS(B);
+  COVERS(E);
+  COVERS(h_min);
+  COVERS(h0);
+  COVERS(p_max);
+  COVERS(x_h_min);
+  COVERS(inlet_width);
+#undef COVERS
+  ok(rc == EHL_SUCCESS && rf == EHL_SUCCESS && all,
+     "Lambda = 1e-12: c, A, B, E, h_min, h0, p_max, x_h_min and inlet_width "
+     "agree with the n = 8192 family within the sum of the bars (worst %.2f "
+     "of it; %.2f s)", worst, f.wall_s);
+}
+
 int main(void)
 {
   double t0 = now_s(), t;
@@ -576,6 +625,9 @@ int main(void)
   t = now_s();
   against_clustered();
   diag("(b) %.2f s", now_s() - t);
+  t = now_s();
+  near_dry_default();
+  diag("near dry %.2f s", now_s() - t);
   t = now_s();
   flat_error();
   diag("(c) %.2f s", now_s() - t);

@@ -59,7 +59,7 @@ static void test_mms_residual_and_solve(void)
     u = ehl_solver_state(s);
     for (size_t i = 0; i < n; i++)
       u[i] = mms_p(s->x[i]);
-    u[n] = C_MMS;
+    u[n] = C_MMS - s->c_ref; /* the state holds c - c_ref */
     ehl_residual(s, u, F);
     /* rows i >= 3: node 1 sees the switch from the central first face to
      * the upwind faces, a one-node O(dx) truncation that does not reduce
@@ -70,12 +70,12 @@ static void test_mms_residual_and_solve(void)
     /* solve from a perturbed start */
     for (size_t i = 0; i < n; i++)
       u[i] *= 1 + 0.1 * exp(-u[i]);
-    u[n] = C_MMS + 0.05;
+    u[n] = C_MMS + 0.05 - s->c_ref;
     int rc = ehl_solve(s, LAMBDA_MMS, 0.0, &r);
     ok(rc == EHL_SUCCESS,
        "thin MMS n=%zu: Newton converges (residual %.1e, %d Newton steps)", n,
        r.residual, r.newton_iterations);
-    c_err[k] = fabs(u[n] - C_MMS);
+    c_err[k] = fabs(ehl_state_c(s, u) - C_MMS);
     p_err[k] = 0.0;
     for (size_t i = 0; i < n; i++)
       p_err[k] = fmax(p_err[k], fabs(u[i] - mms_p(s->x[i])));

@@ -70,13 +70,14 @@ static void independent_check(double Lambda)
   ok(rc == EHL_SUCCESS, "Lambda=%g: solve for the independent check", Lambda);
   ehl_influence(n, s->dx, K);
   ehl_conv_direct(n, K, u, delta);
+  ehl_residual(s, u, F); /* s->h: the solver's film at u */
   for (size_t i = 0; i < n; i++) {
-    double h = s->x2[i] - u[n] - delta[i] - Lambda * s->tail_shape[i];
+    double h = s->x2[i] - ehl_state_c(s, u) - delta[i] -
+               Lambda * s->tail_shape[i];
     hmin = fmin(hmin, h);
-    worst = fmax(worst, fabs(h - (s->x2[i] - u[n] - s->delta[i])));
+    worst = fmax(worst, fabs(h - s->h[i]));
     scale = fmax(scale, fabs(delta[i]));
   }
-  ehl_residual(s, u, F);
   ok(hmin > 0, "Lambda=%g: film from the direct sum is positive (min %.3e)",
      Lambda, hmin);
   ok(worst <= 1e-12 * scale, "Lambda=%g: FFT film = direct-sum film to %.2e "

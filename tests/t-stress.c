@@ -221,7 +221,7 @@ static int verify_graded_film(ehl_solver *s, double Lambda, double *hd,
                               char *why, size_t whylen)
 {
   const size_t n = s->n;
-  const double *u = N_VGetArrayPointer(s->u), *p = u, c = u[n];
+  const double *u = N_VGetArrayPointer(s->u), *p = u, c = ehl_state_c(s, u);
   const double eps = DBL_EPSILON;
   const int thick = s->opt.substrate == EHL_THICK;
   size_t rows[GRADED_ROWS];
@@ -326,7 +326,7 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
                         size_t whylen, double *roundoff)
 {
   const size_t n = s->n, nu = s->nu; /* nodes; points of the FFT grid */
-  const double *u = N_VGetArrayPointer(s->u), *p = u, c = u[n];
+  const double *u = N_VGetArrayPointer(s->u), *p = u, c = ehl_state_c(s, u);
   const int thick = s->opt.substrate == EHL_THICK;
   const double eps = DBL_EPSILON, dx = s->dx;
   const double load = thick ? M_PI / 2 : 4.0 / 3; /* eq. (L) */
