@@ -38,6 +38,7 @@ lib_libehl_la_SOURCES = \
 	lib/precond.c lib/coarse.c lib/hodlr.c lib/hodlr_jacobian.c \
 	lib/dense.c \
 	lib/sweep.c \
+	lib/parallel.c \
 	lib/guess.c \
 	lib/solver.c \
 	lib/continuation.c \

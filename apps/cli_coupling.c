@@ -1,6 +1,6 @@
 /* cli_coupling.c -- --sliding, physical units, --sweep (the runner: its
- * pool of solves, row by row into FILE.part, and --resume; the file format
- * is cli_sweepfile.c's). */
+ * solves on the library's parallel map, row by row into FILE.part, and
+ * --resume; the file format is cli_sweepfile.c's). */
 #define _POSIX_C_SOURCE 200809L
 
 #include "cli_coupling.h"
@@ -8,7 +8,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
-#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -78,43 +77,64 @@ static void progress(size_t i, size_t points, double Lambda, double wall,
 
 
 /* The points of a sweep are independent ehl_compute calls, each
- * deterministic, so they run on worker threads and the table is the same
- * bit for bit for any number of them.  The main thread writes the rows in
- * order as they finish (a row is whole or absent); the workers block the
- * sweep's signals, so only the main thread takes them, and never while it
- * writes a row. */
+ * deterministic, so they run on the library's parallel map and the table
+ * is the same bit for bit for any number of threads.  The map's commit,
+ * on the calling thread, writes the rows in order as they finish (a row is
+ * whole or absent); its threads block every signal, so only the calling
+ * thread takes them, and never while it writes a row. */
 typedef struct {
   const cli_args *a;
   const ehl_options *o;
   ehl_result *rows;
-  int *status, *done;
-  size_t next, end;
-  pthread_mutex_t lock;
-  pthread_cond_t finished;
-} sweep_pool;
+  int *status;
+  size_t start;  /* the first row to solve (rows before: resumed) */
+  FILE *f;
+  const char *part;
+  sigset_t block;
+  int failed;
+} sweep_job;
 
-static void *sweep_worker(void *arg)
+static void sweep_point(size_t k, void *data)
 {
-  sweep_pool *p = arg;
-  for (;;) {
-    size_t i;
-    double L;
-    int rc;
-    pthread_mutex_lock(&p->lock);
-    if (p->next >= p->end) {
-      pthread_mutex_unlock(&p->lock);
-      return NULL;
-    }
-    i = p->next++;
-    pthread_mutex_unlock(&p->lock);
-    L = sweep_Lambda(p->a->sweep_lo, p->a->sweep_hi, p->a->sweep_points, i);
-    rc = ehl_compute(p->o, L, 0.0, &p->rows[i], NULL);
-    pthread_mutex_lock(&p->lock);
-    p->status[i] = rc;
-    p->done[i] = 1;
-    pthread_cond_broadcast(&p->finished);
-    pthread_mutex_unlock(&p->lock);
+  sweep_job *j = data;
+  size_t i = j->start + k;
+  double L = sweep_Lambda(j->a->sweep_lo, j->a->sweep_hi,
+                          j->a->sweep_points, i);
+  j->status[i] = ehl_compute(j->o, L, 0.0, &j->rows[i], NULL);
+}
+
+/* row i's line in the file; nonzero (the exit status) if it cannot be
+ * written */
+static int sweep_commit(size_t k, void *data)
+{
+  sweep_job *j = data;
+  size_t i = j->start + k;
+  double L = sweep_Lambda(j->a->sweep_lo, j->a->sweep_hi,
+                          j->a->sweep_points, i);
+  ehl_result *r = &j->rows[i];
+  int rc = j->status[i];
+  sigset_t old;
+  r->Lambda = L;
+  r->substrate = j->o->substrate;
+  if (rc != EHL_SUCCESS) {
+    r->converged = 0;
+    j->failed++;
+    if (isatty(STDERR_FILENO))
+      fputc('\n', stderr);
+    cli_error("sweep: Lambda = %g: %s: %s", L, ehl_strerror(rc), r->message);
   }
+  /* a row is whole or absent: no signal between its first byte and its
+   * sync */
+  sigprocmask(SIG_BLOCK, &j->block, &old);
+  sweep_write_row(j->f, i, r);
+  if (fflush(j->f) != 0 || fsync(fileno(j->f)) != 0 || ferror(j->f)) {
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    cli_error("--output: cannot write '%s': %s", j->part, strerror(errno));
+    return CLI_EXIT_RUNTIME;
+  }
+  sigprocmask(SIG_SETMASK, &old, NULL);
+  progress(i, j->a->sweep_points, L, r->wall_s, i + 1 == j->a->sweep_points);
+  return 0;
 }
 
 static size_t sweep_threads(const cli_args *a, size_t todo)
@@ -134,11 +154,10 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   const char *method = o->method == EHL_DENSE ? "dense" : "nk";
   sweep_file sf;
   FILE *f = NULL;
-  size_t start = 0, workers;
+  size_t start = 0;
   sigset_t block, old;
   int failed = 0, code = CLI_EXIT_OK;
-  sweep_pool pool;
-  pthread_t tid[CLI_THREADS_MAX];
+  sweep_job job;
   struct stat st;
 
   memset(&sf, 0, sizeof sf);
@@ -214,72 +233,25 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   sweep_signals(&block);
   for (size_t i = 0; i < start; i++)
     failed += !sf.row[i].converged;
-  pool.a = a;
-  pool.o = o;
-  pool.rows = sf.row;
-  pool.status = calloc(a->sweep_points, sizeof *pool.status);
-  pool.done = calloc(a->sweep_points, sizeof *pool.done);
-  pool.next = start;
-  pool.end = a->sweep_points;
-  pthread_mutex_init(&pool.lock, NULL);
-  pthread_cond_init(&pool.finished, NULL);
-  workers = pool.status && pool.done ? sweep_threads(a, a->sweep_points - start)
-                                     : 0;
-  /* the workers inherit the blocked signals */
-  sigprocmask(SIG_BLOCK, &block, &old);
-  for (size_t k = 0; k < workers; k++)
-    if (pthread_create(&tid[k], NULL, sweep_worker, &pool) != 0) {
-      workers = k;
-      break;
-    }
-  sigprocmask(SIG_SETMASK, &old, NULL);
-  if (workers == 0) {
-    cli_error("cannot start the sweep's threads");
+  job.a = a;
+  job.o = o;
+  job.rows = sf.row;
+  job.start = start;
+  job.f = f;
+  job.part = part;
+  job.block = block;
+  job.failed = failed;
+  job.status = calloc(a->sweep_points, sizeof *job.status);
+  if (!job.status) {
+    cli_error("out of memory");
     code = CLI_EXIT_RUNTIME;
-    pool.end = start;
+  } else {
+    code = ehl_parallel_map(a->sweep_points - start,
+                            (int)sweep_threads(a, a->sweep_points - start),
+                            sweep_point, sweep_commit, &job);
   }
-  for (size_t i = start; i < pool.end; i++) {
-    double L = sweep_Lambda(a->sweep_lo, a->sweep_hi, a->sweep_points, i);
-    ehl_result *r = &sf.row[i];
-    int rc;
-    pthread_mutex_lock(&pool.lock);
-    while (!pool.done[i])
-      pthread_cond_wait(&pool.finished, &pool.lock);
-    rc = pool.status[i];
-    pthread_mutex_unlock(&pool.lock);
-    r->Lambda = L;
-    r->substrate = o->substrate;
-    if (rc != EHL_SUCCESS) {
-      r->converged = 0;
-      failed++;
-      if (isatty(STDERR_FILENO))
-        fputc('\n', stderr);
-      cli_error("sweep: Lambda = %g: %s: %s", L, ehl_strerror(rc),
-                r->message);
-    }
-    /* a row is whole or absent: no signal between its first byte and its
-     * sync */
-    sigprocmask(SIG_BLOCK, &block, &old);
-    sweep_write_row(f, i, r);
-    if (fflush(f) != 0 || fsync(fileno(f)) != 0 || ferror(f)) {
-      sigprocmask(SIG_SETMASK, &old, NULL);
-      cli_error("--output: cannot write '%s': %s", part, strerror(errno));
-      code = CLI_EXIT_RUNTIME;
-      break;
-    }
-    sigprocmask(SIG_SETMASK, &old, NULL);
-    progress(i, a->sweep_points, L, r->wall_s, i + 1 == a->sweep_points);
-  }
-  /* on an error, let the workers finish what they hold and take no more */
-  pthread_mutex_lock(&pool.lock);
-  pool.end = pool.next;
-  pthread_mutex_unlock(&pool.lock);
-  for (size_t k = 0; k < workers; k++)
-    pthread_join(tid[k], NULL);
-  pthread_mutex_destroy(&pool.lock);
-  pthread_cond_destroy(&pool.finished);
-  free(pool.status);
-  free(pool.done);
+  failed = job.failed;
+  free(job.status);
   if (code != CLI_EXIT_OK) {
     fclose(f);
     interrupted_part = NULL;

@@ -45,8 +45,9 @@ static const cli_option options[OPT_COUNT] = {
                 "graded: smooth map, nodes per edge layer fixed at every "
                 "Lambda, N intervals, no FFT; clustered: edge layers of an "
                 "FFT grid of N intervals; uniform: N points; auto: graded "
-                "for one Lambda (solve, --convergence, --boundary-layer), "
-                "uniform for continuations across Lambda", "auto"},
+                "for one Lambda (solve, --sweep, --convergence, "
+                "--boundary-layer, --constants), uniform for continuations "
+                "across Lambda", "auto"},
   [OPT_N] = {"n", 'n', "N",
              "finest grid size (graded, clustered: intervals; uniform: points), 32 to 2^24; 0: automatic", "0"},
   [OPT_TOL] = {"tol", 't', "TOL",

@@ -48,15 +48,21 @@ static void fill_options(const cli_args *a, ehl_options *o)
   ehl_options_default(o);
   o->substrate = a->substrate;
   o->method = a->method;
-  /* a graded grid is built for one Lambda: continuations across a
-   * range (sweeps, sliding states, torque curves, constants) keep the
-   * uniform grid, whose accuracy does not depend on where Lambda goes */
+  /* a graded grid is built for one Lambda: where each Lambda has its own
+   * ehl_compute (a solve, a sweep's points, the studies, the constants)
+   * it is the grid; continuations of one solver across a range (sliding
+   * states, torque curves, physical units) keep the uniform grid, whose
+   * accuracy does not depend on where Lambda goes.  (A sweep on the
+   * uniform grid missed tol at 4 of 40 points from 1e-3 to 100, Lambda =
+   * 7 to 17, its domain's truncation alone 1.2e-6; graded: none, in 0.85x
+   * the time.) */
   if (a->grid != CLI_GRID_AUTO)
     o->grid = (ehl_grid)a->grid;
   else
     o->grid = a->mode == CLI_MODE_SOLVE || a->mode == CLI_MODE_CONVERGENCE ||
                       a->mode == CLI_MODE_BOUNDARY_LAYER ||
-                      a->mode == CLI_MODE_CONSTANTS
+                      a->mode == CLI_MODE_CONSTANTS ||
+                      a->mode == CLI_MODE_SWEEP
                   ? EHL_GRID_GRADED
                   : EHL_GRID_UNIFORM;
   o->n = a->n;

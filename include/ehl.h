@@ -374,6 +374,23 @@ int ehl_compute(const ehl_options *opts, double Lambda, double T,
 int ehl_sweep(const ehl_options *opts, const double *Lambda, size_t count,
               double T, int threads, ehl_result *results);
 
+/** @brief The library's parallel map: body(i, data) for every i in 0 ..
+ * count-1, each exactly once, on up to `threads` threads (<= 0: the online
+ * cores), the next index to the next free thread.  Given a commit,
+ * commit(i, data) runs on the calling thread for i = 0, 1, 2, ... in
+ * order, each as soon as body(i) has returned (so that results can be
+ * written in order while the rest run); a nonzero return stops the map:
+ * the threads finish the indices they hold and take no more, and
+ * ehl_parallel_map returns that value.  Without a commit the calling
+ * thread runs bodies too.  The worker threads block every signal, so that
+ * signals reach the calling thread.  If no thread can be started,
+ * everything runs on the calling thread, in order.
+ * @return 0 once every index has run (and been committed), the nonzero
+ *         commit that stopped it, or EHL_EINVAL (body NULL). */
+int ehl_parallel_map(size_t count, int threads,
+                     void (*body)(size_t i, void *data),
+                     int (*commit)(size_t i, void *data), void *data);
+
 /** @brief The coarsest grid (points) that resolves the edge boundary layers
  * at Lambda with the domain of opts: ehl_compute's automatic refinement
  * starts with n = 4 times this.  Useful to choose n for studies. */

@@ -47,7 +47,6 @@
  * influence.c's, which t-graded checks, with quadrature on graded nodes. */
 #include <float.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -123,9 +122,9 @@ typedef struct {
   double *kmat;
 } kernel_rows;
 
-static void *fill_rows(void *arg)
+static void fill_rows(size_t t, void *arg)
 {
-  const kernel_rows *k = arg;
+  const kernel_rows *k = (const kernel_rows *)arg + t;
   const size_t n = k->n;
   for (size_t m = k->lo; m < k->hi; m++) {
     double *row = k->kmat + m * n, xm = k->x[m], rise = 0.0;
@@ -141,7 +140,6 @@ static void *fill_rows(void *arg)
     }
     row[n - 1] = rise;
   }
-  return NULL;
 }
 
 /* Rows per thread below which one thread does it all (thread start-up
@@ -157,8 +155,6 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
   size_t rows;
   double *H = malloc(2 * n * sizeof(double)), *lnH = H + n;
   kernel_rows part[MAX_THREADS];
-  pthread_t tid[MAX_THREADS];
-  int started[MAX_THREADS] = {0};
   if (!H)
     return EHL_ENOMEM;
   if (!series_c0[1])
@@ -179,20 +175,11 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
            rows / (size_t)(threads + 1) >= ROWS_PER_THREAD)
       threads++;
   }
-  for (int t = 0; t < threads; t++) {
+  for (int t = 0; t < threads; t++)
     part[t] = (kernel_rows){n, rows * (size_t)t / (size_t)threads,
                             rows * (size_t)(t + 1) / (size_t)threads, x, H,
                             lnH, kmat};
-    if (t > 0)
-      started[t] = pthread_create(&tid[t], NULL, fill_rows, &part[t]) == 0;
-  }
-  fill_rows(&part[0]);
-  for (int t = 1; t < threads; t++) {
-    if (started[t])
-      pthread_join(tid[t], NULL);
-    else
-      fill_rows(&part[t]); /* no thread: do its rows here */
-  }
+  ehl_parallel_map((size_t)threads, threads, fill_rows, NULL, part);
   for (size_t m = rows; m < n; m++) {
     const double *src = kmat + (n - 1 - m) * n;
     double *row = kmat + m * n;

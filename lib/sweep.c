@@ -3,14 +3,14 @@
  *
  * Each segment owns one solver: it reaches its first Lambda by continuation
  * from the cold start, then each next one from the previous solution
- * (ehl_solve_continuation).  Every point is converged to rtol on the same
- * grid and domain whichever segment solves it, so a sweep on k threads
+ * (ehl_solve_continuation); ehl_parallel_map runs the segments.  Every
+ * point is converged to rtol on the same grid and domain whichever segment
+ * solves it, so a sweep on k threads
  * equals the serial one to solver tolerance.  The solvers are created
  * first, in the calling thread (FFTW planning is serialized anyway); the
  * threads only solve, each on its own solver. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -33,9 +33,9 @@ static double now_s(void)
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static void *run_segment(void *arg)
+static void run_segment(size_t k, void *arg)
 {
-  segment *g = arg;
+  segment *g = (segment *)arg + k;
   g->status = EHL_SUCCESS;
   for (size_t i = 0; i < g->count; i++) {
     ehl_result *r = &g->results[i];
@@ -54,7 +54,6 @@ static void *run_segment(void *arg)
     }
     r->wall_s = now_s() - t0;
   }
-  return NULL;
 }
 
 int ehl_sweep(const ehl_options *opts, const double *Lambda, size_t count,
@@ -62,8 +61,7 @@ int ehl_sweep(const ehl_options *opts, const double *Lambda, size_t count,
 {
   ehl_options o;
   segment seg[64];
-  pthread_t tid[64];
-  int started[64], rc = EHL_SUCCESS;
+  int rc = EHL_SUCCESS;
   size_t first = 0;
   double Lmax = 0.0;
 
@@ -100,15 +98,8 @@ int ehl_sweep(const ehl_options *opts, const double *Lambda, size_t count,
       ehl_solver_free(seg[k].solver);
     return rc;
   }
-  for (int k = 1; k < threads; k++)
-    started[k] = pthread_create(&tid[k], NULL, run_segment, &seg[k]) == 0;
-  run_segment(&seg[0]); /* the calling thread takes the first segment */
-  for (int k = 1; k < threads; k++) {
-    if (started[k])
-      pthread_join(tid[k], NULL);
-    else
-      run_segment(&seg[k]); /* no thread: run it here, serially */
-  }
+  /* one segment per thread (without threads: all here, serially) */
+  ehl_parallel_map((size_t)threads, threads, run_segment, NULL, seg);
   for (int k = 0; k < threads; k++) {
     if (rc == EHL_SUCCESS)
       rc = seg[k].status;

@@ -14,9 +14,11 @@
  * difference is shared state between the threads. */
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "ehl.h"
 #include "tap.h"
@@ -165,10 +167,84 @@ static void *thread_main(void *p)
   return NULL;
 }
 
+/* ehl_parallel_map: every index once, commits in index order on the
+ * calling thread, a nonzero commit stops it, and the worker threads block
+ * the signals.  The bodies take unequal time (index % 7 sleeps), so that
+ * they finish out of order. */
+#define MAP_COUNT 200
+typedef struct {
+  int runs[MAP_COUNT], order[MAP_COUNT], blocked[MAP_COUNT];
+  int commits, stop_at;
+  pthread_t caller;
+} map_probe;
+
+static void map_body(size_t i, void *data)
+{
+  map_probe *m = data;
+  sigset_t now;
+  struct timespec t = {0, (long)(i % 7) * 200000L};
+  nanosleep(&t, NULL);
+  pthread_sigmask(SIG_BLOCK, NULL, &now);
+  m->runs[i]++;
+  m->blocked[i] = pthread_equal(pthread_self(), m->caller) ||
+                  sigismember(&now, SIGINT) == 1;
+}
+
+static int map_commit(size_t i, void *data)
+{
+  map_probe *m = data;
+  if (!pthread_equal(pthread_self(), m->caller) || m->runs[i] != 1)
+    return -1;
+  m->order[m->commits++] = (int)i;
+  return (int)i == m->stop_at ? 42 : 0;
+}
+
+static void parallel_map(void)
+{
+  for (int threads = 1; threads <= 4; threads *= 2) {
+    for (int with_commit = 0; with_commit < 2; with_commit++) {
+      map_probe m;
+      int rc, once = 1, in_order = 1, blocked = 1;
+      memset(&m, 0, sizeof m);
+      m.caller = pthread_self();
+      m.stop_at = -1;
+      rc = ehl_parallel_map(MAP_COUNT, threads, map_body,
+                            with_commit ? map_commit : NULL, &m);
+      for (int i = 0; i < MAP_COUNT; i++) {
+        once &= m.runs[i] == 1;
+        blocked &= m.blocked[i];
+        if (with_commit)
+          in_order &= m.order[i] == i;
+      }
+      ok(rc == 0 && once && in_order && blocked &&
+             (!with_commit || m.commits == MAP_COUNT),
+         "ehl_parallel_map, %d threads%s: each of %d indices once%s, the "
+         "workers' signals blocked (status %d)", threads,
+         with_commit ? ", with commit" : "", MAP_COUNT,
+         with_commit ? ", committed in order on the calling thread" : "", rc);
+    }
+  }
+  {
+    map_probe m;
+    int rc, at_most_once = 1;
+    memset(&m, 0, sizeof m);
+    m.caller = pthread_self();
+    m.stop_at = 50;
+    rc = ehl_parallel_map(MAP_COUNT, 4, map_body, map_commit, &m);
+    for (int i = 0; i < MAP_COUNT; i++)
+      at_most_once &= m.runs[i] <= 1;
+    ok(rc == 42 && m.commits == 51 && at_most_once,
+       "ehl_parallel_map: a commit's nonzero return (42 at index 50) stops "
+       "the map: status %d, %d commits, no index run twice", rc, m.commits);
+  }
+}
+
 int main(void)
 {
   job_out ref[NJOBS];
   int all_converged = 1;
+
+  parallel_map();
 
   for (int j = 0; j < NJOBS; j++) {
     run_job(&jobs[j], &ref[j]);
