@@ -1,0 +1,66 @@
+/* layer.h -- the kernel of an elastic layer of thickness D (in units of the
+ * contact half-width a) on a rigid base: the substrate between the
+ * half-space (D -> inf) and the Winkler coating (D -> 0), doc/model.md
+ * sec. 7.  Internal; the model table that puts it to the solver is the
+ * next step (issue 18).
+ *
+ * In the units of the half-space (x/a, p/p_max, h/(a^2/2R)) the
+ * deflection's transform is delta^(k) = -(2/|k|) T(|k| D) p^(k), the
+ * half-space's being T = 1, with (bonded base)
+ *
+ *   T(t) = [(3-4nu) sinh 2t - 2t] / [(3-4nu) cosh 2t + 2t^2 + (1-2nu)^2
+ *          + 4(1-nu)^2],
+ *
+ * and T_s(t) = (cosh 2t - 1) / (sinh 2t + 2t) on a frictionless base.  Its
+ * kernel, delta = Int K_D(x - s) p(s) ds, is
+ *
+ *   K_D(x) = -(2/pi) Int_0^inf T(kD) cos(kx) / k dk
+ *          = (2/pi) ln|x| - (1/pi) ln(x^2 + D^2) - (2/pi) S(|x| / D),
+ *
+ *   S(xi) = Int_0^inf g(u) cos(u xi) du,  g(u) = (T(u) - 1 + e^-u) / u,
+ *
+ * (the split uses Int_0^inf (1 - e^-u) cos(u xi) / u du = ln(1 + 1/xi^2)
+ * / 2): the half-space's log kernel, the closed-form log of a point D off
+ * the axis, and a smooth rest.  g is finite at 0 and decays like e^-u, so
+ * S is even and analytic; K_D decays exponentially beyond a few D (the
+ * layer's compliance is finite at k = 0: Int K_D = -s with s = (1-2nu) D /
+ * (1-nu)^2, the Winkler law), and S is taken as -ln(1 + 1/xi^2) / 2 beyond
+ * xi = EHL_LAYER_XI_MAX, where K_D is below 1e-18 (measured decay e^-0.9 xi
+ * at nu = 0.3, e^-0.73 xi at nu = 1/2: 6e-14 at xi = 40). */
+#ifndef EHL_LAYER_H
+#define EHL_LAYER_H
+
+#include <stddef.h>
+
+typedef enum { EHL_BASE_BONDED = 0, EHL_BASE_SLIP = 1 } ehl_layer_base;
+
+/* beyond xi = |x| / D this far, K_D is zero to double precision */
+#define EHL_LAYER_XI_MAX 60.0
+
+/* T(t), t >= 0, for Poisson's ratio nu in [0, 1/2] */
+double ehl_layer_transfer(double t, double nu, ehl_layer_base base);
+
+typedef struct ehl_layer_kernel ehl_layer_kernel;
+
+/* S tabulated for nu and base (piecewise Chebyshev series of GSL from
+ * GSL's QAWF Fourier integrals); EHL_EINVAL for nu outside [0, 1/2] or D
+ * not finite and > 0, EHL_ENOMEM, EHL_EEXTERNAL if a quadrature fails. */
+int ehl_layer_kernel_create(double D, double nu, ehl_layer_base base,
+                            ehl_layer_kernel **out);
+void ehl_layer_kernel_free(ehl_layer_kernel *k);
+
+/* S(xi), from the table; ehl_layer_S_direct: the same by quadrature */
+double ehl_layer_S(const ehl_layer_kernel *k, double xi);
+double ehl_layer_S_direct(double xi, double nu, ehl_layer_base base);
+
+/* K_D(x), x != 0 */
+double ehl_layer_kernel_at(const ehl_layer_kernel *k, double x);
+
+/* The Toeplitz coefficients of piecewise-linear hats on a uniform grid of
+ * spacing dx: K[m] = Int K_D(m dx - s) hat_0(s) ds, m = 0..n-1 (the layer's
+ * counterpart of ehl_influence).  0, or EHL_EEXTERNAL if a quadrature
+ * fails. */
+int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
+                        double *K);
+
+#endif /* EHL_LAYER_H */
