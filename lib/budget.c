@@ -71,7 +71,7 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
   size_t N = s->n - 1;
   ehl_grid_spec g = {s->grid_Lambda,
                      ehl_horizontal_length(s->opt.substrate, s->grid_Lambda),
-                     s->opt.substrate == EHL_THIN, s->x_min, s->x_max, N, N,
+                     s->model, s->x_min, s->x_max, N, N,
                      0, 0, 0, 0};
   int rc;
   if (!s->graded)

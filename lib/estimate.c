@@ -208,7 +208,7 @@ static size_t graded_start(const ehl_options *o, double Lambda)
   double X = ehl_domain_halfwidth(o, Lambda), ratio;
   g.Lambda = Lambda;
   g.Lh = ehl_horizontal_length(o->substrate, Lambda);
-  g.thin = o->substrate == EHL_THIN;
+  g.model = ehl_model_of(o->substrate);
   g.x_min = o->x_min != 0 || o->x_max != 0 ? o->x_min : -X;
   g.x_max = o->x_min != 0 || o->x_max != 0 ? o->x_max : X;
   ref = g;

@@ -228,7 +228,7 @@ static double map_F(double x, void *data)
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
                        double *alpha)
 {
-  double delta = pow(g->Lambda, g->thin ? 0.5 : 0.4);
+  double delta = pow(g->Lambda, g->model->layer_exponent);
   if (g->Lambda < 0.5) {
     *L = 1.0;
     *d = 0.25 * fmin(delta, 1.0);

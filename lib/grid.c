@@ -61,8 +61,8 @@ static cluster_params cluster_for(const ehl_grid_spec *g)
 {
   cluster_params c;
   double Lambda = g->Lambda, d_ref = (g->x_max - g->x_min) / (double)g->N_ref;
-  double delta = fmin(pow(Lambda, g->thin ? 0.5 : 0.4), 0.5);
-  double contact = 2 * pow(Lambda, g->thin ? 0.5 : 0.8); /* 2 h^3 / Lambda */
+  double delta = fmin(pow(Lambda, g->model->layer_exponent), 0.5);
+  double contact = 2 * pow(Lambda, g->model->contact_exponent);
   size_t N_ref = g->N_ref;
   c.W = Lambda < 0.5 ? 2 * delta : 2 * g->Lh + 1;
   c.G = Lambda < 0.5 ? 0.5 * delta : 0.5 * g->Lh;

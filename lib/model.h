@@ -27,6 +27,9 @@ typedef struct ehl_model {
    * layers' width Lambda^layer_exponent */
   double (*dry_film)(double Lambda);
   double layer_exponent;
+  /* the clustered grid's spacing cap in the contact, 2 h^3 / Lambda ~
+   * Lambda^contact_exponent (h ~ Lambda^(3/5) thick, Lambda^(1/2) thin) */
+  double contact_exponent;
   /* the rigid (large-Lambda) law of the film h0 = -c */
   double (*rigid_h0)(double Lambda);
   /* the far field: h = x^2 - c - far_log ln|x| beyond the domain */

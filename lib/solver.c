@@ -255,7 +255,7 @@ static int choose_grid(ehl_solver *s, double Lambda_hint, int *dense_pc_out)
     s->dx = (s->x_max - s->x_min) / (double)o.n;
     ehl_grid_spec g = {Lambda_hint,
                        ehl_horizontal_length(o.substrate, Lambda_hint),
-                       o.substrate == EHL_THIN,
+                       s->model,
                        s->x_min,
                        s->x_max,
                        o.n,
@@ -320,7 +320,7 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
   if (s->graded) {
     ehl_grid_spec g = {Lambda_hint,
                        ehl_horizontal_length(o.substrate, Lambda_hint),
-                       o.substrate == EHL_THIN, s->x_min, s->x_max, o.n, o.n, 0, 0, 0, 0};
+                       s->model, s->x_min, s->x_max, o.n, o.n, 0, 0, 0, 0};
     if (nodes) /* a domain's extension (budget.c): its ends are the map's */
       g = *nodes;
     CHECK(ehl_graded_intervals(&g) == o.n, EHL_EINVAL,

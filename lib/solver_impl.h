@@ -248,7 +248,7 @@ double *ehl_solver_state(ehl_solver *s);
 typedef struct {
   double Lambda;        /* the grid's target Lambda                  */
   double Lh;            /* horizontal length max(1, sqrt|c|)         */
-  int thin;             /* Winkler: layers ~ Lambda^(1/2)            */
+  const ehl_model *model; /* the substrate: its layers' exponents     */
   double x_min, x_max;
   size_t N, N_ref;
   int free_contact;     /* 1: the spacing keeps growing into the

@@ -48,7 +48,7 @@ static ehl_grid_spec spec(double Lambda, int thin, double x_min, double x_max,
   memset(&g, 0, sizeof g);
   g.Lambda = Lambda;
   g.Lh = ehl_horizontal_length(thin ? EHL_THIN : EHL_THICK, Lambda);
-  g.thin = thin;
+  g.model = ehl_model_of(thin ? EHL_THIN : EHL_THICK);
   g.x_min = x_min;
   g.x_max = x_max;
   g.N = N;

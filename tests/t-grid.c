@@ -18,6 +18,7 @@ static ehl_grid_spec spec(double Lambda, size_t N, size_t N_ref)
   memset(&g, 0, sizeof g);
   g.Lambda = Lambda;
   g.Lh = ehl_horizontal_length(EHL_THICK, Lambda);
+  g.model = ehl_model_of(EHL_THICK);
   g.x_min = -8 * g.Lh;
   g.x_max = 8 * g.Lh;
   g.N = N;

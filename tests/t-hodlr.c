@@ -88,6 +88,7 @@ static void log_kernel(void)
 {
   ehl_grid_spec g = {0};
   size_t N = 2000, n = N + 1;
+  g.model = ehl_model_of(EHL_THICK);
   double *x = malloc(n * sizeof *x), *a = malloc(n * n * sizeof *a), d;
   int rank;
   g.Lambda = 1e-8;
