@@ -104,14 +104,24 @@ static void kernel_transform(ehl_conv *c)
     c->khat[j] = c->spec[j][0] * inv_m;
 }
 
+static int half_space_influence(const void *data, size_t n, double dx,
+                                double *K)
+{
+  (void)data;
+  ehl_influence(n, dx, K);
+  return EHL_SUCCESS;
+}
+
 int ehl_conv_create(size_t n, double dx, unsigned fftw_flags, ehl_conv **out)
 {
-  return ehl_conv_create_with(n, dx, fftw_flags, ehl_influence, out);
+  return ehl_conv_create_with(n, dx, fftw_flags, half_space_influence, NULL,
+                              out);
 }
 
 int ehl_conv_create_with(size_t n, double dx, unsigned fftw_flags,
-                         void (*influence)(size_t, double, double *),
-                         ehl_conv **out)
+                         int (*influence)(const void *data, size_t n,
+                                          double dx, double *K),
+                         const void *data, ehl_conv **out)
 {
   ehl_conv *c;
   int status;
@@ -142,7 +152,9 @@ int ehl_conv_create_with(size_t n, double dx, unsigned fftw_flags,
   if (status != EHL_SUCCESS)
     goto fail;
 
-  influence(n, dx, c->K);
+  status = influence(data, n, dx, c->K);
+  if (status != EHL_SUCCESS)
+    goto fail;
   kernel_transform(c);
   *out = c;
   return EHL_SUCCESS;

@@ -35,11 +35,13 @@ typedef struct ehl_conv ehl_conv;
  * are outside that lock. */
 int ehl_conv_create(size_t n, double dx, unsigned fftw_flags, ehl_conv **out);
 
-/* The same for the Toeplitz coefficients of any kernel: influence(n, dx, K)
- * writes K[0..n-1] (ehl_conv_create: ehl_influence, the half-space's). */
+/* The same for the Toeplitz coefficients of any kernel: influence(data, n,
+ * dx, K) writes K[0..n-1] and returns 0 (ehl_conv_create: ehl_influence,
+ * the half-space's); its nonzero return fails the call with that status. */
 int ehl_conv_create_with(size_t n, double dx, unsigned fftw_flags,
-                         void (*influence)(size_t, double, double *),
-                         ehl_conv **out);
+                         int (*influence)(const void *data, size_t n,
+                                          double dx, double *K),
+                         const void *data, ehl_conv **out);
 
 /* delta[i] = sum_j K[|i-j|] p[j], i = 0..n-1.  p and delta may alias.
  * Thread-safe for distinct ehl_conv objects. */

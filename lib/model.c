@@ -51,6 +51,30 @@ static void kernel_deflect(struct ehl_solver *s, const double *p,
   ehl_deflection(s, p, delta);
 }
 
+/* the half-space's kernel operations: no parameters */
+static int half_space_influence(const void *data, size_t n, double dx,
+                                double *K)
+{
+  (void)data;
+  ehl_influence(n, dx, K);
+  return EHL_SUCCESS;
+}
+
+static int half_space_hat_matrix(const void *data, size_t n, const double *x,
+                                 double *kmat)
+{
+  (void)data;
+  return ehl_hat_kernel_matrix(n, x, kmat);
+}
+
+static double half_space_deflection_at(const void *data, size_t n,
+                                       const double *x, const double *p,
+                                       double xq)
+{
+  (void)data;
+  return ehl_hat_deflection_at(n, x, p, xq);
+}
+
 /* (W): the coating yields by the pressure itself */
 static void winkler_deflect(struct ehl_solver *s, const double *p,
                             double *delta)
@@ -74,9 +98,9 @@ static const ehl_model half_space = {
     .outlet_constriction = 1,
     .nonlocal = 1,
     .deflect = kernel_deflect,
-    .influence = ehl_influence,
-    .hat_matrix = ehl_hat_kernel_matrix,
-    .deflection_at = ehl_hat_deflection_at,
+    .influence = half_space_influence,
+    .hat_matrix = half_space_hat_matrix,
+    .deflection_at = half_space_deflection_at,
     .uniform_start = 512,
 };
 

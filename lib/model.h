@@ -43,14 +43,21 @@ typedef struct ehl_model {
   /* the deflection of pressure p, without the far tails' share; being
    * linear, the same call gives the Jacobian's action on a direction */
   void (*deflect)(struct ehl_solver *s, const double *p, double *delta);
+  /* a substrate with parameters of its own (a layer's thickness and
+   * Poisson ratio) makes them an object from the options, which each
+   * solver owns (its model_data) and the kernel's operations below get as
+   * data; NULL for the half-space and the coating, which have none */
+  int (*create)(const ehl_options *o, void **data);
+  void (*destroy)(void *data);
   /* a kernel's exact coefficients for piecewise-linear p (nonlocal only):
    * the Toeplitz K[0..n-1] of a uniform grid of spacing dx (convolution.c),
-   * the n x n matrix of hats on nodes x (a graded grid; 0 or EHL_ENOMEM),
-   * and the deflection at any point xq between the nodes */
-  void (*influence)(size_t n, double dx, double *K);
-  int (*hat_matrix)(size_t n, const double *x, double *kmat);
-  double (*deflection_at)(size_t n, const double *x, const double *p,
-                          double xq);
+   * the n x n matrix of hats on nodes x (a graded grid), and the
+   * deflection at any point xq between the nodes; 0 or a status */
+  int (*influence)(const void *data, size_t n, double dx, double *K);
+  int (*hat_matrix)(const void *data, size_t n, const double *x,
+                    double *kmat);
+  double (*deflection_at)(const void *data, size_t n, const double *x,
+                          const double *p, double xq);
   /* the first uniform grid of the automatic refinement (before it grows
    * with the boundary layers' resolution) */
   size_t uniform_start;

@@ -654,7 +654,8 @@ static double film_at(double xq, void *data)
   double tail = 0.0, d;
   if (s->opt.farfield)
     ehl_tail_shape(1, &xq, s->x_min, s->x_max, &tail);
-  d = s->model->deflection_at(s->n, s->x, f->p, xq) + s->Lambda * tail;
+  d = s->model->deflection_at(s->model_data, s->n, s->x, f->p, xq) +
+      s->Lambda * tail;
   /* near dry x^2, c and d are ~1e8 times the film: the sum in long double,
    * with c - c_ref exact (Sterbenz), so that the film is known to eps of
    * itself plus the deflection sum's own rounding (ehl_film) */

@@ -386,7 +386,7 @@ static int plan_deflection(ehl_solver *s, double Lambda_hint, int dense_pc)
   size_t n = s->n;
   if (kernel && !s->graded) {
     rc = ehl_conv_create_with(s->nu, s->dx, o.fftw_flags,
-                              s->model->influence, &s->conv);
+                              s->model->influence, s->model_data, &s->conv);
     CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", s->nu);
     s->K = ehl_conv_coefficients(s->conv);
   }
@@ -398,7 +398,7 @@ static int plan_deflection(ehl_solver *s, double Lambda_hint, int dense_pc)
     s->kmat = ehl_big_alloc(n * n * sizeof(double));
     CHECK(s->kmat, EHL_ENOMEM, "cannot allocate the %zu x %zu kernel", n, n);
     if (s->graded) {
-      rc = s->model->hat_matrix(n, s->x, s->kmat);
+      rc = s->model->hat_matrix(s->model_data, n, s->x, s->kmat);
       CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the kernel's work");
       s->kmat_deflection = 1;
     } else {
@@ -510,6 +510,11 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
     return EHL_ENOMEM;
   s->opt = o;
   s->model = ehl_model_of(o.substrate);
+  if (s->model->create &&
+      (rc = s->model->create(&o, &s->model_data)) != EHL_SUCCESS) {
+    free(s);
+    return rc;
+  }
   s->kernel = s->model->nonlocal;
   s->load = s->model->load;
   if (o.x_min == 0 && o.x_max == 0) {
@@ -562,6 +567,8 @@ void ehl_solver_free(ehl_solver *s)
   free(s->x2);
   free(s->tail_shape);
   free(s->p_ref); /* with defl_ref, gap_ref and q */
+  if (s->model && s->model->destroy)
+    s->model->destroy(s->model_data);
   free(s->delta);
   free(s->h);
   free(s->deltaj);

@@ -91,6 +91,7 @@ struct ehl_solver {
   double *source;      /* manufactured source of (R), NULL normally   */
 
   const ehl_model *model; /* the substrate's constants and operations */
+  void *model_data;    /* its parameters' object (model->create), or NULL */
   int kernel;          /* model->nonlocal: the deflection is a kernel over
                         * the grid (dense or FFT); 0: local, banded     */
   int graded;          /* EHL_GRID_GRADED: nodes of graded.c, no FFT   */
