@@ -567,237 +567,245 @@ static void report_getopt_error(int c, char **argv)
     cli_error("unrecognized option '%s'", word);
 }
 
-static const int si_options[] = {
-  OPT_RADIUS, OPT_LOAD, OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON,
-  OPT_VISCOSITY, OPT_SPEED, OPT_TORQUE_SI, OPT_THICKNESS,
+/* ---- which options go with which mode ---------------------------------
+ *
+ * One table (issue 16): the options each mode takes, the ones it cannot do
+ * without, and the options that need another.  An option outside its
+ * mode's set is refused with the modes it goes with; what a set cannot say
+ * (the physical units' moduli and coating, --tol against a fixed --n) is
+ * in check_si and check_grid below. */
+#define B(o) (1ULL << (o))
+#define COMMON                                                               \
+  (B(OPT_SUBSTRATE) | B(OPT_METHOD) | B(OPT_GRID) | B(OPT_N) | B(OPT_TOL) |  \
+   B(OPT_FORMAT) | B(OPT_VERBOSE) | B(OPT_HELP) | B(OPT_VERSION))
+#define SI_OPTIONS                                                           \
+  (B(OPT_RADIUS) | B(OPT_LOAD) | B(OPT_SHEAR_MODULUS) |                      \
+   B(OPT_YOUNGS_MODULUS) | B(OPT_POISSON) | B(OPT_VISCOSITY) |               \
+   B(OPT_SPEED) | B(OPT_TORQUE_SI) | B(OPT_THICKNESS))
+
+typedef struct {
+  cli_mode mode;
+  const char *name;         /* in messages                              */
+  unsigned long long takes; /* the options it accepts                   */
+  int needs[6];             /* the ones it cannot do without; -1 ends   */
+  const char *why;          /* said when one of them is missing         */
+} mode_rule;
+
+static const mode_rule modes[] = {
+    {CLI_MODE_SOLVE, "a single solve",
+     COMMON | B(OPT_LAMBDA) | B(OPT_TORQUE) | B(OPT_PROFILE), {OPT_LAMBDA, -1},
+     NULL},
+    {CLI_MODE_CONVERGENCE, "--convergence",
+     COMMON | B(OPT_CONVERGENCE) | B(OPT_LAMBDA) | B(OPT_TORQUE) |
+         B(OPT_LEVELS) | B(OPT_OUTPUT),
+     {OPT_LAMBDA, -1}, NULL},
+    {CLI_MODE_BOUNDARY_LAYER, "--boundary-layer",
+     COMMON | B(OPT_BOUNDARY_LAYER) | B(OPT_LAMBDA_RANGE) | B(OPT_TORQUE) |
+         B(OPT_OUTPUT),
+     {OPT_LAMBDA_RANGE, -1}, NULL},
+    {CLI_MODE_SLIDING, "--sliding",
+     COMMON | B(OPT_SLIDING) | B(OPT_TORQUE) | B(OPT_LAMBDA_RANGE) |
+         B(OPT_TABLE),
+     {-1}, NULL},
+    {CLI_MODE_SI, "physical units",
+     COMMON | SI_OPTIONS | B(OPT_LAMBDA_RANGE) | B(OPT_TABLE),
+     {OPT_RADIUS, OPT_LOAD, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED, -1}, NULL},
+    {CLI_MODE_SWEEP, "--sweep",
+     COMMON | B(OPT_SWEEP) | B(OPT_OUTPUT) | B(OPT_RESUME) | B(OPT_THREADS) |
+         B(OPT_TORQUE_CURVES),
+     {OPT_OUTPUT, -1}, "the table is written row by row"},
+    {CLI_MODE_CURVES, "--torque-curves",
+     COMMON | B(OPT_TORQUE_CURVES) | B(OPT_TABLE), {OPT_TABLE, -1},
+     "a sweep file; or compute one with --sweep LO:HI:N --output FILE"},
+    {CLI_MODE_CONSTANTS, "--constants",
+     B(OPT_CONSTANTS) | B(OPT_SUBSTRATE) | B(OPT_FORMAT) | B(OPT_TOL) |
+         B(OPT_METHOD) | B(OPT_VERBOSE) | B(OPT_HELP) | B(OPT_VERSION),
+     {-1}, NULL},
 };
-#define N_SI (sizeof si_options / sizeof si_options[0])
+#define N_MODES (sizeof modes / sizeof modes[0])
 
-/* The first SI option on the command line, or -1. */
-static int first_si(const int *count)
+/* options that need another, whatever the mode */
+static const struct {
+  int option, needs;
+} needs_other[] = {{OPT_RESUME, OPT_OUTPUT}};
+
+/* what to use instead, where an option is refused in a mode */
+static const struct {
+  int option;
+  cli_mode mode;
+  const char *instead;
+} instead[] = {
+    {OPT_TORQUE, CLI_MODE_SI, "use --torque-si"},
+    {OPT_TORQUE, CLI_MODE_SWEEP, "use --torque-curves"},
+    {OPT_TORQUE, CLI_MODE_CURVES, "use --torque-curves"},
+    {OPT_LAMBDA, CLI_MODE_SLIDING, "Lambda is found, not given"},
+    {OPT_LAMBDA, CLI_MODE_SI, "Lambda is found, not given"},
+    {OPT_LAMBDA, CLI_MODE_BOUNDARY_LAYER, "use --lambda-range"},
+    {OPT_PROFILE, CLI_MODE_CONVERGENCE, "a study writes --output"},
+    {OPT_PROFILE, CLI_MODE_BOUNDARY_LAYER, "a study writes --output"},
+    {OPT_OUTPUT, CLI_MODE_SOLVE, "a single solve writes --profile"},
+    {OPT_TABLE, CLI_MODE_SWEEP, "a sweep writes --output"},
+};
+
+static const mode_rule *rule_of(cli_mode m)
 {
-  for (size_t k = 0; k < N_SI; k++)
-    if (count[si_options[k]])
-      return si_options[k];
-  return -1;
+  for (size_t k = 0; k < N_MODES; k++)
+    if (modes[k].mode == m)
+      return &modes[k];
+  return &modes[0];
 }
 
-/* The modes of issue 5: --sliding, physical units, --sweep and
- * --torque-curves.  Sets a->mode; returns 0 if none of them applies, 1 if
- * the command line is one of them and fine, -1 after an error. */
-static int check_coupling(cli_args *a, const int *count)
+/* The mode the command line asks for (a->mode), from the options that
+ * choose one; -1 after an error if it asks for two. */
+static int select_mode(cli_args *a, const int *count)
 {
-  static const int mode_opts[] = {OPT_CONVERGENCE, OPT_BOUNDARY_LAYER,
-                                  OPT_SLIDING, OPT_SWEEP};
-  const char *mode_name = NULL;
-  int si = first_si(count), modes = 0;
-  char first[32] = "";
-  for (size_t k = 0; k < sizeof mode_opts / sizeof mode_opts[0]; k++)
-    if (count[mode_opts[k]]) {
-      if (modes++) {
-        cli_error("--%s conflicts with %s: one mode at a time",
-                  options[mode_opts[k]].name, first);
-        return -1;
-      }
-      if (!first[0])
-        snprintf(first, sizeof first, "--%s", options[mode_opts[k]].name);
-    }
-  if (si >= 0 && modes) {
-    cli_error("--%s (physical units) conflicts with %s: one mode at a time",
-              options[si].name, first);
-    return -1;
-  }
-  if (count[OPT_SLIDING])
-    a->mode = CLI_MODE_SLIDING, mode_name = "--sliding";
-  else if (si >= 0)
-    a->mode = CLI_MODE_SI, mode_name = "physical units";
-  else if (count[OPT_SWEEP])
-    a->mode = CLI_MODE_SWEEP, mode_name = "--sweep";
-  else if (count[OPT_TORQUE_CURVES] && !modes)
-    a->mode = CLI_MODE_CURVES, mode_name = "--torque-curves";
-  else {
-    /* options that only these modes take */
-    static const int only[] = {OPT_RESUME, OPT_THREADS, OPT_TABLE,
-                               OPT_TORQUE_CURVES};
-    for (size_t k = 0; k < sizeof only / sizeof only[0]; k++)
-      if (count[only[k]]) {
-        cli_error("--%s goes with --sweep, --sliding or --torque-curves",
-                  options[only[k]].name);
-        return -1;
-      }
-    return 0;
-  }
-  if (count[OPT_LAMBDA]) {
-    cli_error("--lambda conflicts with %s (Lambda is found, not given)",
-              mode_name);
-    return -1;
-  }
-  if (count[OPT_LEVELS]) {
-    cli_error("--levels goes with --convergence");
-    return -1;
-  }
-  if (count[OPT_PROFILE]) {
-    cli_error("--profile goes with a single --lambda solve, not with %s",
-              mode_name);
-    return -1;
-  }
-  if (count[OPT_OUTPUT] && a->mode != CLI_MODE_SWEEP) {
-    cli_error("--output goes with --sweep (or --convergence, "
-              "--boundary-layer), not with %s", mode_name);
-    return -1;
-  }
-  if (count[OPT_LAMBDA_RANGE] && a->mode != CLI_MODE_SLIDING &&
-      a->mode != CLI_MODE_SI) {
-    cli_error("--lambda-range goes with --boundary-layer, --sliding or the "
-              "physical units, not with %s", mode_name);
-    return -1;
-  }
-  if (count[OPT_THREADS] && a->mode != CLI_MODE_SWEEP) {
-    cli_error("--threads goes with --sweep LO:HI:N --output FILE");
-    return -1;
-  }
-  if (count[OPT_RESUME] && (a->mode != CLI_MODE_SWEEP || !count[OPT_OUTPUT])) {
-    cli_error("--resume goes with --sweep LO:HI:N --output FILE");
-    return -1;
-  }
-  if (a->mode == CLI_MODE_SWEEP && !count[OPT_OUTPUT]) {
-    cli_error("--sweep needs --output FILE (the table is written row by "
-              "row)");
-    return -1;
-  }
-  if (count[OPT_TABLE] && a->mode == CLI_MODE_SWEEP) {
-    cli_error("--table conflicts with --sweep (a sweep writes --output)");
-    return -1;
-  }
-  if (a->mode == CLI_MODE_CURVES && !count[OPT_TABLE]) {
-    cli_error("--torque-curves needs --sweep LO:HI:N --output FILE or "
-              "--table FILE");
-    return -1;
-  }
-  if (count[OPT_TORQUE_CURVES] && a->mode != CLI_MODE_SWEEP &&
-      a->mode != CLI_MODE_CURVES) {
-    cli_error("--torque-curves goes with --sweep or --table, not with %s",
-              mode_name);
-    return -1;
-  }
-  if (count[OPT_TORQUE] && a->mode != CLI_MODE_SLIDING) {
-    cli_error("--torque conflicts with %s (%s)", mode_name,
-              a->mode == CLI_MODE_SI ? "use --torque-si"
-                                     : "use --torque-curves");
-    return -1;
-  }
-  if (a->mode == CLI_MODE_SI) {
-    static const int required[] = {OPT_RADIUS, OPT_LOAD, OPT_POISSON,
-                                   OPT_VISCOSITY, OPT_SPEED};
-    for (size_t k = 0; k < sizeof required / sizeof required[0]; k++)
-      if (!count[required[k]]) {
-        cli_error("physical units: missing --%s %s", options[required[k]].name,
-                  options[required[k]].arg);
-        return -1;
-      }
-    if (count[OPT_SHEAR_MODULUS] && count[OPT_YOUNGS_MODULUS]) {
-      cli_error("--shear-modulus conflicts with --youngs-modulus: give one");
+  static const struct {
+    int option;
+    cli_mode mode;
+  } chooser[] = {
+      {OPT_CONSTANTS, CLI_MODE_CONSTANTS},
+      {OPT_CONVERGENCE, CLI_MODE_CONVERGENCE},
+      {OPT_BOUNDARY_LAYER, CLI_MODE_BOUNDARY_LAYER},
+      {OPT_SLIDING, CLI_MODE_SLIDING},
+      {OPT_SWEEP, CLI_MODE_SWEEP},
+  };
+  int chosen = -1, si = -1;
+  for (int id = 0; id < OPT_COUNT && si < 0; id++)
+    if (count[id] && (SI_OPTIONS & B(id)))
+      si = id;
+  a->mode = CLI_MODE_SOLVE;
+  for (size_t k = 0; k < sizeof chooser / sizeof chooser[0]; k++) {
+    if (!count[chooser[k].option])
+      continue;
+    if (chosen >= 0) {
+      cli_error("--%s conflicts with --%s: one mode at a time",
+                options[chooser[k].option].name, options[chosen].name);
       return -1;
     }
-    if (!count[OPT_SHEAR_MODULUS] && !count[OPT_YOUNGS_MODULUS]) {
-      cli_error("physical units: missing --shear-modulus G (or "
-                "--youngs-modulus E)");
+    chosen = chooser[k].option;
+    a->mode = chooser[k].mode;
+  }
+  if (si >= 0) {
+    if (chosen >= 0) {
+      cli_error("--%s (physical units) conflicts with --%s: one mode at a "
+                "time", options[si].name, options[chosen].name);
       return -1;
     }
-    if (count[OPT_YOUNGS_MODULUS]) {
-      a->shear_modulus = a->youngs_modulus / (2 * (1 + a->poisson));
-      if (!(a->shear_modulus > 0) || !isfinite(a->shear_modulus)) {
-        cli_error("--youngs-modulus: E / (2 (1 + nu)) is not a usable "
-                  "shear modulus");
-        return -1;
-      }
-    }
-    if (a->substrate == EHL_THIN) {
-      if (!count[OPT_THICKNESS]) {
-        cli_error("physical units: --substrate thin needs --thickness D");
-        return -1;
-      }
-      if (a->poisson == 0.5) {
-        cli_error("--poisson 0.5 (incompressible) has no Winkler response: "
-                  "--substrate thin needs nu < 1/2");
-        return -1;
-      }
-    } else if (count[OPT_THICKNESS]) {
-      cli_error("--thickness goes with --substrate thin (the thick "
-                "substrate is a half-space)");
-      return -1;
-    }
+    a->mode = CLI_MODE_SI;
+  } else if (chosen < 0 && count[OPT_TORQUE_CURVES]) {
+    a->mode = CLI_MODE_CURVES;
   }
-  if (count[OPT_TOL] && a->n != 0) {
-    cli_error("--tol conflicts with --n %zu: a fixed grid has no error "
-              "target (use --n 0 or drop --tol)", a->n);
-    return -1;
-  }
-  return 1;
+  return 0;
 }
 
-/* Checks that need the whole command line. */
-static int check_combination(cli_args *a, const int *count)
+/* The modes that take option id, as "--sweep or --sliding" into buf; their
+ * number */
+static size_t modes_taking(int id, char *buf, size_t len)
 {
-  int coupling;
-  if (count[OPT_CONVERGENCE] && count[OPT_BOUNDARY_LAYER]) {
-    cli_error("--convergence conflicts with --boundary-layer: one study at "
-              "a time");
+  size_t used = 0, found = 0, total = 0;
+  for (size_t k = 0; k < N_MODES; k++)
+    total += (modes[k].takes & B(id)) != 0;
+  buf[0] = '\0';
+  for (size_t k = 0; k < N_MODES && used < len; k++) {
+    if (!(modes[k].takes & B(id)))
+      continue;
+    found++;
+    used += (size_t)snprintf(buf + used, len - used, "%s%s",
+                             found == 1       ? ""
+                             : found == total ? " or "
+                                              : ", ",
+                             modes[k].name);
+  }
+  return total;
+}
+
+/* Every option given is one the mode takes, and every one it needs is
+ * there (0, or -1 after an error). */
+static int check_mode_options(const cli_args *a, const int *count)
+{
+  const mode_rule *r = rule_of(a->mode);
+  for (int id = 0; id < OPT_COUNT; id++) {
+    char with[160];
+    const char *hint = NULL;
+    if (!count[id] || (r->takes & B(id)))
+      continue;
+    for (size_t k = 0; k < sizeof instead / sizeof instead[0]; k++)
+      if (instead[k].option == id && instead[k].mode == a->mode)
+        hint = instead[k].instead;
+    if (modes_taking(id, with, sizeof with) == N_MODES - 1)
+      cli_error("--%s conflicts with %s%s%s%s", options[id].name, r->name,
+                hint ? " (" : "", hint ? hint : "", hint ? ")" : "");
+    else
+      cli_error("--%s goes with %s, not with %s%s%s%s", options[id].name,
+                with, r->name, hint ? " (" : "", hint ? hint : "",
+                hint ? ")" : "");
     return -1;
   }
-  if (count[OPT_CONSTANTS]) {
-    /* --constants takes --substrate, --format, --tol, --method, --verbose */
-    static const int allowed[] = {OPT_CONSTANTS, OPT_SUBSTRATE, OPT_FORMAT,
-                                  OPT_TOL, OPT_METHOD, OPT_VERBOSE};
-    for (int id = 0; id < OPT_COUNT; id++) {
-      int ok = 0;
-      for (size_t k = 0; k < sizeof allowed / sizeof allowed[0]; k++)
-        ok |= allowed[k] == id;
-      if (count[id] && !ok) {
-        cli_error("--%s conflicts with --constants (which takes only "
-                  "--substrate, --format, --tol, --method, --verbose)",
-                  options[id].name);
-        return -1;
-      }
-    }
-    a->mode = CLI_MODE_CONSTANTS;
-    a->substrate_given = count[OPT_SUBSTRATE] > 0;
-    return 0;
-  }
-  coupling = check_coupling(a, count);
-  if (coupling != 0)
-    return coupling < 0 ? -1 : 0;
-  if (a->mode == CLI_MODE_BOUNDARY_LAYER) {
-    if (count[OPT_LAMBDA_RANGE] == 0) {
-      cli_error("--boundary-layer needs --lambda-range LO:HI[:N]");
+  for (size_t k = 0; k < sizeof needs_other / sizeof needs_other[0]; k++)
+    if (count[needs_other[k].option] && !count[needs_other[k].needs]) {
+      cli_error("--%s needs --%s %s", options[needs_other[k].option].name,
+                options[needs_other[k].needs].name,
+                options[needs_other[k].needs].arg);
       return -1;
     }
-    if (count[OPT_LAMBDA]) {
-      cli_error("--lambda conflicts with --boundary-layer (use "
-                "--lambda-range)");
+  for (int k = 0; r->needs[k] >= 0; k++)
+    if (!count[r->needs[k]]) {
+      if (r->mode == CLI_MODE_SOLVE) /* the plain command's one need */
+        cli_error("missing required option --%s %s",
+                  options[r->needs[k]].name, options[r->needs[k]].arg);
+      else
+        cli_error("%s needs --%s %s%s%s%s", r->name,
+                  options[r->needs[k]].name, options[r->needs[k]].arg,
+                  r->why ? " (" : "", r->why ? r->why : "",
+                  r->why ? ")" : "");
       return -1;
     }
-  } else if (count[OPT_LAMBDA] == 0) {
-    cli_error("missing required option --lambda L");
+  return 0;
+}
+
+/* The physical units: one of the two moduli (G from E if E is given), and
+ * the coating's thickness exactly when the substrate is the coating. */
+static int check_si(cli_args *a, const int *count)
+{
+  if (count[OPT_SHEAR_MODULUS] && count[OPT_YOUNGS_MODULUS]) {
+    cli_error("--shear-modulus conflicts with --youngs-modulus: give one");
     return -1;
   }
-  if (count[OPT_LAMBDA_RANGE] && a->mode != CLI_MODE_BOUNDARY_LAYER) {
-    cli_error("--lambda-range goes with --boundary-layer");
+  if (!count[OPT_SHEAR_MODULUS] && !count[OPT_YOUNGS_MODULUS]) {
+    cli_error("physical units: missing --shear-modulus G (or "
+              "--youngs-modulus E)");
     return -1;
   }
-  if (count[OPT_LEVELS] && a->mode != CLI_MODE_CONVERGENCE) {
-    cli_error("--levels goes with --convergence");
+  if (count[OPT_YOUNGS_MODULUS]) {
+    a->shear_modulus = a->youngs_modulus / (2 * (1 + a->poisson));
+    if (!(a->shear_modulus > 0) || !isfinite(a->shear_modulus)) {
+      cli_error("--youngs-modulus: E / (2 (1 + nu)) is not a usable "
+                "shear modulus");
+      return -1;
+    }
+  }
+  if (a->substrate == EHL_THIN) {
+    if (!count[OPT_THICKNESS]) {
+      cli_error("physical units: --substrate thin needs --thickness D");
+      return -1;
+    }
+    if (a->poisson == 0.5) {
+      cli_error("--poisson 0.5 (incompressible) has no Winkler response: "
+                "--substrate thin needs nu < 1/2");
+      return -1;
+    }
+  } else if (count[OPT_THICKNESS]) {
+    cli_error("--thickness goes with --substrate thin (the thick "
+              "substrate is a half-space)");
     return -1;
   }
-  if (count[OPT_OUTPUT] && a->mode == CLI_MODE_SOLVE) {
-    cli_error("--output goes with --convergence or --boundary-layer (a "
-              "single solve writes --profile)");
-    return -1;
-  }
-  if (count[OPT_PROFILE] && a->mode != CLI_MODE_SOLVE) {
-    cli_error("--profile goes with a single solve, not with a study");
-    return -1;
-  }
+  return 0;
+}
+
+/* A fixed grid: no error target, and no grid for a study that chooses its
+ * own. */
+static int check_grid(const cli_args *a, const int *count)
+{
   if (count[OPT_N] && a->n != 0 && a->mode == CLI_MODE_BOUNDARY_LAYER) {
     cli_error("--n conflicts with --boundary-layer: each Lambda chooses its "
               "grid from --tol");
@@ -808,6 +816,18 @@ static int check_combination(cli_args *a, const int *count)
               "target (use --n 0 or drop --tol)", a->n);
     return -1;
   }
+  return 0;
+}
+
+/* Checks that need the whole command line (0, or -1 after an error). */
+static int check_combination(cli_args *a, const int *count)
+{
+  if (select_mode(a, count) != 0 || check_mode_options(a, count) != 0 ||
+      (a->mode == CLI_MODE_SI && check_si(a, count) != 0) ||
+      check_grid(a, count) != 0)
+    return -1;
+  if (a->mode == CLI_MODE_CONSTANTS)
+    a->substrate_given = count[OPT_SUBSTRATE] > 0;
   return 0;
 }
 
