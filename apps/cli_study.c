@@ -329,21 +329,23 @@ static double h0_scaled(const ehl_result *res, const int *status, size_t m)
   return NAN;
 }
 
-int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
-                           cli_profile *csv)
-{
-  size_t m = a->lambda_points;
-  ehl_result *res = calloc(m, sizeof *res);
-  int *status = calloc(m, sizeof *status), failed = 0;
-  double *x = calloc(m, sizeof *x), *y = calloc(m, sizeof *y);
+/* A boundary-layer study: the solves, the power-law fits and the
+ * prefactors' small-Lambda limits (thick). */
+typedef struct {
+  size_t m;
+  ehl_result *res;
+  int *status, failed;
   ehl_fit fits[BL_N];
   int fit_ok[BL_N];
-  FILE *out = stdout;
-  if (!res || !status || !x || !y) {
-    cli_error("out of memory");
-    free(res); free(status); free(x); free(y);
-    return CLI_EXIT_RUNTIME;
-  }
+  limit_fit lim[4]; /* lim[2 which + model] */
+  int lim_ok[4];
+} bl_study;
+
+static void bl_solve(const cli_args *a, const ehl_options *o, bl_study *b)
+{
+  size_t m = b->m;
+  ehl_result *res = b->res;
+  int *status = b->status;
   for (size_t j = 0; j < m; j++) {
     double L = a->lambda_lo *
                pow(a->lambda_hi / a->lambda_lo, (double)j / (double)(m - 1));
@@ -351,11 +353,19 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
     status[j] = ehl_compute(o, L, a->T, &res[j], NULL);
     res[j].Lambda = L;
     if (status[j] != EHL_SUCCESS || !res[j].converged) {
-      failed++;
+      b->failed++;
       cli_error("Lambda = %g: %s: %s", L, ehl_strerror(status[j]),
                 res[j].message);
     }
   }
+}
+
+/* the fits of the usable points, in the work arrays x and y */
+static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
+{
+  size_t m = b->m;
+  const ehl_result *res = b->res;
+  const int *status = b->status;
   for (size_t q = 0; q < BL_N; q++) {
     size_t k = 0;
     for (size_t j = 0; j < m; j++)
@@ -364,12 +374,10 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
         x[k] = res[j].Lambda;
         y[k++] = bl_value(&res[j], q)->value;
       }
-    fit_ok[q] = k >= 3 && ehl_fit_power(k, x, y, &fits[q]) == EHL_SUCCESS;
+    b->fit_ok[q] = k >= 3 && ehl_fit_power(k, x, y, &b->fits[q]) == EHL_SUCCESS;
   }
   /* the paper's prefactors, fitted by both small-Lambda models (thick);
    * lim[2 which + model] */
-  limit_fit lim[4];
-  int lim_ok[4] = {0, 0, 0, 0};
   for (int which = 0; which < 2 && o->substrate == EHL_THICK; which++) {
     size_t k = 0;
     for (size_t j = 0; j < m; j++) {
@@ -381,149 +389,198 @@ int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
       }
     }
     for (int model = 0; model < 2; model++)
-      lim_ok[2 * which + model] =
-          fit_limit((limit_model)model, k, x, y, &lim[2 * which + model]) == 0;
+      b->lim_ok[2 * which + model] =
+          fit_limit((limit_model)model, k, x, y, &b->lim[2 * which + model]) == 0;
   }
-  if (a->format == CLI_FORMAT_JSON) {
-    fputs("{", out);
-    cli_json_text(out, "study", "boundary-layer", 1);
-    cli_json_text(out, "substrate",
-                  o->substrate == EHL_THICK ? "thick" : "thin", 1);
-    cli_json_num(out, "T", a->T, 1);
-    fprintf(out, "\"rows\": [");
-    for (size_t j = 0; j < m; j++) {
-      const ehl_result *r = &res[j];
-      ehl_estimate C, K;
-      paper_prefactors(r, &C, &K);
-      fprintf(out, "%s\n  {", j ? "," : "");
-      cli_json_num(out, "Lambda", r->Lambda, 1);
-      fprintf(out, "\"converged\": %s, \"tol_met\": %s, \"n\": %zu, ",
-              bl_usable(r, status[j]) ? "true" : "false",
-              status[j] == EHL_SUCCESS ? "true" : "false", r->n);
-      for (size_t q = 0; q < BL_N; q++) {
-        char key[48];
-        cli_json_num(out, bl_quantities[q].name, bl_value(r, q)->value, 1);
-        snprintf(key, sizeof key, "%s_error", bl_quantities[q].name);
-        cli_json_num(out, key, bl_value(r, q)->error, 1);
-      }
-      cli_json_num(out, "C_A", C.value, 1);
-      cli_json_num(out, "C_A_error", C.error, 1);
-      cli_json_num(out, "K_B", K.value, 1);
-      cli_json_num(out, "K_B_error", K.error, 1);
-      cli_json_num(out, "wall_s", r->wall_s, 0);
-      fputc('}', out);
-    }
-    fprintf(out, "\n], \"fits\": [");
+}
+
+static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
+                          const bl_study *b)
+{
+  size_t m = b->m;
+  const ehl_result *res = b->res;
+  const int *status = b->status, *fit_ok = b->fit_ok, *lim_ok = b->lim_ok,
+            failed = b->failed;
+  const ehl_fit *fits = b->fits;
+  const limit_fit *lim = b->lim;
+  fputs("{", out);
+  cli_json_text(out, "study", "boundary-layer", 1);
+  cli_json_text(out, "substrate",
+                o->substrate == EHL_THICK ? "thick" : "thin", 1);
+  cli_json_num(out, "T", a->T, 1);
+  fprintf(out, "\"rows\": [");
+  for (size_t j = 0; j < m; j++) {
+    const ehl_result *r = &res[j];
+    ehl_estimate C, K;
+    paper_prefactors(r, &C, &K);
+    fprintf(out, "%s\n  {", j ? "," : "");
+    cli_json_num(out, "Lambda", r->Lambda, 1);
+    fprintf(out, "\"converged\": %s, \"tol_met\": %s, \"n\": %zu, ",
+            bl_usable(r, status[j]) ? "true" : "false",
+            status[j] == EHL_SUCCESS ? "true" : "false", r->n);
     for (size_t q = 0; q < BL_N; q++) {
-      fprintf(out, "%s\n  {", q ? "," : "");
-      cli_json_text(out, "quantity", bl_quantities[q].name, 1);
-      cli_json_num(out, "exponent", fit_ok[q] ? fits[q].exponent : NAN, 1);
-      cli_json_num(out, "exponent_ci", fit_ok[q] ? fits[q].exponent_ci : NAN, 1);
-      cli_json_num(out, "prefactor", fit_ok[q] ? fits[q].prefactor : NAN, 1);
-      cli_json_num(out, "prefactor_ci", fit_ok[q] ? fits[q].prefactor_ci : NAN, 1);
-      cli_json_num(out, "theory_exponent", bl_theory(o, q), 1);
-      fprintf(out, "\"points\": %zu}", fit_ok[q] ? fits[q].points : 0);
+      char key[48];
+      cli_json_num(out, bl_quantities[q].name, bl_value(r, q)->value, 1);
+      snprintf(key, sizeof key, "%s_error", bl_quantities[q].name);
+      cli_json_num(out, key, bl_value(r, q)->error, 1);
     }
-    fprintf(out, "\n], \"prefactor_limits\": [");
-    for (int i = 0; i < 4; i++) {
-      const limit_fit *f = &lim[i];
-      fprintf(out, "%s\n  {", i ? "," : "");
-      cli_json_text(out, "quantity", i >= 2 ? "K_B" : "C_A", 1);
-      cli_json_text(out, "form", limit_form((limit_model)(i % 2)), 1);
-      cli_json_num(out, "limit", lim_ok[i] ? f->coef[0] : NAN, 1);
-      cli_json_num(out, "limit_ci", lim_ok[i] ? f->ci[0] : NAN, 1);
-      cli_json_num(out, i % 2 ? "qL" : "q1", lim_ok[i] ? f->coef[1] : NAN, 1);
-      cli_json_num(out, i % 2 ? "qL_ci" : "q1_ci", lim_ok[i] ? f->ci[1] : NAN, 1);
-      cli_json_num(out, i % 2 ? "q1" : "q2", lim_ok[i] ? f->coef[2] : NAN, 1);
-      cli_json_num(out, "max_residual", lim_ok[i] ? f->max_residual : NAN, 0);
-      fputc('}', out);
-    }
-    fprintf(out, "\n], \"converged\": %s}\n", failed ? "false" : "true");
-  } else {
-    fprintf(out, "# boundary layers, %s substrate: %zu Lambda from %g to %g\n",
-            o->substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
-            a->lambda_hi);
-    fprintf(out, "# outlet_offset = x_hmin - 1; inlet_width = -1 - x where "
-                 "p(x) = p(-1)/2 on the inlet side\n");
-    fprintf(out, "%11s %8s %16s %16s %16s %16s %16s %16s %11s %11s\n",
-            "Lambda", "n", "h0", "h_min", "outlet_offset", "inlet_width",
-            "A", "B", "C_A", "K_B");
-    for (size_t j = 0; j < m; j++) {
-      const ehl_result *r = &res[j];
-      ehl_estimate C, K;
-      if (!bl_usable(r, status[j])) {
-        fprintf(out, "%11.4e   (not converged: %s)\n", r->Lambda,
-                ehl_strerror(status[j]));
-        continue;
-      }
-      paper_prefactors(r, &C, &K);
-      fprintf(out, "%11.4e %8zu", r->Lambda, r->n);
-      for (size_t q = 0; q < BL_N; q++)
-        fprintf(out, " %9.6g±%-6.1e%s", bl_value(r, q)->value,
-                bl_value(r, q)->error,
-                bl_fits(r, status[j], bl_value(r, q)) ? " " : "*");
-      fprintf(out, " %11.6g%s %11.6g%s%s\n", C.value,
-              bl_fits(r, status[j], &C) ? " " : "*", K.value,
-              bl_fits(r, status[j], &K) ? " " : "*",
-              status[j] == EHL_SUCCESS ? "" : "  (short of --tol)");
-    }
-    fprintf(out, "# *: short of --tol with an error bar above %g of the "
-                 "value: left out of the fits\n", BL_FIT_REL);
-    fprintf(out, "\n# power-law fits q = prefactor Lambda^exponent (95%% "
-                 "intervals), over the converged points\n");
-    fprintf(out, "%-14s %22s %24s %8s %7s\n", "quantity", "exponent",
-            "prefactor", "theory", "points");
-    for (size_t q = 0; q < BL_N; q++) {
-      if (!fit_ok[q]) {
-        fprintf(out, "%-14s   (not enough positive points to fit)\n",
-                bl_quantities[q].name);
-        continue;
-      }
-      fprintf(out, "%-14s %10.5f ± %-9.2e %11.5g ± %-10.3g %8.3f %7zu\n",
-              bl_quantities[q].name, fits[q].exponent, fits[q].exponent_ci,
-              fits[q].prefactor, fits[q].prefactor_ci, bl_theory(o, q),
-              fits[q].points);
-    }
-    fprintf(out, "# C_A = A / Lambda^(4/5), K_B = (B - 2 Lambda / h0) / "
-                 "Lambda^(4/5): the source paper takes both constant\n");
-    for (int i = 0; i < 4; i++)
-      if (lim_ok[i])
-        fprintf(out, "# %s = %s: q0 = %.5g ± %.2g, %s = %.5g ± %.2g, "
-                     "%s = %.4g; max residual %.2g (%zu points)\n",
-                i >= 2 ? "K_B" : "C_A", limit_form((limit_model)(i % 2)),
-                lim[i].coef[0], lim[i].ci[0], i % 2 ? "qL" : "q1",
-                lim[i].coef[1], lim[i].ci[1], i % 2 ? "q1" : "q2",
-                lim[i].coef[2], lim[i].max_residual, lim[i].points);
-    if (lim_ok[1] && fit_ok[0])
-      fprintf(out, "# log model of C_A: qL = %.4g against (2/5) H^3 = %.4g "
-                   "with H = %.5g, the h0 prefactor at the smallest Lambda\n",
-              lim[1].coef[1], 0.4 * pow(h0_scaled(res, status, m), 3),
-              h0_scaled(res, status, m));
+    cli_json_num(out, "C_A", C.value, 1);
+    cli_json_num(out, "C_A_error", C.error, 1);
+    cli_json_num(out, "K_B", K.value, 1);
+    cli_json_num(out, "K_B_error", K.error, 1);
+    cli_json_num(out, "wall_s", r->wall_s, 0);
+    fputc('}', out);
   }
-  if (csv) {
-    fprintf(csv->file, "Lambda,converged,n");
+  fprintf(out, "\n], \"fits\": [");
+  for (size_t q = 0; q < BL_N; q++) {
+    fprintf(out, "%s\n  {", q ? "," : "");
+    cli_json_text(out, "quantity", bl_quantities[q].name, 1);
+    cli_json_num(out, "exponent", fit_ok[q] ? fits[q].exponent : NAN, 1);
+    cli_json_num(out, "exponent_ci", fit_ok[q] ? fits[q].exponent_ci : NAN, 1);
+    cli_json_num(out, "prefactor", fit_ok[q] ? fits[q].prefactor : NAN, 1);
+    cli_json_num(out, "prefactor_ci", fit_ok[q] ? fits[q].prefactor_ci : NAN, 1);
+    cli_json_num(out, "theory_exponent", bl_theory(o, q), 1);
+    fprintf(out, "\"points\": %zu}", fit_ok[q] ? fits[q].points : 0);
+  }
+  fprintf(out, "\n], \"prefactor_limits\": [");
+  for (int i = 0; i < 4; i++) {
+    const limit_fit *f = &lim[i];
+    fprintf(out, "%s\n  {", i ? "," : "");
+    cli_json_text(out, "quantity", i >= 2 ? "K_B" : "C_A", 1);
+    cli_json_text(out, "form", limit_form((limit_model)(i % 2)), 1);
+    cli_json_num(out, "limit", lim_ok[i] ? f->coef[0] : NAN, 1);
+    cli_json_num(out, "limit_ci", lim_ok[i] ? f->ci[0] : NAN, 1);
+    cli_json_num(out, i % 2 ? "qL" : "q1", lim_ok[i] ? f->coef[1] : NAN, 1);
+    cli_json_num(out, i % 2 ? "qL_ci" : "q1_ci", lim_ok[i] ? f->ci[1] : NAN, 1);
+    cli_json_num(out, i % 2 ? "q1" : "q2", lim_ok[i] ? f->coef[2] : NAN, 1);
+    cli_json_num(out, "max_residual", lim_ok[i] ? f->max_residual : NAN, 0);
+    fputc('}', out);
+  }
+  fprintf(out, "\n], \"converged\": %s}\n", failed ? "false" : "true");
+}
+
+static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
+                          const bl_study *b)
+{
+  size_t m = b->m;
+  const ehl_result *res = b->res;
+  const int *status = b->status, *fit_ok = b->fit_ok, *lim_ok = b->lim_ok;
+  const ehl_fit *fits = b->fits;
+  const limit_fit *lim = b->lim;
+  fprintf(out, "# boundary layers, %s substrate: %zu Lambda from %g to %g\n",
+          o->substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
+          a->lambda_hi);
+  fprintf(out, "# outlet_offset = x_hmin - 1; inlet_width = -1 - x where "
+               "p(x) = p(-1)/2 on the inlet side\n");
+  fprintf(out, "%11s %8s %16s %16s %16s %16s %16s %16s %11s %11s\n",
+          "Lambda", "n", "h0", "h_min", "outlet_offset", "inlet_width",
+          "A", "B", "C_A", "K_B");
+  for (size_t j = 0; j < m; j++) {
+    const ehl_result *r = &res[j];
+    ehl_estimate C, K;
+    if (!bl_usable(r, status[j])) {
+      fprintf(out, "%11.4e   (not converged: %s)\n", r->Lambda,
+              ehl_strerror(status[j]));
+      continue;
+    }
+    paper_prefactors(r, &C, &K);
+    fprintf(out, "%11.4e %8zu", r->Lambda, r->n);
     for (size_t q = 0; q < BL_N; q++)
-      fprintf(csv->file, ",%s,%s_error", bl_quantities[q].name,
-              bl_quantities[q].name);
-    fprintf(csv->file, ",C_A,C_A_error,K_B,K_B_error,wall_s,tol_met\n");
-    for (size_t j = 0; j < m; j++) {
-      const ehl_result *r = &res[j];
-      ehl_estimate C, K;
-      paper_prefactors(r, &C, &K);
-      fprintf(csv->file, "%.17g,%d,%zu", r->Lambda, bl_usable(r, status[j]),
-              r->n);
-      for (size_t q = 0; q < BL_N; q++)
-        fprintf(csv->file, ",%.17g,%.17g", bl_value(r, q)->value,
-                bl_value(r, q)->error);
-      fprintf(csv->file, ",%.17g,%.17g,%.17g,%.17g,%.6g,%d\n", C.value,
-              C.error, K.value, K.error, r->wall_s, status[j] == EHL_SUCCESS);
-    }
+      fprintf(out, " %9.6g±%-6.1e%s", bl_value(r, q)->value,
+              bl_value(r, q)->error,
+              bl_fits(r, status[j], bl_value(r, q)) ? " " : "*");
+    fprintf(out, " %11.6g%s %11.6g%s%s\n", C.value,
+            bl_fits(r, status[j], &C) ? " " : "*", K.value,
+            bl_fits(r, status[j], &K) ? " " : "*",
+            status[j] == EHL_SUCCESS ? "" : "  (short of --tol)");
   }
-  free(res);
-  free(status);
+  fprintf(out, "# *: short of --tol with an error bar above %g of the "
+               "value: left out of the fits\n", BL_FIT_REL);
+  fprintf(out, "\n# power-law fits q = prefactor Lambda^exponent (95%% "
+               "intervals), over the converged points\n");
+  fprintf(out, "%-14s %22s %24s %8s %7s\n", "quantity", "exponent",
+          "prefactor", "theory", "points");
+  for (size_t q = 0; q < BL_N; q++) {
+    if (!fit_ok[q]) {
+      fprintf(out, "%-14s   (not enough positive points to fit)\n",
+              bl_quantities[q].name);
+      continue;
+    }
+    fprintf(out, "%-14s %10.5f ± %-9.2e %11.5g ± %-10.3g %8.3f %7zu\n",
+            bl_quantities[q].name, fits[q].exponent, fits[q].exponent_ci,
+            fits[q].prefactor, fits[q].prefactor_ci, bl_theory(o, q),
+            fits[q].points);
+  }
+  fprintf(out, "# C_A = A / Lambda^(4/5), K_B = (B - 2 Lambda / h0) / "
+               "Lambda^(4/5): the source paper takes both constant\n");
+  for (int i = 0; i < 4; i++)
+    if (lim_ok[i])
+      fprintf(out, "# %s = %s: q0 = %.5g ± %.2g, %s = %.5g ± %.2g, "
+                   "%s = %.4g; max residual %.2g (%zu points)\n",
+              i >= 2 ? "K_B" : "C_A", limit_form((limit_model)(i % 2)),
+              lim[i].coef[0], lim[i].ci[0], i % 2 ? "qL" : "q1",
+              lim[i].coef[1], lim[i].ci[1], i % 2 ? "q1" : "q2",
+              lim[i].coef[2], lim[i].max_residual, lim[i].points);
+  if (lim_ok[1] && fit_ok[0])
+    fprintf(out, "# log model of C_A: qL = %.4g against (2/5) H^3 = %.4g "
+                 "with H = %.5g, the h0 prefactor at the smallest Lambda\n",
+            lim[1].coef[1], 0.4 * pow(h0_scaled(res, status, m), 3),
+            h0_scaled(res, status, m));
+}
+
+static void bl_write_csv(FILE *f, const bl_study *b)
+{
+  size_t m = b->m;
+  const ehl_result *res = b->res;
+  const int *status = b->status;
+  fprintf(f, "Lambda,converged,n");
+  for (size_t q = 0; q < BL_N; q++)
+    fprintf(f, ",%s,%s_error", bl_quantities[q].name,
+            bl_quantities[q].name);
+  fprintf(f, ",C_A,C_A_error,K_B,K_B_error,wall_s,tol_met\n");
+  for (size_t j = 0; j < m; j++) {
+    const ehl_result *r = &res[j];
+    ehl_estimate C, K;
+    paper_prefactors(r, &C, &K);
+    fprintf(f, "%.17g,%d,%zu", r->Lambda, bl_usable(r, status[j]),
+            r->n);
+    for (size_t q = 0; q < BL_N; q++)
+      fprintf(f, ",%.17g,%.17g", bl_value(r, q)->value,
+              bl_value(r, q)->error);
+    fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.6g,%d\n", C.value,
+            C.error, K.value, K.error, r->wall_s, status[j] == EHL_SUCCESS);
+  }
+}
+
+int cli_run_boundary_layer(const cli_args *a, const ehl_options *o,
+                           cli_profile *csv)
+{
+  bl_study b;
+  double *x, *y;
+  memset(&b, 0, sizeof b);
+  b.m = a->lambda_points;
+  b.res = calloc(b.m, sizeof *b.res);
+  b.status = calloc(b.m, sizeof *b.status);
+  x = calloc(b.m, sizeof *x);
+  y = calloc(b.m, sizeof *y);
+  if (!b.res || !b.status || !x || !y) {
+    cli_error("out of memory");
+    free(b.res); free(b.status); free(x); free(y);
+    return CLI_EXIT_RUNTIME;
+  }
+  bl_solve(a, o, &b);
+  bl_fit(o, &b, x, y);
+  if (a->format == CLI_FORMAT_JSON)
+    bl_print_json(stdout, a, o, &b);
+  else
+    bl_print_text(stdout, a, o, &b);
+  if (csv)
+    bl_write_csv(csv->file, &b);
+  free(b.res);
+  free(b.status);
   free(x);
   free(y);
   if (csv && cli_file_commit(csv) != 0)
     return CLI_EXIT_RUNTIME;
-  return failed ? CLI_EXIT_NOCONV : CLI_EXIT_OK;
+  return b.failed ? CLI_EXIT_NOCONV : CLI_EXIT_OK;
 }
