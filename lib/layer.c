@@ -22,6 +22,7 @@
 #include "ehl.h"
 #include "kernel.h"
 #include "layer.h"
+#include "solver_impl.h" /* ehl_hat_integrals */
 
 enum { PIECES = 60, CHEB_ORDER = 24, QUAD_LIMIT = 400, GL_POINTS = 16 };
 
@@ -254,17 +255,47 @@ static double s_integrand(double s, void *data)
   return ehl_layer_S(q->k, (q->xm - s) / q->k->D) * (q->rise ? tau : 1 - tau);
 }
 
+/* the Gauss-Legendre tables of the S part: few points where the piece is
+ * narrow against D (S analytic within about D of the axis: the error of m
+ * points ~ (H / 2D)^(2m), below 1e-18 for m = 3 at H < D/100 and m = 5 at
+ * H < D/10), else panels of width D/2 with 16 */
+typedef struct {
+  gsl_integration_glfixed_table *g3, *g5, *g16;
+} gl_tables;
+
+static int gl_alloc(gl_tables *t)
+{
+  t->g3 = gsl_integration_glfixed_table_alloc(3);
+  t->g5 = gsl_integration_glfixed_table_alloc(5);
+  t->g16 = gsl_integration_glfixed_table_alloc(GL_POINTS);
+  return t->g3 && t->g5 && t->g16 ? EHL_SUCCESS : EHL_ENOMEM;
+}
+
+static void gl_free(gl_tables *t)
+{
+  if (t->g3)
+    gsl_integration_glfixed_table_free(t->g3);
+  if (t->g5)
+    gsl_integration_glfixed_table_free(t->g5);
+  if (t->g16)
+    gsl_integration_glfixed_table_free(t->g16);
+}
+
 /* Int over [a, a + H] of S(|xm - s| / D) times the hat piece: panels of
  * width <= D / 2 where S varies (|xm - s| < XI_MAX D), and of width <= a
  * tenth of the distance beyond, where S = -ln(1 + D^2/x^2) / 2 varies on
  * the scale x */
 static double s_piece_integral(const ehl_layer_kernel *k, double xm,
                                double a, double H, int rise,
-                               gsl_integration_glfixed_table *gl)
+                               const gl_tables *gl)
 {
   s_piece q = {k, xm, a, H, rise};
   gsl_function F = {s_integrand, &q};
   double s = a, end = a + H, sum = 0.0, D = k->D;
+  if (H < 0.01 * D)
+    return gsl_integration_glfixed(&F, a, end, gl->g3);
+  if (H < 0.1 * D)
+    return gsl_integration_glfixed(&F, a, end, gl->g5);
   while (s < end) {
     double dist = fmin(fabs(xm - s), fabs(xm - end));
     double step = dist < EHL_LAYER_XI_MAX * D ? 0.5 * D
@@ -274,7 +305,7 @@ static double s_piece_integral(const ehl_layer_kernel *k, double xm,
      * series on xi >= 0, read at |xm - s| */
     if (s < xm && b > xm)
       b = xm;
-    sum += gsl_integration_glfixed(&F, s, b, gl);
+    sum += gsl_integration_glfixed(&F, s, b, gl->g16);
     s = b;
   }
   return sum;
@@ -283,10 +314,11 @@ static double s_piece_integral(const ehl_layer_kernel *k, double xm,
 int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
                         double *K)
 {
-  gsl_integration_glfixed_table *gl =
-      gsl_integration_glfixed_table_alloc(GL_POINTS);
-  if (!gl)
+  gl_tables gl = {NULL, NULL, NULL};
+  if (gl_alloc(&gl) != EHL_SUCCESS) {
+    gl_free(&gl);
     return EHL_ENOMEM;
+  }
   ehl_influence(n, dx, K); /* (2/pi) ln|x|: the half-space's */
   for (size_t m = 0; m < n; m++) {
     double xm = (double)m * dx, sum = 0.0;
@@ -297,10 +329,72 @@ int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
     /* hat_0 rises on [-dx, 0] and falls on [0, dx] */
     sum -= ONE_OVER_PI * (offaxis_piece(xm, k->D, -dx, dx, 1) +
                           offaxis_piece(xm, k->D, 0.0, dx, 0)) * 2;
-    sum -= TWO_OVER_PI * (s_piece_integral(k, xm, -dx, dx, 1, gl) +
-                          s_piece_integral(k, xm, 0.0, dx, 0, gl));
+    sum -= TWO_OVER_PI * (s_piece_integral(k, xm, -dx, dx, 1, &gl) +
+                          s_piece_integral(k, xm, 0.0, dx, 0, &gl));
     K[m] += sum;
   }
-  gsl_integration_glfixed_table_free(gl);
+  gl_free(&gl);
   return EHL_SUCCESS;
+}
+
+/* Interval [x_e, x_e + H]'s share of the deflection at xm: *fall to the
+ * hat of x_e, *rise to that of x_e + H (all three parts of K_D); 0 beyond
+ * XI_MAX D, where K_D vanishes */
+static void interval_pair(const ehl_layer_kernel *k, double xm, double xe,
+                          double H, const gl_tables *gl, double *fall,
+                          double *rise)
+{
+  double g0, g01, half_ln = 0.5 * log(H);
+  double dist = xm < xe ? xe - xm : xm > xe + H ? xm - xe - H : 0.0;
+  *fall = *rise = 0.0;
+  if (dist > EHL_LAYER_XI_MAX * k->D)
+    return;
+  ehl_hat_integrals((xm - xe) / H, &g0, &g01); /* (2/pi) ln|x| */
+  *fall = TWO_OVER_PI * H * (half_ln + g01);
+  *rise = TWO_OVER_PI * H * (half_ln + g0 - g01);
+  *fall -= TWO_OVER_PI * offaxis_piece(xm, k->D, xe, H, 0);
+  *rise -= TWO_OVER_PI * offaxis_piece(xm, k->D, xe, H, 1);
+  *fall -= TWO_OVER_PI * s_piece_integral(k, xm, xe, H, 0, gl);
+  *rise -= TWO_OVER_PI * s_piece_integral(k, xm, xe, H, 1, gl);
+}
+
+int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
+                         double *kmat)
+{
+  gl_tables gl = {NULL, NULL, NULL};
+  if (gl_alloc(&gl) != EHL_SUCCESS) {
+    gl_free(&gl);
+    return EHL_ENOMEM;
+  }
+  for (size_t m = 0; m < n; m++) {
+    double *row = kmat + m * n;
+    for (size_t j = 0; j < n; j++)
+      row[j] = 0.0;
+    for (size_t e = 0; e + 1 < n; e++) {
+      double fall, rise;
+      interval_pair(k, x[m], x[e], x[e + 1] - x[e], &gl, &fall, &rise);
+      row[e] += fall;
+      row[e + 1] += rise;
+    }
+  }
+  gl_free(&gl);
+  return EHL_SUCCESS;
+}
+
+double ehl_layer_deflection_at(const ehl_layer_kernel *k, size_t n,
+                               const double *x, const double *p, double xq)
+{
+  gl_tables gl = {NULL, NULL, NULL};
+  long double sum = 0.0L;
+  if (gl_alloc(&gl) != EHL_SUCCESS) {
+    gl_free(&gl);
+    return NAN;
+  }
+  for (size_t e = 0; e + 1 < n; e++) {
+    double fall, rise;
+    interval_pair(k, xq, x[e], x[e + 1] - x[e], &gl, &fall, &rise);
+    sum += (long double)fall * p[e] + (long double)rise * p[e + 1];
+  }
+  gl_free(&gl);
+  return (double)sum;
 }

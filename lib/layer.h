@@ -1,8 +1,10 @@
 /* layer.h -- the kernel of an elastic layer of thickness D (in units of the
  * contact half-width a) on a rigid base: the substrate between the
  * half-space (D -> inf) and the Winkler coating (D -> 0), doc/model.md
- * sec. 7.  Internal; the model table that puts it to the solver is the
- * next step (issue 18).
+ * sec. 7: T, K_D, and the exact coefficients of piecewise-linear hats on
+ * uniform and on graded nodes.  Internal; the model table that puts it to
+ * the solver (through model.h's create/destroy and data) is the next step
+ * (issue 18).
  *
  * In the units of the half-space (x/a, p/p_max, h/(a^2/2R)) the
  * deflection's transform is delta^(k) = -(2/|k|) T(|k| D) p^(k), the
@@ -62,5 +64,14 @@ double ehl_layer_kernel_at(const ehl_layer_kernel *k, double x);
  * fails. */
 int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
                         double *K);
+
+/* The same for hats on any increasing nodes x[0..n-1]: the n x n matrix
+ * K(m, j) = Int K_D(x_m - s) hat_j(s) ds, row major (graded.c's
+ * counterpart), and the deflection of nodal p at any point xq; EHL_ENOMEM
+ * (NAN) without memory for the quadrature tables. */
+int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
+                         double *kmat);
+double ehl_layer_deflection_at(const ehl_layer_kernel *k, size_t n,
+                               const double *x, const double *p, double xq);
 
 #endif /* EHL_LAYER_H */

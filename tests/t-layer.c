@@ -12,7 +12,10 @@
  *      1000, up to a constant), the Winkler law -s p (a Gaussian, nu =
  *      0.3, D = 1e-2 and 1e-3), and the incompressible thin layer (nu =
  *      1/2, D = 0.04 and 0.02): delta^(k) = -(2/|k|) (2/3) |k|^3 D^3 p^(k),
- *      delta = (4/3) D^3 p''. */
+ *      delta = (4/3) D^3 p'';
+ *  (e) the hat matrix on any nodes: the Toeplitz coefficients on uniform
+ *      ones, adaptive quadrature on graded ones, and the deflection at a
+ *      point. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -229,6 +232,110 @@ static void limits(void)
   }
 }
 
+typedef struct {
+  const ehl_layer_kernel *k;
+  double xm, a, b, c; /* hat on [a, c], peak at b */
+} hat_params;
+
+static double hat_integrand(double s, void *data)
+{
+  const hat_params *h = data;
+  double w = s <= h->b ? (s - h->a) / (h->b - h->a) : (h->c - s) / (h->c - h->b);
+  return s == h->xm ? 0.0 : ehl_layer_kernel_at(h->k, h->xm - s) * w;
+}
+
+/* Int K_D(xm - s) hat(s) ds by GSL's QAGS on the pieces between a, b, c
+ * and xm (the log singularity at an end point of a piece) */
+static double hat_quadrature(const ehl_layer_kernel *k, double xm, double a,
+                             double b, double c, gsl_integration_workspace *w)
+{
+  hat_params h = {k, xm, a, b, c};
+  gsl_function F = {hat_integrand, &h};
+  double cut[4] = {a, b, c, xm}, sum = 0.0;
+  /* sort the four cuts (xm may fall anywhere) */
+  for (int i = 0; i < 4; i++)
+    for (int j = i + 1; j < 4; j++)
+      if (cut[j] < cut[i]) {
+        double t = cut[i];
+        cut[i] = cut[j];
+        cut[j] = t;
+      }
+  for (int i = 0; i < 3; i++) {
+    double lo = fmax(cut[i], a), hi = fmin(cut[i + 1], c), r, e;
+    if (hi > lo && gsl_integration_qags(&F, lo, hi, 1e-16, 1e-13, 1000, w, &r,
+                                        &e) == GSL_SUCCESS)
+      sum += r;
+    else if (hi > lo)
+      return NAN;
+  }
+  return sum;
+}
+
+/* (e) the matrix of hats on any nodes: on uniform nodes it is the
+ * Toeplitz of ehl_layer_influence; on graded nodes each entry is the
+ * adaptive quadrature of K_D against the hat; the deflection at a node is
+ * the matrix row's product */
+static void hat_matrix(void)
+{
+  const size_t n = 121;
+  const double Ds[3] = {0.02, 0.5, 50};
+  double *x = malloc(n * sizeof *x), *K = malloc(n * n * sizeof *K);
+  double *T = malloc(n * sizeof *T), *p = malloc(n * sizeof *p);
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+  for (int d = 0; d < 3; d++) {
+    ehl_layer_kernel *k = NULL;
+    double dx = 0.05, worst_t = 0.0, worst_q = 0.0, worst_at = 0.0, big = 0.0;
+    int rc = ehl_layer_kernel_create(Ds[d], 0.3, EHL_BASE_BONDED, &k);
+    for (size_t i = 0; i < n; i++)
+      x[i] = -3 + (double)i * dx;
+    if (rc == EHL_SUCCESS)
+      rc = ehl_layer_influence(k, n, dx, T);
+    if (rc == EHL_SUCCESS)
+      rc = ehl_layer_hat_matrix(k, n, x, K);
+    /* (the end columns are half hats: the Toeplitz's are whole) */
+    for (size_t m = 0; rc == EHL_SUCCESS && m < n; m++)
+      for (size_t j = 1; j + 1 < n; j++) {
+        size_t dd = m > j ? m - j : j - m;
+        big = fmax(big, fabs(T[dd]));
+        worst_t = fmax(worst_t, fabs(K[m * n + j] - T[dd]));
+      }
+    /* graded: x = 3 sinh(2 t) / sinh(2), t uniform in [-1, 1] */
+    for (size_t i = 0; i < n; i++) {
+      x[i] = 3 * sinh(2 * (-1 + 2.0 * (double)i / (double)(n - 1))) / sinh(2);
+      p[i] = exp(-x[i] * x[i]);
+    }
+    if (rc == EHL_SUCCESS)
+      rc = ehl_layer_hat_matrix(k, n, x, K);
+    for (size_t m = 5; rc == EHL_SUCCESS && m < n; m += 23)
+      for (size_t j = 1; j + 1 < n; j += 7) {
+        double q = hat_quadrature(k, x[m], x[j - 1], x[j], x[j + 1], w);
+        worst_q = fmax(worst_q, isfinite(q) ? fabs(K[m * n + j] - q) : INFINITY);
+      }
+    for (size_t m = 0; rc == EHL_SUCCESS && m < n; m += 10) {
+      double row = 0.0;
+      for (size_t j = 0; j < n; j++)
+        row += K[m * n + j] * p[j];
+      worst_at = fmax(worst_at, fabs(ehl_layer_deflection_at(k, n, x, p, x[m]) -
+                                     row));
+    }
+    /* the two sum the three parts of each coefficient (each ~ dx |ln dx|
+     * = 0.15, cancelling to as little as 1e-3 of it) in another order:
+     * within a few eps of the parts, 2e-14 */
+    ok(rc == EHL_SUCCESS && worst_t <= 2e-14 && worst_q <= 1e-12 &&
+           worst_at <= 1e-14,
+       "D = %g: hat matrix on uniform nodes = the Toeplitz coefficients (inner columns) to "
+       "%.1e (entries up to %.2g); on graded nodes within %.1e of adaptive quadrature; "
+       "the deflection at nodes = the row product to %.1e", Ds[d], worst_t,
+       big, worst_q, worst_at);
+    ehl_layer_kernel_free(k);
+  }
+  gsl_integration_workspace_free(w);
+  free(x);
+  free(K);
+  free(T);
+  free(p);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off(); /* the quadratures report by status */
@@ -236,5 +343,6 @@ int main(void)
   kernel_values();
   compliance();
   limits();
+  hat_matrix();
   return tap_done();
 }
