@@ -406,159 +406,208 @@ static void print_state_json(const ehl_state *s, const ehl_scales *sc)
   printf("}");
 }
 
-int cli_run_sliding(const cli_args *a, const ehl_options *o)
-{
+/* One --sliding run (or the physical units'): the scan's options, the
+ * states found, and the SI scales if any. */
+typedef struct {
   ehl_sliding_options so;
   ehl_states st;
-  ehl_scales sc, *scp = NULL;
-  sweep_file sf = {0};
-  double lambda_s = a->lambda_s, T = a->T;
+  ehl_scales sc, *scp;
+  double lambda_s, T;
   int rc;
+} sliding_run;
 
-  ehl_sliding_options_default(&so);
-  if (a->mode == CLI_MODE_SI) {
-    ehl_si_params p = {a->substrate, a->radius, a->load, a->shear_modulus,
-                       a->poisson, a->viscosity, a->thickness};
-    const char *why;
-    if (ehl_units_scales(&p, &sc, &why) != EHL_SUCCESS) {
-      cli_error("physical units: %s", why);
-      return CLI_EXIT_USAGE;
-    }
-    scp = &sc;
-    lambda_s = ehl_units_from_si(&sc, EHL_UNIT_SPEED, a->speed);
-    T = ehl_units_from_si(&sc, EHL_UNIT_TORQUE, a->torque_si);
-    if (!isfinite(lambda_s) || !isfinite(T)) {
-      cli_error("--speed: the dimensionless sliding speed overflows");
-      return CLI_EXIT_USAGE;
-    }
-    if (sc.thickness_ratio > 0.1)
-      cli_error("warning: --thickness: d/a = %.3g > 0.1; the thin-coating "
-                "(Winkler) model assumes d << a", sc.thickness_ratio);
+/* The physical units' scales, the sliding speed and torque from SI (exit
+ * status, or CLI_EXIT_OK) */
+static int sliding_from_si(const cli_args *a, sliding_run *r)
+{
+  ehl_scales sc;
+  double lambda_s, T;
+  ehl_si_params p = {a->substrate, a->radius, a->load, a->shear_modulus,
+                     a->poisson, a->viscosity, a->thickness};
+  const char *why;
+  if (ehl_units_scales(&p, &sc, &why) != EHL_SUCCESS) {
+    cli_error("physical units: %s", why);
+    return CLI_EXIT_USAGE;
   }
+  lambda_s = ehl_units_from_si(&sc, EHL_UNIT_SPEED, a->speed);
+  T = ehl_units_from_si(&sc, EHL_UNIT_TORQUE, a->torque_si);
+  if (!isfinite(lambda_s) || !isfinite(T)) {
+    cli_error("--speed: the dimensionless sliding speed overflows");
+    return CLI_EXIT_USAGE;
+  }
+  if (sc.thickness_ratio > 0.1)
+    cli_error("warning: --thickness: d/a = %.3g > 0.1; the thin-coating "
+              "(Winkler) model assumes d << a", sc.thickness_ratio);
+  r->sc = sc;
+  r->scp = &r->sc;
+  r->lambda_s = lambda_s;
+  r->T = T;
+  return CLI_EXIT_OK;
+}
+
+/* The scan's range, from --lambda-range or the --table (exit status, or
+ * CLI_EXIT_OK; *sf holds the table's rows) */
+static int sliding_range(const cli_args *a, ehl_sliding_options *so,
+                         sweep_file *sf)
+{
   if (a->lambda_lo > 0) {
-    so.Lambda_min = a->lambda_lo;
-    so.Lambda_max = a->lambda_hi;
-    so.points = a->lambda_points_given
-                    ? a->lambda_points
-                    : (size_t)ceil(5 * log10(a->lambda_hi / a->lambda_lo)) + 1;
-    if (so.points < 3)
-      so.points = 3;
+    so->Lambda_min = a->lambda_lo;
+    so->Lambda_max = a->lambda_hi;
+    so->points = a->lambda_points_given
+                     ? a->lambda_points
+                     : (size_t)ceil(5 * log10(a->lambda_hi / a->lambda_lo)) + 1;
+    if (so->points < 3)
+      so->points = 3;
   }
   if (a->table) {
-    if (read_sweep(a->table, "--table", &sf) != 0)
+    if (read_sweep(a->table, "--table", sf) != 0)
       return CLI_EXIT_USAGE;
-    if (strcmp(sf.substrate, substrate_name(a->substrate)) != 0) {
+    if (strcmp(sf->substrate, substrate_name(a->substrate)) != 0) {
       cli_error("--table: '%s' is a %s-substrate sweep, not %s", a->table,
-                sf.substrate, substrate_name(a->substrate));
-      free(sf.row);
+                sf->substrate, substrate_name(a->substrate));
+      free(sf->row);
       return CLI_EXIT_USAGE;
     }
     if (a->lambda_lo <= 0) {
-      so.Lambda_min = sf.lo;
-      so.Lambda_max = sf.rows ? sf.row[sf.rows - 1].Lambda : sf.hi;
+      so->Lambda_min = sf->lo;
+      so->Lambda_max = sf->rows ? sf->row[sf->rows - 1].Lambda : sf->hi;
     }
-    if (sf.rows < 2) {
+    if (sf->rows < 2) {
       cli_error("--table: '%s' holds fewer than 2 rows", a->table);
-      free(sf.row);
+      free(sf->row);
       return CLI_EXIT_USAGE;
     }
   }
-  rc = ehl_sliding_states(o, &so, lambda_s, T, a->table ? sf.row : NULL,
-                          sf.rows, &st);
-  free(sf.row);
-  if (rc > 0) {
-    cli_error("%s: %s", ehl_strerror(rc), st.message);
-    return rc == EHL_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_RUNTIME;
+  return CLI_EXIT_OK;
+}
+
+static void sliding_print_json(const cli_args *a, const sliding_run *r)
+{
+  const ehl_sliding_options *so = &r->so;
+  const ehl_states *st = &r->st;
+  const ehl_scales *sc = &r->sc, *scp = r->scp;
+  double lambda_s = r->lambda_s, T = r->T;
+  int rc = r->rc;
+  printf("{");
+  cli_json_num(stdout, "lambda_s", lambda_s, 1);
+  cli_json_num(stdout, "T", T, 1);
+  cli_json_text(stdout, "version", ehl_version(), 1);
+  cli_json_text(stdout, "substrate", substrate_name(a->substrate), 1);
+  printf("\"Lambda_range\": [");
+  cli_json_double(stdout, so->Lambda_min);
+  printf(", ");
+  cli_json_double(stdout, so->Lambda_max);
+  printf("], \"scan_points\": %zu, ", st->scan_points);
+  printf("\"count\": %zu, \"states\": [", st->count);
+  for (size_t k = 0; k < st->count; k++) {
+    print_state_json(&st->state[k], scp);
+    if (k + 1 < st->count)
+      printf(",");
   }
-  if (a->format == CLI_FORMAT_JSON) {
-    printf("{");
-    cli_json_num(stdout, "lambda_s", lambda_s, 1);
-    cli_json_num(stdout, "T", T, 1);
-    cli_json_text(stdout, "version", ehl_version(), 1);
-    cli_json_text(stdout, "substrate", substrate_name(a->substrate), 1);
-    printf("\"Lambda_range\": [");
-    cli_json_double(stdout, so.Lambda_min);
-    printf(", ");
-    cli_json_double(stdout, so.Lambda_max);
-    printf("], \"scan_points\": %zu, ", st.scan_points);
-    printf("\"count\": %zu, \"states\": [", st.count);
-    for (size_t k = 0; k < st.count; k++) {
-      print_state_json(&st.state[k], scp);
-      if (k + 1 < st.count)
-        printf(",");
-    }
-    printf("%s], ", st.count ? "\n  " : "");
-    printf("\"state_below_range\": %s, \"state_above_range\": %s, ",
-           st.below ? "true" : "false", st.above ? "true" : "false");
-    cli_json_num(stdout, "lambda_at_Lambda_min", st.lambda_at_min, 1);
-    cli_json_num(stdout, "lambda_at_Lambda_max", st.lambda_at_max, 1);
-    cli_json_num(stdout, "lambda_min_in_range", st.lambda_extremum, 1);
-    cli_json_num(stdout, "lambda_min_in_range_error", st.lambda_extremum_error, 1);
-    if (scp) {
-      printf("\"si\": {");
-      cli_json_num(stdout, "radius_m", a->radius, 1);
-      cli_json_num(stdout, "load_N_per_m", a->load, 1);
-      cli_json_num(stdout, "shear_modulus_Pa", a->shear_modulus, 1);
-      cli_json_num(stdout, "poisson", a->poisson, 1);
-      cli_json_num(stdout, "viscosity_Pa_s", a->viscosity, 1);
-      cli_json_num(stdout, "speed_m_s", a->speed, 1);
-      cli_json_num(stdout, "torque_N", a->torque_si, 1);
-      if (a->substrate == EHL_THIN)
-        cli_json_num(stdout, "thickness_m", a->thickness, 1);
-      cli_json_num(stdout, "half_width_m", sc.a, 1);
-      cli_json_num(stdout, "p_hertz_Pa", sc.p_max, 1);
-      cli_json_num(stdout, "film_scale_m", sc.film, 1);
-      cli_json_num(stdout, "speed_scale_m_s", sc.speed, 1);
-      cli_json_num(stdout, "torque_scale_N", sc.torque, 1);
-      cli_json_num(stdout, "force_scale_N_per_m", sc.force, 0);
-      printf("}, ");
-    }
-    printf("\"converged\": %s, \"message\": ", rc ? "false" : "true");
-    cli_json_string(stdout, st.message);
-    printf(", ");
-    cli_json_num(stdout, "wall_s", st.wall_s, 0);
-    printf("}\n");
-  } else {
-    printf(CLI_PROGRAM " %s: %s substrate, sliding speed lambda = %.10g, "
-           "T = %.10g\n", ehl_version(), substrate_name(a->substrate),
-           lambda_s, T);
-    if (scp)
-      printf("  from SI: a = %.6g m, p_Hertz = %.6g Pa, film scale "
-             "a^2/(2R) = %.6g m, speed scale %.6g m/s, torque scale L a = "
-             "%.6g N\n", sc.a, sc.p_max, sc.film, sc.speed, sc.torque);
-    if (st.count == 0)
-      printf("  no state: no Lambda in [%g, %g] has Lambda - Omega(Lambda; "
-             "T) = %.6g\n", so.Lambda_min, so.Lambda_max, lambda_s);
+  printf("%s], ", st->count ? "\n  " : "");
+  printf("\"state_below_range\": %s, \"state_above_range\": %s, ",
+         st->below ? "true" : "false", st->above ? "true" : "false");
+  cli_json_num(stdout, "lambda_at_Lambda_min", st->lambda_at_min, 1);
+  cli_json_num(stdout, "lambda_at_Lambda_max", st->lambda_at_max, 1);
+  cli_json_num(stdout, "lambda_min_in_range", st->lambda_extremum, 1);
+  cli_json_num(stdout, "lambda_min_in_range_error", st->lambda_extremum_error, 1);
+  if (scp) {
+    printf("\"si\": {");
+    cli_json_num(stdout, "radius_m", a->radius, 1);
+    cli_json_num(stdout, "load_N_per_m", a->load, 1);
+    cli_json_num(stdout, "shear_modulus_Pa", a->shear_modulus, 1);
+    cli_json_num(stdout, "poisson", a->poisson, 1);
+    cli_json_num(stdout, "viscosity_Pa_s", a->viscosity, 1);
+    cli_json_num(stdout, "speed_m_s", a->speed, 1);
+    cli_json_num(stdout, "torque_N", a->torque_si, 1);
+    if (a->substrate == EHL_THIN)
+      cli_json_num(stdout, "thickness_m", a->thickness, 1);
+    cli_json_num(stdout, "half_width_m", sc->a, 1);
+    cli_json_num(stdout, "p_hertz_Pa", sc->p_max, 1);
+    cli_json_num(stdout, "film_scale_m", sc->film, 1);
+    cli_json_num(stdout, "speed_scale_m_s", sc->speed, 1);
+    cli_json_num(stdout, "torque_scale_N", sc->torque, 1);
+    cli_json_num(stdout, "force_scale_N_per_m", sc->force, 0);
+    printf("}, ");
+  }
+  printf("\"converged\": %s, \"message\": ", rc ? "false" : "true");
+  cli_json_string(stdout, st->message);
+  printf(", ");
+  cli_json_num(stdout, "wall_s", st->wall_s, 0);
+  printf("}\n");
+}
+
+static void sliding_print_text(const cli_args *a, const sliding_run *r)
+{
+  const ehl_sliding_options *so = &r->so;
+  const ehl_states *st = &r->st;
+  const ehl_scales *sc = &r->sc, *scp = r->scp;
+  double lambda_s = r->lambda_s, T = r->T;
+  printf(CLI_PROGRAM " %s: %s substrate, sliding speed lambda = %.10g, "
+         "T = %.10g\n", ehl_version(), substrate_name(a->substrate),
+         lambda_s, T);
+  if (scp)
+    printf("  from SI: a = %.6g m, p_Hertz = %.6g Pa, film scale "
+           "a^2/(2R) = %.6g m, speed scale %.6g m/s, torque scale L a = "
+           "%.6g N\n", sc->a, sc->p_max, sc->film, sc->speed, sc->torque);
+  if (st->count == 0)
+    printf("  no state: no Lambda in [%g, %g] has Lambda - Omega(Lambda; "
+           "T) = %.6g\n", so->Lambda_min, so->Lambda_max, lambda_s);
+  else
+    printf("  %zu state%s with Lambda in [%g, %g]:\n", st->count,
+           st->count == 1 ? "" : "s", so->Lambda_min, so->Lambda_max);
+  for (size_t k = 0; k < st->count; k++) {
+    printf(" state %zu\n", k + 1);
+    print_state_text(&st->state[k], scp);
+  }
+  if (st->below)
+    printf("  and at least one more state with Lambda < %g (lambda -> 0 "
+           "as Lambda -> 0; lambda at the lowest scan point = %.6g)\n",
+           so->Lambda_min, st->lambda_at_min);
+  if (st->above)
+    printf("  and at least one more state with Lambda > %g (lambda at "
+           "the highest scan point = %.6g < %.6g)\n", so->Lambda_max,
+           st->lambda_at_max, lambda_s);
+  if (T > 0) {
+    if (isfinite(st->lambda_extremum_error))
+      printf("  most reversed sliding in the range at this torque: lambda "
+             "= %.8g ± %.2g (at Lambda = %.6g)\n", st->lambda_extremum,
+             st->lambda_extremum_error, st->Lambda_extremum);
     else
-      printf("  %zu state%s with Lambda in [%g, %g]:\n", st.count,
-             st.count == 1 ? "" : "s", so.Lambda_min, so.Lambda_max);
-    for (size_t k = 0; k < st.count; k++) {
-      printf(" state %zu\n", k + 1);
-      print_state_text(&st.state[k], scp);
-    }
-    if (st.below)
-      printf("  and at least one more state with Lambda < %g (lambda -> 0 "
-             "as Lambda -> 0; lambda at the lowest scan point = %.6g)\n",
-             so.Lambda_min, st.lambda_at_min);
-    if (st.above)
-      printf("  and at least one more state with Lambda > %g (lambda at "
-             "the highest scan point = %.6g < %.6g)\n", so.Lambda_max,
-             st.lambda_at_max, lambda_s);
-    if (T > 0) {
-      if (isfinite(st.lambda_extremum_error))
-        printf("  most reversed sliding in the range at this torque: lambda "
-               "= %.8g ± %.2g (at Lambda = %.6g)\n", st.lambda_extremum,
-               st.lambda_extremum_error, st.Lambda_extremum);
-      else
-        printf("  most reversed sliding in the range at this torque: lambda "
-               "= %.6g (scan value)\n", st.lambda_extremum);
-    }
-    printf("  wall time [s]  %.3g\n", st.wall_s);
-    if (st.message[0])
-      printf("  message        %s\n", st.message);
+      printf("  most reversed sliding in the range at this torque: lambda "
+             "= %.6g (scan value)\n", st->lambda_extremum);
   }
-  if (rc) {
-    cli_error("%s: %s", ehl_strerror(rc), st.message);
+  printf("  wall time [s]  %.3g\n", st->wall_s);
+  if (st->message[0])
+    printf("  message        %s\n", st->message);
+}
+
+int cli_run_sliding(const cli_args *a, const ehl_options *o)
+{
+  sliding_run r;
+  sweep_file sf = {0};
+  int code;
+  memset(&r, 0, sizeof r);
+  ehl_sliding_options_default(&r.so);
+  r.lambda_s = a->lambda_s;
+  r.T = a->T;
+  if (a->mode == CLI_MODE_SI && (code = sliding_from_si(a, &r)) != CLI_EXIT_OK)
+    return code;
+  if ((code = sliding_range(a, &r.so, &sf)) != CLI_EXIT_OK)
+    return code;
+  r.rc = ehl_sliding_states(o, &r.so, r.lambda_s, r.T,
+                            a->table ? sf.row : NULL, sf.rows, &r.st);
+  free(sf.row);
+  if (r.rc > 0) {
+    cli_error("%s: %s", ehl_strerror(r.rc), r.st.message);
+    return r.rc == EHL_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_RUNTIME;
+  }
+  if (a->format == CLI_FORMAT_JSON)
+    sliding_print_json(a, &r);
+  else
+    sliding_print_text(a, &r);
+  if (r.rc) {
+    cli_error("%s: %s", ehl_strerror(r.rc), r.st.message);
     return CLI_EXIT_NOCONV;
   }
   return CLI_EXIT_OK;
