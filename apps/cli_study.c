@@ -201,102 +201,9 @@ static double bl_theory(const ehl_options *o, size_t q)
   return o->substrate == EHL_THICK ? bl_quantities[q].theory : 0.5;
 }
 
-/* Local prefactors of the paper's fits, with errors propagated from the
- * error bars: C = A / L^(4/5), K = (B - 2 L / h0) / L^(4/5) (2 L^(2/5) / H
- * with H = h0 / L^(3/5) is 2 L / h0). */
-static void paper_prefactors(const ehl_result *r, ehl_estimate *C,
-                             ehl_estimate *K)
-{
-  double L = r->Lambda, s = pow(L, 0.8), h0 = r->h0.value;
-  C->value = r->A.value / s;
-  C->error = r->A.error / s;
-  K->value = (r->B.value - 2 * L / h0) / s;
-  K->error = (r->B.error + 2 * L / (h0 * h0) * r->h0.error) / s;
-}
-
-/* The small-Lambda form of a local prefactor q(Lambda).  Two models:
- *  power: q = q0 + q1 s + q2 s^2, s = Lambda^(1/5) -- corrections in powers
- *         of the boundary-layer pressure scale Lambda^(1/5);
- *  log:   q = q0 + qL ln(1/Lambda) + q1 s -- in the contact the first
- *         integral gives h - h_s = h^3 p' / Lambda with the Hertz slope
- *         p' = -x / sqrt(1 - x^2), so Int h p' dx picks up
- *         (h0^3 / Lambda) Int x^2 / (1 - x^2) dx, whose log divergence at the
- *         edges is cut at the layer width Lambda^(2/5): a term
- *         (2/5) H^3 Lambda^(4/5) ln(1/Lambda) in A, H = h0 / Lambda^(3/5).
- * Least squares (GSL multifit); qL and q0 with 95% intervals from the
- * residual scatter. */
-typedef enum { LIMIT_POWER, LIMIT_LOG } limit_model;
-
-typedef struct {
-  limit_model model;
-  double coef[3], ci[3], max_residual;
-  size_t points;
-} limit_fit;
-
-static double limit_basis(limit_model model, int k, double L)
-{
-  double s = pow(L, 0.2);
-  if (k == 0)
-    return 1.0;
-  if (model == LIMIT_POWER)
-    return k == 1 ? s : s * s;
-  return k == 1 ? log(1 / L) : s;
-}
-
-static int fit_limit(limit_model model, size_t m, const double *L,
-                     const double *q, limit_fit *f)
-{
-  gsl_matrix *X, *cov;
-  gsl_vector *y, *c;
-  gsl_multifit_linear_workspace *w;
-  double chisq, t;
-  int ok;
-  if (m < 5)
-    return -1;
-  X = gsl_matrix_alloc(m, 3);
-  cov = gsl_matrix_alloc(3, 3);
-  y = gsl_vector_alloc(m);
-  c = gsl_vector_alloc(3);
-  w = gsl_multifit_linear_alloc(m, 3);
-  ok = X && cov && y && c && w;
-  if (ok) {
-    for (size_t i = 0; i < m; i++) {
-      for (int k = 0; k < 3; k++)
-        gsl_matrix_set(X, i, (size_t)k, limit_basis(model, k, L[i]));
-      gsl_vector_set(y, i, q[i]);
-    }
-    ok = gsl_multifit_linear(X, y, c, cov, &chisq, w) == 0;
-  }
-  if (ok) {
-    /* cov is sigma^2 (X^T X)^-1 with sigma^2 = chisq / (m - 3) */
-    t = gsl_cdf_tdist_Pinv(0.975, (double)(m - 3));
-    f->model = model;
-    for (int k = 0; k < 3; k++) {
-      f->coef[k] = gsl_vector_get(c, (size_t)k);
-      f->ci[k] = t * sqrt(gsl_matrix_get(cov, (size_t)k, (size_t)k));
-    }
-    f->max_residual = 0.0;
-    for (size_t i = 0; i < m; i++) {
-      double model_q = 0.0;
-      for (int k = 0; k < 3; k++)
-        model_q += f->coef[k] * limit_basis(model, k, L[i]);
-      f->max_residual = fmax(f->max_residual, fabs(q[i] - model_q));
-    }
-    f->points = m;
-  }
-  gsl_matrix_free(X);
-  gsl_matrix_free(cov);
-  gsl_vector_free(y);
-  gsl_vector_free(c);
-  gsl_multifit_linear_free(w);
-  return ok ? 0 : -1;
-}
-
-static const char *limit_form(limit_model model)
-{
-  return model == LIMIT_POWER ? "q0 + q1 Lambda^(1/5) + q2 Lambda^(2/5)"
-                              : "q0 + qL ln(1/Lambda) + q1 Lambda^(1/5)";
-}
+/* The prefactors and their small-Lambda models are the library's
+ * (ehl_boundary_layer_prefactors, ehl_fit_prefactor): the paper takes C_A and K_B
+ * constant, and the fits say how far they are from it. */
 
 /* Every point that met --tol enters the fits.  A point that converged but
  * missed it (EHL_EACCURACY: c, A or B not known to tol on the finest
@@ -337,7 +244,7 @@ typedef struct {
   int *status, failed;
   ehl_fit fits[BL_N];
   int fit_ok[BL_N];
-  limit_fit lim[4]; /* lim[2 which + model] */
+  ehl_limit_fit lim[4]; /* lim[2 which + model] */
   int lim_ok[4];
 } bl_study;
 
@@ -382,7 +289,7 @@ static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
     size_t k = 0;
     for (size_t j = 0; j < m; j++) {
       ehl_estimate C, K;
-      paper_prefactors(&res[j], &C, &K);
+      ehl_boundary_layer_prefactors(&res[j], &C, &K);
       if (bl_fits(&res[j], status[j], which ? &K : &C)) {
         x[k] = res[j].Lambda;
         y[k++] = which ? K.value : C.value;
@@ -390,7 +297,8 @@ static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
     }
     for (int model = 0; model < 2; model++)
       b->lim_ok[2 * which + model] =
-          fit_limit((limit_model)model, k, x, y, &b->lim[2 * which + model]) == 0;
+          ehl_fit_prefactor((ehl_limit_model)model, k, x, y,
+                            &b->lim[2 * which + model]) == EHL_SUCCESS;
   }
 }
 
@@ -402,7 +310,7 @@ static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
   const int *status = b->status, *fit_ok = b->fit_ok, *lim_ok = b->lim_ok,
             failed = b->failed;
   const ehl_fit *fits = b->fits;
-  const limit_fit *lim = b->lim;
+  const ehl_limit_fit *lim = b->lim;
   fputs("{", out);
   cli_json_text(out, "study", "boundary-layer", 1);
   cli_json_text(out, "substrate",
@@ -412,7 +320,7 @@ static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
   for (size_t j = 0; j < m; j++) {
     const ehl_result *r = &res[j];
     ehl_estimate C, K;
-    paper_prefactors(r, &C, &K);
+    ehl_boundary_layer_prefactors(r, &C, &K);
     fprintf(out, "%s\n  {", j ? "," : "");
     cli_json_num(out, "Lambda", r->Lambda, 1);
     fprintf(out, "\"converged\": %s, \"tol_met\": %s, \"n\": %zu, ",
@@ -444,10 +352,10 @@ static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
   }
   fprintf(out, "\n], \"prefactor_limits\": [");
   for (int i = 0; i < 4; i++) {
-    const limit_fit *f = &lim[i];
+    const ehl_limit_fit *f = &lim[i];
     fprintf(out, "%s\n  {", i ? "," : "");
     cli_json_text(out, "quantity", i >= 2 ? "K_B" : "C_A", 1);
-    cli_json_text(out, "form", limit_form((limit_model)(i % 2)), 1);
+    cli_json_text(out, "form", ehl_limit_form((ehl_limit_model)(i % 2)), 1);
     cli_json_num(out, "limit", lim_ok[i] ? f->coef[0] : NAN, 1);
     cli_json_num(out, "limit_ci", lim_ok[i] ? f->ci[0] : NAN, 1);
     cli_json_num(out, i % 2 ? "qL" : "q1", lim_ok[i] ? f->coef[1] : NAN, 1);
@@ -466,7 +374,7 @@ static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
   const ehl_result *res = b->res;
   const int *status = b->status, *fit_ok = b->fit_ok, *lim_ok = b->lim_ok;
   const ehl_fit *fits = b->fits;
-  const limit_fit *lim = b->lim;
+  const ehl_limit_fit *lim = b->lim;
   fprintf(out, "# boundary layers, %s substrate: %zu Lambda from %g to %g\n",
           o->substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
           a->lambda_hi);
@@ -483,7 +391,7 @@ static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
               ehl_strerror(status[j]));
       continue;
     }
-    paper_prefactors(r, &C, &K);
+    ehl_boundary_layer_prefactors(r, &C, &K);
     fprintf(out, "%11.4e %8zu", r->Lambda, r->n);
     for (size_t q = 0; q < BL_N; q++)
       fprintf(out, " %9.6g±%-6.1e%s", bl_value(r, q)->value,
@@ -517,7 +425,7 @@ static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
     if (lim_ok[i])
       fprintf(out, "# %s = %s: q0 = %.5g ± %.2g, %s = %.5g ± %.2g, "
                    "%s = %.4g; max residual %.2g (%zu points)\n",
-              i >= 2 ? "K_B" : "C_A", limit_form((limit_model)(i % 2)),
+              i >= 2 ? "K_B" : "C_A", ehl_limit_form((ehl_limit_model)(i % 2)),
               lim[i].coef[0], lim[i].ci[0], i % 2 ? "qL" : "q1",
               lim[i].coef[1], lim[i].ci[1], i % 2 ? "q1" : "q2",
               lim[i].coef[2], lim[i].max_residual, lim[i].points);
@@ -541,7 +449,7 @@ static void bl_write_csv(FILE *f, const bl_study *b)
   for (size_t j = 0; j < m; j++) {
     const ehl_result *r = &res[j];
     ehl_estimate C, K;
-    paper_prefactors(r, &C, &K);
+    ehl_boundary_layer_prefactors(r, &C, &K);
     fprintf(f, "%.17g,%d,%zu", r->Lambda, bl_usable(r, status[j]),
             r->n);
     for (size_t q = 0; q < BL_N; q++)

@@ -657,6 +657,42 @@ int ehl_extrapolate_limit_terms(size_t m, const double *s, const double *y,
                                 const double *yerr, size_t nterms,
                                 const ehl_limit_term *terms, ehl_limit *out);
 
+/** @brief The boundary-layer study's local prefactors of A and B near dry
+ * (thick): C_A = A / Lambda^(4/5) and K_B = (B - 2 Lambda / h0) /
+ * Lambda^(4/5), their errors propagated from r's bars (the other fields of
+ * the estimates are 0). */
+void ehl_boundary_layer_prefactors(const ehl_result *r, ehl_estimate *C_A,
+                          ehl_estimate *K_B);
+
+/** The small-Lambda models of a prefactor q(Lambda) (s = Lambda^(1/5)). */
+typedef enum {
+  EHL_LIMIT_POWER = 0, /**< q0 + q1 s + q2 s^2: corrections in powers of
+                            the layers' pressure scale                   */
+  EHL_LIMIT_LOG = 1    /**< q0 + qL ln(1/Lambda) + q1 s: the contact's
+                            h - h_s = h^3 p' / Lambda with the Hertz slope
+                            gives A a term (2/5) H^3 Lambda^(4/5)
+                            ln(1/Lambda), H = h0 / Lambda^(3/5)          */
+} ehl_limit_model;
+
+/** A least-squares fit of ehl_fit_prefactor(): coef[0..2] in the model's
+ * order, with 95% intervals (Student t on the residual scatter). */
+typedef struct {
+  ehl_limit_model model;
+  double coef[3], ci[3];
+  double max_residual; /**< the largest |q_i - model(Lambda_i)|          */
+  size_t points;
+} ehl_limit_fit;
+
+/** @brief Fit the model to m >= 5 samples q_i at Lambda_i > 0 (GSL
+ * multifit).
+ * @return EHL_SUCCESS, EHL_EINVAL (m < 5, a bad argument) or EHL_ENOMEM. */
+int ehl_fit_prefactor(ehl_limit_model model, size_t m, const double *Lambda,
+                      const double *q, ehl_limit_fit *fit);
+
+/** @brief The model's formula, e.g. "q0 + q1 Lambda^(1/5) + q2
+ * Lambda^(2/5)". */
+const char *ehl_limit_form(ehl_limit_model model);
+
 /** @brief (3A - B)/k_T: the torque below which Omega(Lambda; T) < 0 at a
  * solution with torque integrals A, B (doc/model.md sec. 3). */
 double ehl_back_spin_torque(ehl_substrate substrate, double A, double B);

@@ -1,13 +1,15 @@
-/* constants.c -- the numerical tools behind ehl-spectral --constants:
- * extrapolation of a sequence to a limit with an honest error bar, the
- * zero of c(Lambda) by GSL's Brent method on ehl_compute() solves, and the
- * back-spin torque bound of the torque balance (doc/model.md sec. 3).
+/* constants.c -- the numerical tools behind ehl-spectral --constants and
+ * --boundary-layer: extrapolation of a sequence to a limit with an honest
+ * error bar, the boundary layers' prefactors and their small-Lambda fits,
+ * the zero of c(Lambda) by GSL's Brent method on ehl_compute() solves, and
+ * the back-spin torque bound of the torque balance (doc/model.md sec. 3).
  * Nothing here is a typed-in constant: every number comes from solves. */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit.h>
 #include <gsl/gsl_roots.h>
@@ -128,6 +130,88 @@ int ehl_extrapolate_limit(size_t m, const double *s, const double *y,
   }
   return ehl_extrapolate_limit_terms(m, s, y, yerr, (size_t)degree + 1, poly,
                                      out);
+}
+
+void ehl_boundary_layer_prefactors(const ehl_result *r, ehl_estimate *C_A,
+                          ehl_estimate *K_B)
+{
+  /* 2 L^(2/5) / H with H = h0 / L^(3/5) is 2 L / h0 */
+  double L = r->Lambda, s = pow(L, 0.8), h0 = r->h0.value;
+  memset(C_A, 0, sizeof *C_A);
+  memset(K_B, 0, sizeof *K_B);
+  C_A->value = r->A.value / s;
+  C_A->error = r->A.error / s;
+  K_B->value = (r->B.value - 2 * L / h0) / s;
+  K_B->error = (r->B.error + 2 * L / (h0 * h0) * r->h0.error) / s;
+}
+
+static double limit_basis(ehl_limit_model model, int k, double L)
+{
+  double s = pow(L, 0.2);
+  if (k == 0)
+    return 1.0;
+  if (model == EHL_LIMIT_POWER)
+    return k == 1 ? s : s * s;
+  return k == 1 ? log(1 / L) : s;
+}
+
+int ehl_fit_prefactor(ehl_limit_model model, size_t m, const double *Lambda,
+                      const double *q, ehl_limit_fit *f)
+{
+  gsl_matrix *X, *cov;
+  gsl_vector *y, *c;
+  gsl_multifit_linear_workspace *w;
+  double chisq, t;
+  int ok;
+  if (m < 5 || !Lambda || !q || !f ||
+      (model != EHL_LIMIT_POWER && model != EHL_LIMIT_LOG))
+    return EHL_EINVAL;
+  for (size_t i = 0; i < m; i++)
+    if (!(Lambda[i] > 0) || !isfinite(Lambda[i]) || !isfinite(q[i]))
+      return EHL_EINVAL;
+  X = gsl_matrix_alloc(m, 3);
+  cov = gsl_matrix_alloc(3, 3);
+  y = gsl_vector_alloc(m);
+  c = gsl_vector_alloc(3);
+  w = gsl_multifit_linear_alloc(m, 3);
+  ok = X && cov && y && c && w;
+  if (ok) {
+    for (size_t i = 0; i < m; i++) {
+      for (int k = 0; k < 3; k++)
+        gsl_matrix_set(X, i, (size_t)k, limit_basis(model, k, Lambda[i]));
+      gsl_vector_set(y, i, q[i]);
+    }
+    ok = gsl_multifit_linear(X, y, c, cov, &chisq, w) == 0;
+  }
+  if (ok) {
+    /* cov is sigma^2 (X^T X)^-1 with sigma^2 = chisq / (m - 3) */
+    t = gsl_cdf_tdist_Pinv(0.975, (double)(m - 3));
+    f->model = model;
+    for (int k = 0; k < 3; k++) {
+      f->coef[k] = gsl_vector_get(c, (size_t)k);
+      f->ci[k] = t * sqrt(gsl_matrix_get(cov, (size_t)k, (size_t)k));
+    }
+    f->max_residual = 0.0;
+    for (size_t i = 0; i < m; i++) {
+      double model_q = 0.0;
+      for (int k = 0; k < 3; k++)
+        model_q += f->coef[k] * limit_basis(model, k, Lambda[i]);
+      f->max_residual = fmax(f->max_residual, fabs(q[i] - model_q));
+    }
+    f->points = m;
+  }
+  gsl_matrix_free(X);
+  gsl_matrix_free(cov);
+  gsl_vector_free(y);
+  gsl_vector_free(c);
+  gsl_multifit_linear_free(w);
+  return ok ? EHL_SUCCESS : EHL_ENOMEM;
+}
+
+const char *ehl_limit_form(ehl_limit_model model)
+{
+  return model == EHL_LIMIT_POWER ? "q0 + q1 Lambda^(1/5) + q2 Lambda^(2/5)"
+                                  : "q0 + qL ln(1/Lambda) + q1 Lambda^(1/5)";
 }
 
 double ehl_back_spin_torque(ehl_substrate substrate, double A, double B)

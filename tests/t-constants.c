@@ -151,6 +151,79 @@ static void test_back_spin(void)
   }
 }
 
+/* The boundary layers' prefactors: C_A and K_B of a made-up result
+ * against their closed forms; the prefactor fits recover the coefficients
+ * of exact model data, and their 95% intervals cover them under noise */
+static void test_prefactors(void)
+{
+  ehl_result r;
+  ehl_estimate C, K;
+  double L = 1e-5, s8 = pow(L, 0.8);
+  memset(&r, 0, sizeof r);
+  r.Lambda = L;
+  r.A.value = 2e-4;
+  r.A.error = 1e-10;
+  r.B.value = 3e-2;
+  r.B.error = 2e-9;
+  r.h0.value = 5e-4;
+  r.h0.error = 1e-11;
+  ehl_boundary_layer_prefactors(&r, &C, &K);
+  ok(fabs(C.value - 2e-4 / s8) <= 1e-15 * fabs(C.value) &&
+         fabs(C.error - 1e-10 / s8) <= 1e-15 * C.error &&
+         fabs(K.value - (3e-2 - 2 * L / 5e-4) / s8) <= 1e-14 * fabs(K.value) &&
+         fabs(K.error - (2e-9 + 2 * L / 25e-8 * 1e-11) / s8) <= 1e-14 * K.error,
+     "C_A = A / Lambda^(4/5) = %.10g +- %.3g, K_B = (B - 2 Lambda / h0) / "
+     "Lambda^(4/5) = %.10g +- %.3g (closed forms)", C.value, C.error, K.value,
+     K.error);
+  for (int model = 0; model < 2; model++) {
+    const double truth[2][3] = {{0.7, -1.3, 0.4}, {0.2, 0.05, -0.3}};
+    double Lm[9], q[9], qn[9], worst = 0.0;
+    ehl_limit_fit f, fn;
+    int rc = 0, hits = 0, trials = 0;
+    unsigned long long seed = 88172645463325252ULL;
+    for (int i = 0; i < 9; i++) {
+      double Li = pow(10.0, -12 + 1.25 * i), s = pow(Li, 0.2);
+      double b1 = model ? log(1 / Li) : s, b2 = model ? s : s * s;
+      Lm[i] = Li;
+      q[i] = truth[model][0] + truth[model][1] * b1 + truth[model][2] * b2;
+    }
+    rc |= ehl_fit_prefactor((ehl_limit_model)model, 9, Lm, q, &f);
+    for (int k = 0; k < 3; k++)
+      worst = fmax(worst, fabs(f.coef[k] - truth[model][k]));
+    /* 400 draws of Gaussian noise (12 uniforms, xorshift64): the 95%
+     * intervals must cover each coefficient in 95% of them, within the
+     * binomial 3 sigma of 400 draws (+-3.3%) */
+    for (int t = 0; t < 400; t++) {
+      for (int i = 0; i < 9; i++) {
+        double g = -6.0;
+        for (int u = 0; u < 12; u++) {
+          seed ^= seed << 13;
+          seed ^= seed >> 7;
+          seed ^= seed << 17;
+          g += (double)(seed >> 11) / 9007199254740992.0;
+        }
+        qn[i] = q[i] + 1e-4 * g;
+      }
+      rc |= ehl_fit_prefactor((ehl_limit_model)model, 9, Lm, qn, &fn);
+      for (int k = 0; k < 3; k++, trials++)
+        hits += fabs(fn.coef[k] - truth[model][k]) <= fn.ci[k];
+    }
+    ok(rc == EHL_SUCCESS && worst <= 1e-10 && f.max_residual <= 1e-13 &&
+           f.points == 9 && hits >= 0.917 * trials && hits <= 0.983 * trials,
+       "ehl_fit_prefactor, %s: exact data give the coefficients to %.1e "
+       "(max residual %.1e); under Gaussian noise the 95%% intervals cover "
+       "them in %.1f%% of %d cases", ehl_limit_form((ehl_limit_model)model),
+       worst, f.max_residual, 100.0 * hits / trials, trials);
+  }
+  {
+    double Lm[5] = {1e-6, 1e-5, 1e-4, 1e-3, -1e-2}, q[5] = {1, 1, 1, 1, 1};
+    ehl_limit_fit f;
+    ok(ehl_fit_prefactor(EHL_LIMIT_POWER, 4, Lm, q, &f) == EHL_EINVAL &&
+           ehl_fit_prefactor(EHL_LIMIT_POWER, 5, Lm, q, &f) == EHL_EINVAL,
+       "ehl_fit_prefactor refuses 4 points and a Lambda <= 0 (EHL_EINVAL)");
+  }
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -158,5 +231,6 @@ int main(void)
   test_extrapolate_terms();
   test_c_zero();
   test_back_spin();
+  test_prefactors();
   return tap_done();
 }
