@@ -29,7 +29,6 @@
 #include <string.h>
 #include <time.h>
 
-#include <gsl/gsl_multimin.h>
 
 #include "ehl.h"
 #include "cli_constants.h"
@@ -408,69 +407,25 @@ static void back_spin(constant *c, const series *small, const series *mid,
  * program's own torque-free solves; the constant's value is the maximum
  * relative error of the fit over them, its error the largest relative
  * error bar of the data. */
-typedef struct {
-  size_t m;
-  double lam[3 * MAXPTS], Om[3 * MAXPTS], K;
-} omega_data;
-
-static double omega_model(const double *q, double K, double l)
-{
-  double p = q[0], w = exp(q[1]), lc = exp(q[2]);
-  double a = pow(lc, 2.0 / 3 - p) / (2 * K);
-  double s = a * pow(l, p) * pow(1 + pow(l / lc, w), (2.0 / 3 - p) / w);
-  return l / (1 + 2 * s);
-}
-
-static double omega_misfit(const gsl_vector *v, void *data)
-{
-  const omega_data *d = data;
-  double q[3] = {gsl_vector_get(v, 0), gsl_vector_get(v, 1),
-                 gsl_vector_get(v, 2)}, sum = 0;
-  for (size_t i = 0; i < d->m; i++) {
-    double e = log(omega_model(q, d->K, d->lam[i]) / d->Om[i]);
-    sum += isfinite(e) ? e * e : 1e30;
-  }
-  return sum;
-}
-
 static void omega_closed_form(constant *c, double K, const series **all,
                               int nall)
 {
-  omega_data d = {0, {0}, {0}, K};
-  double worst = 0, data_err = 0, q[3];
-  gsl_multimin_fminimizer *mz;
-  gsl_multimin_function F = {omega_misfit, 3, &d};
-  gsl_vector *x = gsl_vector_alloc(3), *step = gsl_vector_alloc(3);
-  int iter = 0;
+  double lam[3 * MAXPTS], Om[3 * MAXPTS], data_err = 0;
+  size_t m = 0;
+  ehl_omega_form f;
   for (int k = 0; k < nall; k++)
     for (size_t i = 0; all[k] && all[k]->ok && i < all[k]->m; i++) {
       const ehl_result *r = &all[k]->r[i];
       if (r->Omega.value > 0 && r->lambda.value > 0) {
-        d.lam[d.m] = r->lambda.value;
-        d.Om[d.m++] = r->Omega.value;
+        lam[m] = r->lambda.value;
+        Om[m++] = r->Omega.value;
         data_err = fmax(data_err, r->Omega.error / r->Omega.value);
       }
     }
-  mz = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
-  if (d.m < 6 || !mz || !x || !step || !(K > 0))
-    goto done;
-  /* start: p between the two limits' powers, w = 1, lc = 1 */
-  gsl_vector_set(x, 0, 0.5);
-  gsl_vector_set(x, 1, 0.0);
-  gsl_vector_set(x, 2, 0.0);
-  gsl_vector_set_all(step, 0.2);
-  gsl_multimin_fminimizer_set(mz, &F, x, step);
-  while (iter++ < 5000 &&
-         gsl_multimin_fminimizer_iterate(mz) == GSL_SUCCESS &&
-         gsl_multimin_test_size(gsl_multimin_fminimizer_size(mz), 1e-10) ==
-             GSL_CONTINUE)
-    ;
-  for (int k = 0; k < 3; k++)
-    q[k] = gsl_vector_get(gsl_multimin_fminimizer_x(mz), (size_t)k);
-  for (size_t i = 0; i < d.m; i++)
-    worst = fmax(worst, fabs(omega_model(q, K, d.lam[i]) / d.Om[i] - 1));
+  if (ehl_fit_omega_form(m, lam, Om, K, &f) != EHL_SUCCESS)
+    return;
   c->have = 1;
-  c->e.value = worst;
+  c->e.value = f.max_rel_error;
   c->e.error = data_err;
   snprintf(c->method, sizeof c->method,
            "maximum relative error of the closed form Omega = lambda / "
@@ -479,12 +434,7 @@ static void omega_closed_form(constant *c, double K, const series **all,
            "lc = %.6f, K_third = %.7f, fitted (least squares in ln Omega, "
            "GSL Nelder-Mead, %d iterations) to %zu torque-free solves, "
            "lambda = %.3g..%.3g; both limits hold for any p, w, lc",
-           q[0], exp(q[1]), exp(q[2]), K, iter, d.m, d.lam[0],
-           d.lam[d.m - 1]);
-done:
-  gsl_multimin_fminimizer_free(mz);
-  gsl_vector_free(x);
-  gsl_vector_free(step);
+           f.p, f.w, f.lc, K, f.iterations, m, lam[0], lam[m - 1]);
 }
 
 static void print_json(const constant *c, size_t n)

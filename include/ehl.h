@@ -693,6 +693,28 @@ int ehl_fit_prefactor(ehl_limit_model model, size_t m, const double *Lambda,
  * Lambda^(2/5)". */
 const char *ehl_limit_form(ehl_limit_model model);
 
+/** The closed form of the torque-free rotation rate over the whole range
+ * (thick): Omega = lambda / (1 + 2 s), s = a lambda^p (1 + (lambda /
+ * lc)^w)^((2/3 - p)/w), a = lc^(2/3 - p) / (2 K_third).  For any p, w, lc
+ * it has both limits: Omega/lambda -> 1 as lambda -> 0 and Omega ->
+ * K_third lambda^(1/3) as lambda -> inf. */
+typedef struct {
+  double p, w, lc, K_third;
+  double max_rel_error; /**< of the fit, over its data                   */
+  int iterations;       /**< GSL Nelder-Mead's                           */
+  size_t points;
+} ehl_omega_form;
+
+/** @brief The closed form's Omega at lambda > 0. */
+double ehl_omega_form_at(const ehl_omega_form *f, double lambda);
+
+/** @brief Fit p, w and lc (least squares in ln Omega, GSL's Nelder-Mead
+ * simplex from p = 1/2, w = lc = 1) to m >= 6 samples Omega_i > 0 at
+ * lambda_i > 0, K_third > 0 given.
+ * @return EHL_SUCCESS, EHL_EINVAL or EHL_ENOMEM. */
+int ehl_fit_omega_form(size_t m, const double *lambda, const double *Omega,
+                       double K_third, ehl_omega_form *form);
+
 /** @brief (3A - B)/k_T: the torque below which Omega(Lambda; T) < 0 at a
  * solution with torque integrals A, B (doc/model.md sec. 3). */
 double ehl_back_spin_torque(ehl_substrate substrate, double A, double B);

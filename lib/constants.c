@@ -11,6 +11,7 @@
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_multimin.h>
 #include <gsl/gsl_multifit.h>
 #include <gsl/gsl_roots.h>
 
@@ -212,6 +213,81 @@ const char *ehl_limit_form(ehl_limit_model model)
 {
   return model == EHL_LIMIT_POWER ? "q0 + q1 Lambda^(1/5) + q2 Lambda^(2/5)"
                                   : "q0 + qL ln(1/Lambda) + q1 Lambda^(1/5)";
+}
+
+double ehl_omega_form_at(const ehl_omega_form *f, double l)
+{
+  double p = f->p;
+  double a = pow(f->lc, 2.0 / 3 - p) / (2 * f->K_third);
+  double s = a * pow(l, p) * pow(1 + pow(l / f->lc, f->w), (2.0 / 3 - p) / f->w);
+  return l / (1 + 2 * s);
+}
+
+typedef struct {
+  size_t m;
+  const double *lam, *Om;
+  double K;
+} omega_data;
+
+/* the simplex's variables: p, ln w, ln lc (w and lc stay positive) */
+static double omega_misfit(const gsl_vector *v, void *data)
+{
+  const omega_data *d = data;
+  ehl_omega_form f = {gsl_vector_get(v, 0), exp(gsl_vector_get(v, 1)),
+                      exp(gsl_vector_get(v, 2)), d->K, 0, 0, 0};
+  double sum = 0;
+  for (size_t i = 0; i < d->m; i++) {
+    double e = log(ehl_omega_form_at(&f, d->lam[i]) / d->Om[i]);
+    sum += isfinite(e) ? e * e : 1e30;
+  }
+  return sum;
+}
+
+int ehl_fit_omega_form(size_t m, const double *lambda, const double *Omega,
+                       double K_third, ehl_omega_form *f)
+{
+  omega_data d = {m, lambda, Omega, K_third};
+  gsl_multimin_fminimizer *mz;
+  gsl_multimin_function F = {omega_misfit, 3, &d};
+  gsl_vector *x, *step;
+  int iter = 0, rc = EHL_ENOMEM;
+  if (!lambda || !Omega || !f || m < 6 || !(K_third > 0) || !isfinite(K_third))
+    return EHL_EINVAL;
+  for (size_t i = 0; i < m; i++)
+    if (!(lambda[i] > 0) || !(Omega[i] > 0) || !isfinite(lambda[i]) ||
+        !isfinite(Omega[i]))
+      return EHL_EINVAL;
+  mz = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
+  x = gsl_vector_alloc(3);
+  step = gsl_vector_alloc(3);
+  if (mz && x && step) {
+    /* start: p between the two limits' powers, w = 1, lc = 1 */
+    gsl_vector_set(x, 0, 0.5);
+    gsl_vector_set(x, 1, 0.0);
+    gsl_vector_set(x, 2, 0.0);
+    gsl_vector_set_all(step, 0.2);
+    gsl_multimin_fminimizer_set(mz, &F, x, step);
+    while (iter++ < 5000 &&
+           gsl_multimin_fminimizer_iterate(mz) == GSL_SUCCESS &&
+           gsl_multimin_test_size(gsl_multimin_fminimizer_size(mz), 1e-10) ==
+               GSL_CONTINUE)
+      ;
+    f->p = gsl_vector_get(gsl_multimin_fminimizer_x(mz), 0);
+    f->w = exp(gsl_vector_get(gsl_multimin_fminimizer_x(mz), 1));
+    f->lc = exp(gsl_vector_get(gsl_multimin_fminimizer_x(mz), 2));
+    f->K_third = K_third;
+    f->iterations = iter;
+    f->points = m;
+    f->max_rel_error = 0.0;
+    for (size_t i = 0; i < m; i++)
+      f->max_rel_error = fmax(f->max_rel_error,
+                              fabs(ehl_omega_form_at(f, lambda[i]) / Omega[i] - 1));
+    rc = EHL_SUCCESS;
+  }
+  gsl_multimin_fminimizer_free(mz);
+  gsl_vector_free(x);
+  gsl_vector_free(step);
+  return rc;
 }
 
 double ehl_back_spin_torque(ehl_substrate substrate, double A, double B)

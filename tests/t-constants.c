@@ -224,6 +224,36 @@ static void test_prefactors(void)
   }
 }
 
+/* The closed form of Omega(lambda): both limits for any parameters, and
+ * the fit recovers the parameters of data drawn from it */
+static void test_omega_form(void)
+{
+  ehl_omega_form t = {0.45, 1.7, 2.5, 0.3028525715, 0, 0, 0}, f;
+  double lam[24], Om[24], lo, hi;
+  int rc;
+  lo = ehl_omega_form_at(&t, 1e-9) / 1e-9;
+  hi = ehl_omega_form_at(&t, 1e12) / pow(1e12, 1.0 / 3);
+  ok(fabs(lo - 1) <= 1e-3 && fabs(hi / t.K_third - 1) <= 1e-3,
+     "closed form: Omega/lambda = %.6f at lambda = 1e-9 (limit 1), "
+     "Omega/lambda^(1/3) = %.6f at 1e12 (limit K_third = %.6f)", lo, hi,
+     t.K_third);
+  for (int i = 0; i < 24; i++) {
+    lam[i] = pow(10.0, -3 + 0.3 * i);
+    Om[i] = ehl_omega_form_at(&t, lam[i]);
+  }
+  rc = ehl_fit_omega_form(24, lam, Om, t.K_third, &f);
+  ok(rc == EHL_SUCCESS && f.max_rel_error <= 1e-7 &&
+         fabs(f.p - t.p) <= 1e-4 && fabs(f.w / t.w - 1) <= 1e-3 &&
+         fabs(f.lc / t.lc - 1) <= 1e-3,
+     "ehl_fit_omega_form on 24 samples of the form itself: p = %.6f (%.2f), "
+     "w = %.5f (%.1f), lc = %.5f (%.1f), max relative error %.1e, %d "
+     "iterations", f.p, t.p, f.w, t.w, f.lc, t.lc, f.max_rel_error,
+     f.iterations);
+  ok(ehl_fit_omega_form(5, lam, Om, t.K_third, &f) == EHL_EINVAL &&
+         ehl_fit_omega_form(24, lam, Om, 0.0, &f) == EHL_EINVAL,
+     "ehl_fit_omega_form refuses 5 samples and K_third = 0 (EHL_EINVAL)");
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -232,5 +262,6 @@ int main(void)
   test_c_zero();
   test_back_spin();
   test_prefactors();
+  test_omega_form();
   return tap_done();
 }
