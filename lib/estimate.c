@@ -218,9 +218,13 @@ static size_t graded_start(const ehl_options *o, double Lambda)
   ref.x_min = -X;
   ref.x_max = X;
   ratio = ehl_graded_range(&g) / ehl_graded_range(&ref);
+  /* beyond 1.75 (Lambda below about 5e-13) the refinement must end on
+   * EHL_GRADED_MAX_N itself, the doublings of 1600 stopping at 6400:
+   * Lambda = 1e-13 missed tol there (1.5e-6) and meets it on 8192 */
   return ratio <= 1.25 ? GRADED_START
          : ratio <= 1.5  ? 3 * GRADED_START / 2
-                         : 2 * GRADED_START;
+         : ratio <= 1.75 ? 2 * GRADED_START
+                         : EHL_GRADED_MAX_N / 2;
 }
 
 /* The first grid of the automatic refinement: its coarsest level (n/4)
