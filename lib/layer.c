@@ -5,9 +5,12 @@
  * two parts have closed-form hat integrals (the second is the first at the
  * complex point x + iD: Int ln|z - s| over a linear piece is Re of the
  * same primitive, and z - s never crosses the branch cut), the third is
- * smooth on the scale D and is integrated by Gauss-Legendre panels of
- * width at most D / 2 (GSL's glfixed, 16 points: its error is far below
- * 1e-15 for an analytic S with singularities about 1 from the real axis).
+ * smooth on the scale D and is integrated by Gauss-Legendre (GSL's
+ * glfixed: 3 or 5 points on an interval narrow against D, else panels of
+ * width D/2 with 16; far below 1e-15 for an analytic S with singularities
+ * about 1 from the real axis).  One rule (interval_pair) gives the uniform
+ * grid's Toeplitz row, the graded grid's matrix and the deflection at a
+ * point.
  * S itself comes from GSL's QAWF (the Fourier integral over [0, inf)) at
  * the nodes of Chebyshev series of GSL on pieces of width 1 of [0,
  * EHL_LAYER_XI_MAX]. */
@@ -20,7 +23,6 @@
 #include <gsl/gsl_integration.h>
 
 #include "ehl.h"
-#include "kernel.h"
 #include "layer.h"
 #include "solver_impl.h" /* ehl_hat_integrals */
 
@@ -120,10 +122,19 @@ double ehl_layer_S_direct(double xi, double nu, ehl_layer_base base)
   return status == GSL_SUCCESS || status == GSL_EROUND ? result : NAN;
 }
 
+/* the Gauss-Legendre tables of the S part: few points where the piece is
+ * narrow against D (S analytic within about D of the axis: the error of m
+ * points ~ (H / 2D)^(2m), below 1e-18 for m = 3 at H < D/100 and m = 5 at
+ * H < D/10), else panels of width D/2 with 16 */
+typedef struct {
+  gsl_integration_glfixed_table *g3, *g5, *g16;
+} gl_tables;
+
 struct ehl_layer_kernel {
   double D, nu;
   ehl_layer_base base;
   gsl_cheb_series *piece[PIECES];
+  gl_tables gl; /* made once: the hat integrals run per matrix entry */
 };
 
 typedef struct {
@@ -150,6 +161,12 @@ void ehl_layer_kernel_free(ehl_layer_kernel *k)
   for (int i = 0; i < PIECES; i++)
     if (k->piece[i])
       gsl_cheb_free(k->piece[i]);
+  if (k->gl.g3)
+    gsl_integration_glfixed_table_free(k->gl.g3);
+  if (k->gl.g5)
+    gsl_integration_glfixed_table_free(k->gl.g5);
+  if (k->gl.g16)
+    gsl_integration_glfixed_table_free(k->gl.g16);
   free(k);
 }
 
@@ -171,6 +188,13 @@ int ehl_layer_kernel_create(double D, double nu, ehl_layer_base base,
   k->D = D;
   k->nu = nu;
   k->base = base;
+  k->gl.g3 = gsl_integration_glfixed_table_alloc(3);
+  k->gl.g5 = gsl_integration_glfixed_table_alloc(5);
+  k->gl.g16 = gsl_integration_glfixed_table_alloc(GL_POINTS);
+  if (!k->gl.g3 || !k->gl.g5 || !k->gl.g16) {
+    ehl_layer_kernel_free(k);
+    return EHL_ENOMEM;
+  }
   for (int i = 0; i < PIECES; i++) {
     if (!(k->piece[i] = gsl_cheb_alloc(CHEB_ORDER))) {
       ehl_layer_kernel_free(k);
@@ -255,42 +279,16 @@ static double s_integrand(double s, void *data)
   return ehl_layer_S(q->k, (q->xm - s) / q->k->D) * (q->rise ? tau : 1 - tau);
 }
 
-/* the Gauss-Legendre tables of the S part: few points where the piece is
- * narrow against D (S analytic within about D of the axis: the error of m
- * points ~ (H / 2D)^(2m), below 1e-18 for m = 3 at H < D/100 and m = 5 at
- * H < D/10), else panels of width D/2 with 16 */
-typedef struct {
-  gsl_integration_glfixed_table *g3, *g5, *g16;
-} gl_tables;
-
-static int gl_alloc(gl_tables *t)
-{
-  t->g3 = gsl_integration_glfixed_table_alloc(3);
-  t->g5 = gsl_integration_glfixed_table_alloc(5);
-  t->g16 = gsl_integration_glfixed_table_alloc(GL_POINTS);
-  return t->g3 && t->g5 && t->g16 ? EHL_SUCCESS : EHL_ENOMEM;
-}
-
-static void gl_free(gl_tables *t)
-{
-  if (t->g3)
-    gsl_integration_glfixed_table_free(t->g3);
-  if (t->g5)
-    gsl_integration_glfixed_table_free(t->g5);
-  if (t->g16)
-    gsl_integration_glfixed_table_free(t->g16);
-}
-
 /* Int over [a, a + H] of S(|xm - s| / D) times the hat piece: panels of
  * width <= D / 2 where S varies (|xm - s| < XI_MAX D), and of width <= a
  * tenth of the distance beyond, where S = -ln(1 + D^2/x^2) / 2 varies on
  * the scale x */
 static double s_piece_integral(const ehl_layer_kernel *k, double xm,
-                               double a, double H, int rise,
-                               const gl_tables *gl)
+                               double a, double H, int rise)
 {
   s_piece q = {k, xm, a, H, rise};
   gsl_function F = {s_integrand, &q};
+  const gl_tables *gl = &k->gl;
   double s = a, end = a + H, sum = 0.0, D = k->D;
   if (H < 0.01 * D)
     return gsl_integration_glfixed(&F, a, end, gl->g3);
@@ -311,38 +309,12 @@ static double s_piece_integral(const ehl_layer_kernel *k, double xm,
   return sum;
 }
 
-int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
-                        double *K)
-{
-  gl_tables gl = {NULL, NULL, NULL};
-  if (gl_alloc(&gl) != EHL_SUCCESS) {
-    gl_free(&gl);
-    return EHL_ENOMEM;
-  }
-  ehl_influence(n, dx, K); /* (2/pi) ln|x|: the half-space's */
-  for (size_t m = 0; m < n; m++) {
-    double xm = (double)m * dx, sum = 0.0;
-    if (xm - dx > EHL_LAYER_XI_MAX * k->D) {
-      K[m] = 0.0; /* every part cancels: K_D is zero beyond */
-      continue;
-    }
-    /* hat_0 rises on [-dx, 0] and falls on [0, dx] */
-    sum -= ONE_OVER_PI * (offaxis_piece(xm, k->D, -dx, dx, 1) +
-                          offaxis_piece(xm, k->D, 0.0, dx, 0)) * 2;
-    sum -= TWO_OVER_PI * (s_piece_integral(k, xm, -dx, dx, 1, &gl) +
-                          s_piece_integral(k, xm, 0.0, dx, 0, &gl));
-    K[m] += sum;
-  }
-  gl_free(&gl);
-  return EHL_SUCCESS;
-}
 
 /* Interval [x_e, x_e + H]'s share of the deflection at xm: *fall to the
  * hat of x_e, *rise to that of x_e + H (all three parts of K_D); 0 beyond
  * XI_MAX D, where K_D vanishes */
 static void interval_pair(const ehl_layer_kernel *k, double xm, double xe,
-                          double H, const gl_tables *gl, double *fall,
-                          double *rise)
+                          double H, double *fall, double *rise)
 {
   double g0, g01, half_ln = 0.5 * log(H);
   double dist = xm < xe ? xe - xm : xm > xe + H ? xm - xe - H : 0.0;
@@ -354,47 +326,48 @@ static void interval_pair(const ehl_layer_kernel *k, double xm, double xe,
   *rise = TWO_OVER_PI * H * (half_ln + g0 - g01);
   *fall -= TWO_OVER_PI * offaxis_piece(xm, k->D, xe, H, 0);
   *rise -= TWO_OVER_PI * offaxis_piece(xm, k->D, xe, H, 1);
-  *fall -= TWO_OVER_PI * s_piece_integral(k, xm, xe, H, 0, gl);
-  *rise -= TWO_OVER_PI * s_piece_integral(k, xm, xe, H, 1, gl);
+  *fall -= TWO_OVER_PI * s_piece_integral(k, xm, xe, H, 0);
+  *rise -= TWO_OVER_PI * s_piece_integral(k, xm, xe, H, 1);
+}
+
+int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
+                        double *K)
+{
+  /* hat_0 rises on [-dx, 0] and falls on [0, dx] */
+  for (size_t m = 0; m < n; m++) {
+    double xm = (double)m * dx, fall, rise, unused;
+    interval_pair(k, xm, -dx, dx, &unused, &rise);
+    interval_pair(k, xm, 0.0, dx, &fall, &unused);
+    K[m] = rise + fall;
+  }
+  return EHL_SUCCESS;
 }
 
 int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
                          double *kmat)
 {
-  gl_tables gl = {NULL, NULL, NULL};
-  if (gl_alloc(&gl) != EHL_SUCCESS) {
-    gl_free(&gl);
-    return EHL_ENOMEM;
-  }
   for (size_t m = 0; m < n; m++) {
     double *row = kmat + m * n;
     for (size_t j = 0; j < n; j++)
       row[j] = 0.0;
     for (size_t e = 0; e + 1 < n; e++) {
       double fall, rise;
-      interval_pair(k, x[m], x[e], x[e + 1] - x[e], &gl, &fall, &rise);
+      interval_pair(k, x[m], x[e], x[e + 1] - x[e], &fall, &rise);
       row[e] += fall;
       row[e + 1] += rise;
     }
   }
-  gl_free(&gl);
   return EHL_SUCCESS;
 }
 
 double ehl_layer_deflection_at(const ehl_layer_kernel *k, size_t n,
                                const double *x, const double *p, double xq)
 {
-  gl_tables gl = {NULL, NULL, NULL};
   long double sum = 0.0L;
-  if (gl_alloc(&gl) != EHL_SUCCESS) {
-    gl_free(&gl);
-    return NAN;
-  }
   for (size_t e = 0; e + 1 < n; e++) {
     double fall, rise;
-    interval_pair(k, xq, x[e], x[e + 1] - x[e], &gl, &fall, &rise);
+    interval_pair(k, xq, x[e], x[e + 1] - x[e], &fall, &rise);
     sum += (long double)fall * p[e] + (long double)rise * p[e + 1];
   }
-  gl_free(&gl);
   return (double)sum;
 }

@@ -195,25 +195,25 @@ void ehl_film(ehl_solver *s, const double *p, double dc, double *delta,
 int ehl_film_reference(ehl_solver *s)
 {
   size_t n = s->n;
-  s->p_ref = calloc(4 * n, sizeof(double));
+  s->p_ref = calloc(4 * n, sizeof(double)); /* p_ref = 0, c_ref = 0: (W) */
   if (!s->p_ref)
     return EHL_ENOMEM;
   s->defl_ref = s->p_ref + n;
   s->gap_ref = s->p_ref + 2 * n;
   s->q = s->p_ref + 3 * n;
-  s->c_ref = s->model->nonlocal ? s->model->c_dry : 0.0;
-  for (size_t i = 0; i < n; i++) {
-    s->p_ref[i] = s->model->nonlocal ? s->model->dry_pressure(s->x[i]) : 0.0;
-    s->defl_ref[i] = 0.0;
+  s->c_ref = 0.0;
+  if (!s->model->nonlocal) { /* h = x^2 - c + p as it stands */
+    memcpy(s->gap_ref, s->x2, n * sizeof(double));
+    return EHL_SUCCESS;
   }
-  if (s->model->nonlocal)
-    ehl_deflection_extended(s, s->p_ref, s->defl_ref);
+  s->c_ref = s->model->c_dry;
   for (size_t i = 0; i < n; i++)
-    s->gap_ref[i] = s->model->nonlocal
-                        ? (double)((long double)s->x[i] * s->x[i] -
-                                   (long double)s->c_ref -
-                                   (long double)s->defl_ref[i])
-                        : s->x2[i];
+    s->p_ref[i] = s->model->dry_pressure(s->x[i]);
+  ehl_deflection_extended(s, s->p_ref, s->defl_ref);
+  for (size_t i = 0; i < n; i++)
+    s->gap_ref[i] = (double)((long double)s->x[i] * s->x[i] -
+                             (long double)s->c_ref -
+                             (long double)s->defl_ref[i]);
   return EHL_SUCCESS;
 }
 
@@ -372,8 +372,8 @@ double ehl_relative_residual(ehl_solver *s, const double *u)
  * which moves face i's flux by dQ = 1.5 (h_i^2 b_i + h_{i+1}^2 b_{i+1})
  * |p'| + Lambda sum |a_k| b_k.  (Summed as x^2 - c - delta, b was 4 eps
  * (x^2 + |c| + |delta|): 5e-10 at Lambda = 1e-8, 6e-8 at 1e-12.)  The
- * local coating (W) keeps that film, h = x^2 - c + p, whose p ~ 1 carries
- * its own 2 eps (ehl_film_reference): b = 4 eps (x^2 + |c| + |p|). */
+ * local coating (W) keeps that film, h = x^2 - c + p (ehl_film_reference),
+ * and its b = 4 eps (x^2 + |c| + |p|). */
 /* The round-off level of each flux row i (into f[i], 0 < i < n-1, if f is
  * not NULL); returns their maximum.  far_field adds, beyond the contact,
  * the precision the Newton steps leave in p (below): the per-row test
@@ -644,7 +644,7 @@ static double inlet_width(const ehl_solver *s, const double *p)
 typedef struct {
   ehl_solver *s;
   const double *p;
-  double c; /* the indentation; the film takes it as c_ref + (c - c_ref) */
+  double dc; /* the state's c - c_ref (exact: c itself is rounded) */
 } film_params;
 
 static double film_at(double xq, void *data)
@@ -657,10 +657,10 @@ static double film_at(double xq, void *data)
   d = s->model->deflection_at(s->model_data, s->n, s->x, f->p, xq) +
       s->Lambda * tail;
   /* near dry x^2, c and d are ~1e8 times the film: the sum in long double,
-   * with c - c_ref exact (Sterbenz), so that the film is known to eps of
-   * itself plus the deflection sum's own rounding (ehl_film) */
+   * from the state's own c - c_ref, so that the film is known to eps of
+   * itself plus the deflection sum's rounding (ehl_film) */
   return (double)((long double)xq * xq - (long double)s->c_ref -
-                  (long double)(f->c - s->c_ref) - (long double)d);
+                  (long double)f->dc - (long double)d);
 }
 
 /* The film's minimum near node i.  Its value is the exact film's minimum
@@ -677,10 +677,10 @@ static double film_at(double xq, void *data)
  * whose error is the nodal values' smooth O(h^2): ratios 0.4, 3.5, 3.8,
  * 4.0.  (The value at the quartic's place converged less cleanly: h_min's
  * relative bars 2e-4 at 1e-3 to 1e-5, against 1e-5 so.) */
-static double film_minimum_value(ehl_solver *s, const double *p, double c,
+static double film_minimum_value(ehl_solver *s, const double *p, double dc,
                                  size_t i, double xm)
 {
-  film_params fp = {s, p, c};
+  film_params fp = {s, p, dc};
   gsl_function F = {film_at, &fp};
   gsl_min_fminimizer *m;
   double a = s->x[i - 1], b = s->x[i + 1], fm, best;
@@ -710,11 +710,11 @@ static double film_minimum_value(ehl_solver *s, const double *p, double c,
   return best;
 }
 
-static double film_minimum(ehl_solver *s, const double *p, double c,
+static double film_minimum(ehl_solver *s, const double *p, double dc,
                            size_t i, double *xv)
 {
   local_extremum(s, s->h, i, -1.0, xv);
-  return film_minimum_value(s, p, c, i, *xv);
+  return film_minimum_value(s, p, dc, i, *xv);
 }
 
 /* The thin coating's film between nodes, x^2 - c + p(x) with p linear on
@@ -743,9 +743,9 @@ static double thin_film_minimum(const ehl_solver *s, const double *p,
  * it at any point, else the local cubic of the nodal film (a node sits at
  * 0 on symmetric grids; not so above Lambda = 1/2, where the quadratic's
  * error jumped with 0's place in its cell: 3.8x its bar at Lambda = 1) */
-static double h0_at(ehl_solver *s, const double *p, double c)
+static double h0_at(ehl_solver *s, const double *p, double dc)
 {
-  film_params fp = {s, p, c};
+  film_params fp = {s, p, dc};
   local_poly q;
   size_t i = nearest_node(s, 0.0);
   if (s->graded && s->kernel && s->model->deflection_at)
@@ -800,11 +800,11 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->E.value = E;
   res->h_min.value = parabola_vertex(x, h, imin, &res->x_h_min.value);
   if (s->graded && s->kernel)
-    res->h_min.value = film_minimum(s, p, c, imin, &res->x_h_min.value);
+    res->h_min.value = film_minimum(s, p, u[n], imin, &res->x_h_min.value);
   else if (s->graded)
     res->h_min.value = thin_film_minimum(s, p, c, imin, &res->x_h_min.value);
   res->p_max.value = local_extremum(s, p, imax, 1.0, &res->x_p_max.value);
-  res->h0.value = h0_at(s, p, c);
+  res->h0.value = h0_at(s, p, u[n]);
   /* the thin film falls monotonically across the contact: no outlet
    * constriction, and its minimum does not converge with n */
   res->outlet_offset.value =

@@ -13,9 +13,9 @@
  *      0.3, D = 1e-2 and 1e-3), and the incompressible thin layer (nu =
  *      1/2, D = 0.04 and 0.02): delta^(k) = -(2/|k|) (2/3) |k|^3 D^3 p^(k),
  *      delta = (4/3) D^3 p'';
- *  (e) the hat matrix on any nodes: the Toeplitz coefficients on uniform
- *      ones, adaptive quadrature on graded ones, and the deflection at a
- *      point. */
+ *  (e) the hat matrix on any nodes against adaptive quadrature on graded
+ *      ones; on uniform ones its assembly against the Toeplitz row, and the
+ *      deflection at a node against the matrix row. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -50,7 +50,7 @@ static void transfer_limits(void)
     for (int b = 0; b < 2; b++)
       for (double nu = 0.0; nu <= 0.5; nu += 0.125)
         worst = fmax(worst, fabs(ehl_layer_transfer(25.0, nu, b) - 1));
-    ok(worst <= 1e-18 + 1e-15, "T(25) = 1 to %.1e (both bases, nu = 0 to 1/2)",
+    ok(worst <= 1e-15, "T(25) = 1 to %.1e (both bases, nu = 0 to 1/2)",
        worst);
   }
 }
@@ -133,7 +133,8 @@ static void compliance(void)
       double nu = 0.3, ksum = NAN, dx = 0.01;
       double s = b ? D : (1 - 2 * nu) * D / ((1 - nu) * (1 - nu));
       int rc = layer_deflection(D, nu, b, n, dx, p, d, &ksum);
-      ok(rc == EHL_SUCCESS && fabs(ksum + s) <= 1e-11 * s,
+      /* 2n - 1 coefficients of a few eps of dx |ln dx| each: 2e-13 of s */
+      ok(rc == EHL_SUCCESS && fabs(ksum + s) <= 2e-13 * s,
          "%s base, nu = 0.3, D = %g: the hat coefficients sum to %.15g, "
          "Int K_D = -s = %.15g (%.1e relative)", b ? "slip" : "bonded", D,
          ksum, -s, fabs(ksum + s) / s);
