@@ -465,9 +465,13 @@ static void flat_error(void)
    * for the Lambda-dependence of the error constant); the reference's bar
    * must be at most a tenth of the error it measures.  Not met yet: the
    * map's range grows like ln(1/d) (37 at 1e-4, 66 at 1e-12), so each layer
-   * holds 1.8x fewer of the N nodes at 1e-12 and A's error is 5.8x larger
-   * (B 3.1x, h_min 3.8x, c 1.4x); edge densities that fall off faster than
-   * 1/|x -+ 1| (tried: asinh(asinh(s/d)/k), k = 1, 2, 4) bound the range
+   * holds 1.8x fewer of the N nodes at 1e-12 and A's error is 5.2x larger
+   * (B 2.8x, h_min 3.3x, c 1.4x; from 1e-8 to 1e-12 A grows 1.7x, the
+   * share's square: 1e-4 is pre-asymptotic, its layers span half the
+   * contact); two Lorentzian cores (weight 3, widths 4d and 24d) brought
+   * A, B and h_min within 2.2 to 4.4x but c to 5.7x; edge densities that
+   * fall off faster than 1/|x -+ 1| (tried: asinh(asinh(s/d)/k), k = 1, 2,
+   * 4) bound the range
    * but move A's error from the layer to its flanks (ratio 4.1 to 4.4) */
   ok_todo(all && hi <= 3 * lo, "log grading: the layer's share of N falls "
      "like 1/ln(1/Lambda)",
