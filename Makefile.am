@@ -44,16 +44,17 @@ lib_libehl_la_SOURCES = \
 	lib/solver.c \
 	lib/continuation.c \
 	lib/estimate.c lib/budget.c \
+	lib/inspect.c \
 	lib/study.c \
 	lib/units.c \
 	lib/coupling.c \
 	lib/constants.c
-noinst_HEADERS = lib/hodlr.h lib/kernel.h lib/layer.h lib/model.h lib/solver_impl.h lib/jacobian.h tests/tap.h
+noinst_HEADERS = lib/hodlr.h lib/layer.h lib/model.h lib/solver_impl.h lib/jacobian.h tests/tap.h
 lib_libehl_la_LIBADD = $(EHL_DEPS_LIBS)
 # -version-info: see the table and the update rule in configure.ac.
 lib_libehl_la_LDFLAGS = -version-info $(EHL_LT_VERSION) -no-undefined $(EHL_LIB_LDFLAGS)
 
-include_HEADERS = include/ehl.h
+include_HEADERS = include/ehl.h include/ehl_kernel.h
 nodist_include_HEADERS = include/ehl_version.h
 
 pkgconfig_DATA = ehl.pc
@@ -102,6 +103,15 @@ dist_man_MANS = apps/ehl-spectral.1
 # runs them.  Pass arguments with BENCH_FLAGS="...".
 EXTRA_PROGRAMS = apps/bench-conv apps/bench-solver apps/bench-thin \
 	apps/bench-graded
+# the benchmarks see the public headers alone: what they time is what a
+# user of the library can call
+BENCH_CPPFLAGS = -I$(top_srcdir)/include -I$(top_builddir)/include \
+	$(FFTW3_CFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS) $(BLAS_CFLAGS) $(SUNDIALS_CFLAGS)
+apps_bench_conv_CPPFLAGS = $(BENCH_CPPFLAGS)
+apps_bench_graded_CPPFLAGS = $(BENCH_CPPFLAGS)
+apps_bench_solver_CPPFLAGS = $(BENCH_CPPFLAGS)
+apps_bench_thin_CPPFLAGS = $(BENCH_CPPFLAGS)
+apps_ehl_bench_CPPFLAGS = $(BENCH_CPPFLAGS)
 apps_bench_conv_SOURCES = apps/bench-conv.c
 # the graded grid against its targets; writes doc/performance-graded.md
 apps_bench_graded_SOURCES = apps/bench-graded.c \

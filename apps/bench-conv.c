@@ -26,7 +26,7 @@
 #include <fftw3.h>
 
 #include "ehl.h"
-#include "kernel.h"
+#include "ehl_kernel.h"
 
 typedef struct {
   int lo, hi;           /* log2 n range */

@@ -28,8 +28,7 @@
 #include "bench_table.h"
 #include "bench_util.h"
 #include "ehl.h"
-#include "kernel.h"
-#include "solver_impl.h"
+#include "ehl_kernel.h"
 
 static FILE *md;
 static int quick;
@@ -87,10 +86,10 @@ static int compute(ehl_substrate sub, ehl_grid grid, size_t n, double Lambda,
 {
   ehl_options o;
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.grid = grid;
-  o.n = n;
-  return ehl_compute(&o, Lambda, 0.0, r, NULL);
+  o.problem.substrate = sub;
+  o.tuning.grid = grid;
+  o.tuning.n = n;
+  return ehl_compute(&o, Lambda, 0.0, r);
 }
 
 static void defaults_table(ehl_substrate sub, const double *lambdas, int m,
@@ -136,8 +135,8 @@ static int single(ehl_grid grid, size_t n, double Lambda, ehl_result *r)
   ehl_solver *s = NULL;
   int rc;
   ehl_options_default(&o);
-  o.grid = grid;
-  o.n = n;
+  o.tuning.grid = grid;
+  o.tuning.n = n;
   rc = ehl_solver_create(&o, Lambda, &s);
   if (rc == EHL_SUCCESS)
     rc = ehl_solve_continuation(s, Lambda, 0.0, r);
@@ -217,8 +216,78 @@ typedef struct {
   const double *K;
   const double *p;
   double *out;
-  ehl_conv *c;
 } apply_arg;
+
+/* One zero-padded linear convolution of m points with FFTW (what the
+ * library's uniform and clustered grids do per deflection): the pressure
+ * padded to 2m, forward, times the kernel's transform, back. */
+typedef struct {
+  size_t m;
+  double *buf;
+  fftw_complex *spec, *kernel;
+  fftw_plan fwd, bwd;
+} fft_conv;
+
+static int fft_conv_init(fft_conv *f, size_t m)
+{
+  size_t M = 2 * m, nc = m + 1;
+  f->m = m;
+  f->buf = fftw_alloc_real(M);
+  f->spec = fftw_alloc_complex(nc);
+  f->kernel = fftw_alloc_complex(nc);
+  if (!f->buf || !f->spec || !f->kernel)
+    return -1;
+  f->fwd = fftw_plan_dft_r2c_1d((int)M, f->buf, f->spec, FFTW_ESTIMATE);
+  f->bwd = fftw_plan_dft_c2r_1d((int)M, f->spec, f->buf, FFTW_ESTIMATE);
+  for (size_t k = 0; k < nc; k++)
+    f->kernel[k][0] = 1.0 / (1.0 + (double)k), f->kernel[k][1] = 0.0;
+  return f->fwd && f->bwd ? 0 : -1;
+}
+
+static void fft_conv_free(fft_conv *f)
+{
+  if (f->fwd)
+    fftw_destroy_plan(f->fwd);
+  if (f->bwd)
+    fftw_destroy_plan(f->bwd);
+  fftw_free(f->buf);
+  fftw_free(f->spec);
+  fftw_free(f->kernel);
+}
+
+static void do_fft(void *a)
+{
+  fft_conv *f = a;
+  memset(f->buf + f->m, 0, f->m * sizeof(double)); /* the padding */
+  fftw_execute(f->fwd);
+  for (size_t k = 0; k <= f->m; k++) {
+    double re = f->spec[k][0], im = f->spec[k][1];
+    f->spec[k][0] = re * f->kernel[k][0] - im * f->kernel[k][1];
+    f->spec[k][1] = re * f->kernel[k][1] + im * f->kernel[k][0];
+  }
+  fftw_execute(f->bwd);
+}
+
+/* The nodes of the graded grid of N intervals at Lambda on [-X, X], from
+ * a solver's profile. */
+static int graded_nodes(double Lambda, double X, size_t N, double *x)
+{
+  ehl_options o;
+  ehl_solver *s = NULL;
+  int rc;
+  ehl_options_default(&o);
+  o.tuning.grid = EHL_GRID_GRADED;
+  o.tuning.n = N;
+  o.problem.x_min = -X;
+  o.problem.x_max = X;
+  rc = ehl_solver_create(&o, Lambda, &s);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_solver_size(s) == N + 1
+             ? ehl_solver_profile(s, x, NULL, NULL, NULL)
+             : EHL_EINVAL;
+  ehl_solver_free(s);
+  return rc;
+}
 
 static void do_gemv(void *a)
 {
@@ -227,11 +296,6 @@ static void do_gemv(void *a)
               (int)g->n, g->p, 1, 0.0, g->out, 1);
 }
 
-static void do_fft(void *a)
-{
-  apply_arg *g = a;
-  ehl_conv_apply(g->c, g->p, g->out);
-}
 
 static void deflection_table(void)
 {
@@ -242,13 +306,12 @@ static void deflection_table(void)
   table_begin(&t, NULL, NULL, md, 7, cols);
   for (int k = 0; k < (quick ? 2 : 4); k++) {
     size_t N = ns[k], n = N + 1, nu;
-    ehl_grid_spec g = {1e-8, 1.0, 0, -8.0, 8.0, N, N, 0, 0, 0, 0};
     double *x = malloc(n * sizeof(double)), *K = malloc(n * n * sizeof(double));
     double *p = malloc(n * sizeof(double)), *out = malloc(n * sizeof(double));
     double t0, kmat_s, dxmin = INFINITY, fft_s = NAN;
     bench_samples sg, sf;
-    apply_arg a = {n, K, p, out, NULL};
-    if (!x || !K || !p || !out || ehl_grid_graded(&g, x)) {
+    apply_arg a = {n, K, p, out};
+    if (!x || !K || !p || !out || graded_nodes(1e-8, 8.0, N, x)) {
       free(x);
       free(K);
       free(p);
@@ -271,18 +334,15 @@ static void deflection_table(void)
       size_t m = 1024;
       while (m < nu && m < ((size_t)1 << 22))
         m *= 2; /* a power of two, at most 2^22 */
-      double *pu = calloc(m, sizeof(double)), *du = malloc(m * sizeof(double));
-      ehl_conv *c = NULL;
-      if (pu && du &&
-          ehl_conv_create(m, 16.0 / (double)(m - 1), FFTW_ESTIMATE, &c) == 0) {
-        apply_arg b = {m, NULL, pu, du, c};
-        bench_repeat(do_fft, &b, 3, 0.1, &sf);
+      fft_conv f = {0, NULL, NULL, NULL, NULL, NULL};
+      if (fft_conv_init(&f, m) == 0) {
+        for (size_t i = 0; i < m; i++)
+          f.buf[i] = 1.0 / (1.0 + (double)i);
+        bench_repeat(do_fft, &f, 3, 0.1, &sf);
         fft_s = bench_min(&sf) * ((double)nu * log((double)nu)) /
                 ((double)m * log((double)m));
       }
-      ehl_conv_free(c);
-      free(pu);
-      free(du);
+      fft_conv_free(&f);
     }
     table_cell(&t, "%zu", n);
     table_cell(&t, "%.4f", kmat_s);
@@ -321,10 +381,10 @@ static void precond_table(void)
       ehl_result r;
       int rc;
       ehl_options_default(&o);
-      o.grid = EHL_GRID_GRADED;
-      o.n = cases[i].n;
-      o.precond_hodlr = h;
-      rc = ehl_compute(&o, cases[i].Lambda, 0.0, &r, NULL);
+      o.tuning.grid = EHL_GRID_GRADED;
+      o.tuning.n = cases[i].n;
+      o.tuning.precond_hodlr = h;
+      rc = ehl_compute(&o, cases[i].Lambda, 0.0, &r);
       wall[h] = r.wall_s;
       table_cell(&t, "%g", cases[i].Lambda);
       table_cell(&t, "%zu", cases[i].n);

@@ -32,8 +32,8 @@ static run_t run(double Lambda, size_t n, int band)
   run_t out = {0, 0, 0, NAN, 0, 0, 0, 0, 0};
   double t0 = now_s();
   ehl_options_default(&o);
-  o.n = n;
-  o.precond_band = band;
+  o.tuning.n = n;
+  o.tuning.precond_band = band;
   out.rc = ehl_solver_create(&o, Lambda, &s);
   out.create_s = now_s() - t0;
   if (out.rc)

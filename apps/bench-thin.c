@@ -39,8 +39,8 @@ static row_t run(ehl_substrate sub, double Lambda, size_t n)
     ehl_result r;
     double t0 = now_s(), t1;
     ehl_options_default(&o);
-    o.substrate = sub;
-    o.n = n;
+    o.problem.substrate = sub;
+    o.tuning.n = n;
     out.rc = ehl_solver_create(&o, Lambda, &s);
     t1 = now_s();
     if (out.rc)
@@ -88,9 +88,9 @@ int main(int argc, char **argv)
     size_t nmin, hint_thin;
     int m = 0;
     ehl_options_default(&o);
-    o.substrate = EHL_THIN;
+    o.problem.substrate = EHL_THIN;
     hint_thin = ehl_grid_size_hint(&o, lambdas[l]);
-    o.substrate = EHL_THICK;
+    o.problem.substrate = EHL_THICK;
     nmin = ehl_grid_size_hint(&o, lambdas[l]);
     if (hint_thin > nmin)
       nmin = hint_thin;

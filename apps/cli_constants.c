@@ -85,14 +85,14 @@ static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
     ehl_result *r = &sr->r[i];
     int rc;
     sr->Lambda[i] = L;
-    rc = ehl_compute(o, L, 0.0, r, NULL);
+    rc = ehl_compute(o, L, 0.0, r);
     if (rc == EHL_SUCCESS && domain_check) {
       ehl_options o2 = *o;
       ehl_result r2;
       /* twice the default domain of these large-Lambda solves (32 L; the
        * graded grid's 128 L) */
-      o2.domain_factor = o->grid == EHL_GRID_GRADED ? 256 : 64;
-      rc = ehl_compute(&o2, L, 0.0, &r2, NULL);
+      o2.problem.domain_factor = o->tuning.grid == EHL_GRID_GRADED ? 256 : 64;
+      rc = ehl_compute(&o2, L, 0.0, &r2);
       if (rc == EHL_SUCCESS) {
 #define DOM(q) r2.q.error += fabs(r2.q.value - r->q.value)
         DOM(c); DOM(A); DOM(B); DOM(h0); DOM(h_min); DOM(Omega); DOM(lambda);
@@ -105,23 +105,26 @@ static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
         2 * r->n <= EHL_GRADED_MAX_N) {
       ehl_options o2 = *o;
       ehl_result r2;
-      o2.n = 2 * r->n;
-      if (ehl_compute(&o2, L, 0.0, &r2, NULL) == EHL_SUCCESS &&
+      o2.tuning.n = 2 * r->n;
+      if (ehl_compute(&o2, L, 0.0, &r2) == EHL_SUCCESS &&
           r2.converged && r2.h_min.error < r->h_min.error)
         *r = r2;
     }
     if (rc != EHL_SUCCESS || !r->converged) {
       cli_error("--constants: the solve at Lambda = %g (%s) failed: %s", L,
-                o->substrate == EHL_THIN ? "thin" : "thick", r->message);
+                o->problem.substrate == EHL_THIN ? "thin" : "thick",
+                r->message);
       return -1;
     }
     if (verbose)
-      fprintf(stderr, "constants: %s Lambda=%.6g c=%.10g h0=%.10g "
+      fprintf(stderr,
+              "constants: %s Lambda=%.6g c=%.10g h0=%.10g "
               "h_min=%.10g off=%.8g A=%.10g B=%.10g Omega=%.10g+-%.2g "
-              "(%.2fs)\n", o->substrate == EHL_THIN ? "thin" : "thick", L,
-              r->c.value, r->h0.value, r->h_min.value,
-              r->outlet_offset.value, r->A.value, r->B.value, r->Omega.value,
-              r->Omega.error, r->wall_s);
+              "(%.2fs)\n",
+              o->problem.substrate == EHL_THIN ? "thin" : "thick", L,
+              r->c.value, r->h0.value, r->h_min.value, r->outlet_offset.value,
+              r->A.value, r->B.value, r->Omega.value, r->Omega.error,
+              r->wall_s);
   }
   sr->ok = 1;
   return 0;
@@ -259,10 +262,10 @@ static void c_zero(constant *c, const ehl_options *o)
   ehl_result r;
   double lo = 0.5, clo = NAN, slope;
   int solves;
-  cheap.tol = 1e-3;
+  cheap.driver.tol = 1e-3;
   for (int k = 0; k < 14; k++) {
     double L = 0.5 * pow(2, k);
-    if (ehl_compute(&cheap, L, 0, &r, NULL) != EHL_SUCCESS)
+    if (ehl_compute(&cheap, L, 0, &r) != EHL_SUCCESS)
       return;
     if (k > 0 && clo * r.c.value < 0) {
       if (ehl_c_zero(o, lo, L, &c->e, &slope, &solves) != EHL_SUCCESS)
@@ -272,7 +275,8 @@ static void c_zero(constant *c, const ehl_options *o)
                "zero of c(Lambda), T = 0: bracket [%g, %g] from a scan, GSL "
                "Brent in ln Lambda on %d ehl_compute solves (tol %g); error "
                "= c's error bar / |dc/dLambda| (dc/dLambda = %.6g) + root "
-               "tolerance", lo, L, solves, o->tol, slope);
+               "tolerance",
+               lo, L, solves, o->driver.tol, slope);
       return;
     }
     lo = L;
@@ -506,15 +510,15 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
   int failed = 0, v = a->verbose;
   double t0 = now_s();
   ehl_options ot = *o, on = *o, os = *o;
-  ot.substrate = EHL_THICK;
-  on.substrate = EHL_THIN;
+  ot.problem.substrate = EHL_THICK;
+  on.problem.substrate = EHL_THIN;
   c[THSTAR].closed = sqrt(6.0) / 9;                    /* doc/model.md */
   c[TK7].closed = 7 / (3 * pow(M_PI, 10.0 / 7));
   if (thick) {
     c_zero(&c[LC0], &ot);
     os = ot;
-    if (os.tol < 1e-5)
-      os.tol = 1e-5;
+    if (os.driver.tol < 1e-5)
+      os.driver.tol = 1e-5;
     if (solve_series(&os, 1e-3, 1e-12, 10, 0, 1, &small, v) == 0) {
       /* boundary-layer pressure scale Lambda^(1/5): corrections in s */
       small_limit(&c[HSTAR], &small, 0, 0.6, 0.2, "s = Lambda^(1/5)", 3, 4);

@@ -100,7 +100,7 @@ static void sweep_point(size_t k, void *data)
   size_t i = j->start + k;
   double L = sweep_Lambda(j->a->sweep_lo, j->a->sweep_hi,
                           j->a->sweep_points, i);
-  j->status[i] = ehl_compute(j->o, L, 0.0, &j->rows[i], NULL);
+  j->status[i] = ehl_compute(j->o, L, 0.0, &j->rows[i]);
 }
 
 /* row i's line in the file; nonzero (the exit status) if it cannot be
@@ -115,7 +115,7 @@ static int sweep_commit(size_t k, void *data)
   int rc = j->status[i];
   sigset_t old;
   r->Lambda = L;
-  r->substrate = j->o->substrate;
+  r->substrate = j->o->problem.substrate;
   if (rc != EHL_SUCCESS) {
     r->converged = 0;
     j->failed++;
@@ -151,7 +151,7 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   const char *target = a->output;
   char *part = malloc(strlen(target) + sizeof ".part");
   char params[512];
-  const char *method = o->method == EHL_DENSE ? "dense" : "nk";
+  const char *method = o->tuning.method == EHL_DENSE ? "dense" : "nk";
   sweep_file sf;
   FILE *f = NULL;
   size_t start = 0;
@@ -167,9 +167,9 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   }
   strcpy(part, target);
   strcat(part, ".part");
-  sweep_params_line(params, sizeof params, substrate_name(o->substrate),
-                    a->sweep_lo, a->sweep_hi, a->sweep_points, o->n, o->tol,
-                    method);
+  sweep_params_line(params, sizeof params, substrate_name(o->problem.substrate),
+                    a->sweep_lo, a->sweep_hi, a->sweep_points, o->tuning.n,
+                    o->driver.tol, method);
   if (stat(target, &st) == 0 && !S_ISREG(st.st_mode)) {
     cli_error("--output: '%s' exists and is not a regular file", target);
     free(part);
@@ -281,8 +281,9 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
            a->sweep_points, failed, start);
   } else
     printf("# sweep of %zu Lambda from %g to %g (%s substrate) written to "
-           "%s%s; %d failed\n", a->sweep_points, a->sweep_lo, a->sweep_hi,
-           substrate_name(o->substrate), target,
+           "%s%s; %d failed\n",
+           a->sweep_points, a->sweep_lo, a->sweep_hi,
+           substrate_name(o->problem.substrate), target,
            start ? " (resumed)" : "", failed);
   free(sf.row);
   free(part);

@@ -88,7 +88,7 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     fputs("{", out);
     cli_json_text(out, "study", "convergence", 1);
     cli_json_text(out, "substrate",
-                  o->substrate == EHL_THICK ? "thick" : "thin", 1);
+                  o->problem.substrate == EHL_THICK ? "thick" : "thin", 1);
     cli_json_num(out, "Lambda", a->Lambda, 1);
     cli_json_num(out, "T", a->T, 1);
     fprintf(out, "\"rows\": [");
@@ -117,10 +117,11 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     cli_json_string(out, rc ? rows[ok_rows < levels ? ok_rows : 0].message : "");
     fprintf(out, "}\n");
   } else {
-    fprintf(out, "# grid refinement at Lambda = %.6g (%s substrate), domain "
-                 "[%.6g, %.6g]\n", a->Lambda,
-            o->substrate == EHL_THICK ? "thick" : "thin", rows[0].x_min,
-            rows[0].x_max);
+    fprintf(out,
+            "# grid refinement at Lambda = %.6g (%s substrate), domain "
+            "[%.6g, %.6g]\n",
+            a->Lambda, o->problem.substrate == EHL_THICK ? "thick" : "thin",
+            rows[0].x_min, rows[0].x_max);
     fprintf(out, "%9s %10s %18s %18s %18s %14s %10s %10s %10s %7s %7s %7s %7s "
                  "%8s\n", "n", "dx", "c", "A", "B", "h_min", "d_c", "d_A",
             "d_B", "p_c", "p_A", "p_B", "p_hmin", "wall_s");
@@ -198,7 +199,7 @@ static const ehl_estimate *bl_value(const ehl_result *r, size_t q)
 /* The thin coating's theory: widths and A, B ~ Lambda^(1/2), film too. */
 static double bl_theory(const ehl_options *o, size_t q)
 {
-  return o->substrate == EHL_THICK ? bl_quantities[q].theory : 0.5;
+  return o->problem.substrate == EHL_THICK ? bl_quantities[q].theory : 0.5;
 }
 
 /* The prefactors and their small-Lambda models are the library's
@@ -257,7 +258,7 @@ static void bl_solve(const cli_args *a, const ehl_options *o, bl_study *b)
     double L = a->lambda_lo *
                pow(a->lambda_hi / a->lambda_lo, (double)j / (double)(m - 1));
     progress(a, "boundary layer: Lambda = %g", L);
-    status[j] = ehl_compute(o, L, a->T, &res[j], NULL);
+    status[j] = ehl_compute(o, L, a->T, &res[j]);
     res[j].Lambda = L;
     if (status[j] != EHL_SUCCESS || !res[j].converged) {
       b->failed++;
@@ -285,7 +286,7 @@ static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
   }
   /* the paper's prefactors, fitted by both small-Lambda models (thick);
    * lim[2 which + model] */
-  for (int which = 0; which < 2 && o->substrate == EHL_THICK; which++) {
+  for (int which = 0; which < 2 && o->problem.substrate == EHL_THICK; which++) {
     size_t k = 0;
     for (size_t j = 0; j < m; j++) {
       ehl_estimate C, K;
@@ -314,7 +315,7 @@ static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
   fputs("{", out);
   cli_json_text(out, "study", "boundary-layer", 1);
   cli_json_text(out, "substrate",
-                o->substrate == EHL_THICK ? "thick" : "thin", 1);
+                o->problem.substrate == EHL_THICK ? "thick" : "thin", 1);
   cli_json_num(out, "T", a->T, 1);
   fprintf(out, "\"rows\": [");
   for (size_t j = 0; j < m; j++) {
@@ -376,7 +377,7 @@ static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
   const ehl_fit *fits = b->fits;
   const ehl_limit_fit *lim = b->lim;
   fprintf(out, "# boundary layers, %s substrate: %zu Lambda from %g to %g\n",
-          o->substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
+          o->problem.substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
           a->lambda_hi);
   fprintf(out, "# outlet_offset = x_hmin - 1; inlet_width = -1 - x where "
                "p(x) = p(-1)/2 on the inlet side\n");

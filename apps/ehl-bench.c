@@ -20,7 +20,7 @@
 
 #include "bench_table.h"
 #include "bench_util.h"
-#include "solver_impl.h"
+#include "ehl.h"
 
 #define DENSE_LIMIT_S 30.0 /* longest dense solve we run */
 #define TARGET_ERR 1e-6    /* the equal-error point */
@@ -57,8 +57,8 @@ static void wp_child(void *arg, void *out)
     ehl_result res;
     double t0 = bench_now(), t1;
     ehl_options_default(&o);
-    o.n = in->n;
-    o.method = in->method;
+    o.tuning.n = in->n;
+    o.tuning.method = in->method;
     r->rc = ehl_solver_create(&o, in->Lambda, &s);
     t1 = bench_now();
     if (r->rc == EHL_SUCCESS)
@@ -290,28 +290,27 @@ typedef struct {
 static void do_res(void *a)
 {
   sc_work *w = a;
-  ehl_residual(w->s, w->u, w->F);
+  ehl_solver_apply(w->s, EHL_OP_RESIDUAL, w->u, NULL, w->F);
 }
 static void do_conv(void *a)
 {
   sc_work *w = a;
-  ehl_conv_apply(w->s->conv, w->u, w->F);
+  ehl_solver_apply(w->s, EHL_OP_DEFLECTION, w->u, w->u, w->F);
 }
 static void do_jv(void *a)
 {
   sc_work *w = a;
-  ehl_jtimes(w->s, w->u, w->v, w->F);
+  ehl_solver_apply(w->s, EHL_OP_JTIMES, w->u, w->v, w->F);
 }
 static void do_pset(void *a)
 {
   sc_work *w = a;
-  ehl_precond_setup(w->s, w->u);
+  ehl_solver_apply(w->s, EHL_OP_PRECOND_SETUP, w->u, NULL, NULL);
 }
 static void do_psol(void *a)
 {
   sc_work *w = a;
-  memcpy(w->w, w->v, (w->s->n + 1) * sizeof(double));
-  ehl_precond_solve(w->s, w->u, w->w);
+  ehl_solver_apply(w->s, EHL_OP_PRECOND_SOLVE, w->u, w->v, w->w);
 }
 
 static void sc_child(void *arg, void *out)
@@ -325,8 +324,8 @@ static void sc_child(void *arg, void *out)
   double t0, mt = cfg.quick ? 0.05 : 0.2;
   *r = *(const sc_row *)arg;
   ehl_options_default(&o);
-  o.n = r->n;
-  o.precond_coarse = r->coarse;
+  o.tuning.n = r->n;
+  o.tuning.precond_coarse = r->coarse;
   for (int k = 0; k < cold_reps; k++) { /* cold: a fresh solver each time */
     ehl_solver_free(w.s);
     w.s = NULL;
@@ -348,11 +347,15 @@ static void sc_child(void *arg, void *out)
   r->newton = res.newton_iterations;
   r->krylov = res.krylov_iterations;
   r->c = res.c.value;
-  r->coarse_on = w.s->coarse.m > 0;
-  r->cold_conv = w.s->residual_evals + w.s->jv_evals;
-  r->res_evals = w.s->residual_evals;
-  r->jv_evals = w.s->jv_evals;
-  r->pc_setups = w.s->pc_setups;
+  {
+    ehl_solver_stats st;
+    ehl_solver_get_stats(w.s, &st);
+    r->coarse_on = st.coarse_pc;
+    r->cold_conv = st.residual_evals + st.jv_evals;
+    r->res_evals = st.residual_evals;
+    r->jv_evals = st.jv_evals;
+    r->pc_setups = st.pc_setups;
+  }
   for (int k = 0; k < (cfg.quick ? 2 : 4); k++) { /* warm: 5% steps */
     r->rc = ehl_solve(w.s, r->Lambda * (k % 2 ? 1.0 : 1.05), 0.0, &res);
     if (r->rc)
@@ -368,9 +371,9 @@ pieces: /* at the converged state (or the guess) */
   w.v = malloc((r->n + 1) * sizeof(double));
   w.w = malloc((r->n + 1) * sizeof(double));
   if (r->rc)
-    ehl_initial_guess(w.s, r->Lambda, w.u);
+    ehl_solver_cold_state(w.s, r->Lambda, w.u);
   else
-    memcpy(w.u, ehl_solver_state(w.s), (r->n + 1) * sizeof(double));
+    ehl_solver_get_state(w.s, w.u);
   for (size_t i = 0; i <= r->n; i++)
     w.v[i] = sin(0.37 * (double)i);
   bench_repeat(do_res, &w, 3, mt, &b);
@@ -618,9 +621,9 @@ static void sweep_speedup(void)
   int rc[2], threads[2] = {1, 2};
   bench_table t;
   ehl_options_default(&o);
-  o.n = cfg.quick ? 4096 : 16384;
-  o.x_min = -8; /* resolves the whole range on this grid */
-  o.x_max = 8;
+  o.tuning.n = cfg.quick ? 4096 : 16384;
+  o.problem.x_min = -8; /* resolves the whole range on this grid */
+  o.problem.x_max = 8;
   for (int i = 0; i < COUNT; i++)
     Lambda[i] = pow(10.0, -2.0 + 3.0 * i / (COUNT - 1));
   for (int k = 0; k < 2; k++) {
@@ -635,7 +638,7 @@ static void sweep_speedup(void)
   table_begin(&t, cfg.csv, "sweep", cfg.md, 7, cols);
   for (int k = 0; k < 2; k++) {
     table_cell(&t, "%d", threads[k]);
-    table_cell(&t, "%zu", o.n);
+    table_cell(&t, "%zu", o.tuning.n);
     table_cell(&t, "%d", COUNT);
     table_cell(&t, "%.3f", wall[k]);
     table_cell(&t, "%.2f", wall[0] / wall[k]);
@@ -692,9 +695,9 @@ static int clustered_reference(double Lambda, size_t n, ehl_result *ref)
 {
   ehl_options o;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_CLUSTERED;
-  o.n = n;
-  if (ehl_compute(&o, Lambda, 0.0, ref, NULL) == EHL_SUCCESS)
+  o.tuning.grid = EHL_GRID_CLUSTERED;
+  o.tuning.n = n;
+  if (ehl_compute(&o, Lambda, 0.0, ref) == EHL_SUCCESS)
     return 0;
   printf("# Lambda = %g: the reference grid n = %zu failed: %s\n", Lambda, n,
          ref->message);
@@ -722,14 +725,14 @@ static void grid_comparison(void)
     if (clustered_reference(L, 2 * n_hi, &ref) != 0)
       continue;
     ehl_options_default(&o);
-    o.grid = EHL_GRID_CLUSTERED;
+    o.tuning.grid = EHL_GRID_CLUSTERED;
     for (int g = 0; g < 2; g++)
       for (size_t n = n_lo; n <= n_hi; n *= 2) {
         ehl_result r;
         double t0 = bench_now(), wall, ec, eB;
-        o.grid = g ? EHL_GRID_CLUSTERED : EHL_GRID_UNIFORM;
-        o.n = n;
-        int rc = ehl_compute(&o, L, 0.0, &r, NULL);
+        o.tuning.grid = g ? EHL_GRID_CLUSTERED : EHL_GRID_UNIFORM;
+        o.tuning.n = n;
+        int rc = ehl_compute(&o, L, 0.0, &r);
         wall = bench_now() - t0;
         ec = fabs(r.c.value - ref.c.value) / fabs(ref.c.value);
         eB = fabs(r.B.value - ref.B.value) / fabs(ref.B.value);
@@ -797,19 +800,22 @@ static void near_dry(void)
     if (clustered_reference(L, 2 * n_hi, &ref) != 0)
       continue;
     ehl_options_default(&o);
-    o.grid = EHL_GRID_CLUSTERED;
+    o.tuning.grid = EHL_GRID_CLUSTERED;
     for (size_t n = lo[l]; n <= n_hi; n *= 2) {
       ehl_result r;
-      ehl_solver *s = NULL;
+      ehl_family *f = NULL;
+      ehl_solver_stats st = {0, 0, 0, 0, 0};
       double t0 = bench_now(), wall, ec;
-      o.n = n;
-      int rc = ehl_compute(&o, L, 0.0, &r, &s);
+      o.tuning.n = n;
+      int rc = ehl_family_create(&o, &f);
+      rc = rc ? rc : ehl_family_compute(f, L, 0.0, &r);
+      ehl_solver_get_stats(ehl_family_finest(f), &st);
       wall = bench_now() - t0;
       ec = fabs(r.c.value - ref.c.value) / fabs(ref.c.value);
       table_cell(&t, "%g", L);
       table_cell(&t, "%zu", n);
       table_cell(&t, "%zu", r.nodes);
-      table_cell(&t, "%s", s && s->pc.dense ? "yes" : "no");
+      table_cell(&t, "%s", st.dense_pc ? "yes" : "no");
       table_cell(&t, "%.3f", wall);
       table_cell(&t, "%.2e", rc == EHL_SUCCESS ? ec : NAN);
       table_cell(&t, "%.2e", r.c.error / fabs(r.c.value));
@@ -818,7 +824,7 @@ static void near_dry(void)
       table_cell(&t, "%ld", r.total_convolutions);
       table_cell(&t, "%s", rc == EHL_SUCCESS ? "success" : ehl_strerror(rc));
       table_end_row(&t);
-      ehl_solver_free(s);
+      ehl_family_free(f);
       if (rc == EHL_SUCCESS && first == 0 && ec <= TARGET_ERR) {
         first = wall;
         nodes_at[l] = r.nodes;
@@ -859,7 +865,7 @@ static void header(const bench_machine *m)
   snprintf(vals[5], 160, "%s (at the start: other jobs share the cores)",
            m->loadavg);
   snprintf(vals[6], 160, "%s", m->openblas_threads);
-  snprintf(vals[7], 160, "%g", o.rtol);
+  snprintf(vals[7], 160, "%g", o.tuning.rtol);
   snprintf(vals[8], 160, "FFTW_ESTIMATE");
   snprintf(vals[9], 160, "%s", cfg.quick ? "quick" : "full");
   for (int i = 0; i < 10; i++)

@@ -46,8 +46,8 @@ static void report_failure(int status, const ehl_result *r)
 static void fill_options(const cli_args *a, ehl_options *o)
 {
   ehl_options_default(o);
-  o->substrate = a->substrate;
-  o->method = a->method;
+  o->problem.substrate = a->substrate;
+  o->tuning.method = a->method;
   /* a graded grid is built for one Lambda: where each Lambda has its own
    * ehl_compute (a solve, a sweep's points, the studies, the constants)
    * it is the grid; continuations of one solver across a range (sliding
@@ -57,19 +57,19 @@ static void fill_options(const cli_args *a, ehl_options *o)
    * 7 to 17, its domain's truncation alone 1.2e-6; graded: none, in 0.85x
    * the time.) */
   if (a->grid != CLI_GRID_AUTO)
-    o->grid = (ehl_grid)a->grid;
+    o->tuning.grid = (ehl_grid)a->grid;
   else
-    o->grid = a->mode == CLI_MODE_SOLVE || a->mode == CLI_MODE_CONVERGENCE ||
-                      a->mode == CLI_MODE_BOUNDARY_LAYER ||
-                      a->mode == CLI_MODE_CONSTANTS ||
-                      a->mode == CLI_MODE_SWEEP
-                  ? EHL_GRID_GRADED
-                  : EHL_GRID_UNIFORM;
-  o->n = a->n;
-  o->tol = a->tol;
-  o->verbose = a->verbose > 2 ? 2 : a->verbose;
-  if (o->n > o->max_n)        /* a grid asked for by name is allowed */
-    o->max_n = o->n;
+    o->tuning.grid =
+        a->mode == CLI_MODE_SOLVE || a->mode == CLI_MODE_CONVERGENCE ||
+                a->mode == CLI_MODE_BOUNDARY_LAYER ||
+                a->mode == CLI_MODE_CONSTANTS || a->mode == CLI_MODE_SWEEP
+            ? EHL_GRID_GRADED
+            : EHL_GRID_UNIFORM;
+  o->tuning.n = a->n;
+  o->driver.tol = a->tol;
+  o->tuning.verbose = a->verbose > 2 ? 2 : a->verbose;
+  if (o->tuning.n > o->driver.max_n) /* a grid asked for by name is allowed */
+    o->driver.max_n = o->tuning.n;
 }
 
 /* A "success" with a NaN in it is not one: never print it with
@@ -101,23 +101,26 @@ static int solve(const cli_args *a, cli_profile *pf)
 {
   ehl_options opts;
   ehl_result res;
-  ehl_solver *finest = NULL;
+  ehl_family *family = NULL;
   int status, code;
 
   fill_options(a, &opts);
   memset(&res, 0, sizeof res);
-  status = ehl_compute(&opts, a->Lambda, a->T, &res, pf ? &finest : NULL);
+  status = ehl_family_create(&opts, &family);
+  if (status == EHL_SUCCESS)
+    status = ehl_family_compute(family, a->Lambda, a->T, &res);
   res.message[sizeof res.message - 1] = '\0';
   one_line(res.message);
-  if (status > 0) {           /* refused: nothing was computed */
+  if (status > 0) { /* refused: nothing was computed */
     report_failure(status, &res);
-    ehl_solver_free(finest);
+    ehl_family_free(family);
     return exit_status(status);
   }
   status = vet_result(status, &res);
   code = exit_status(status);
   /* The profile first: if it cannot be written, print no result either. */
   if (code == CLI_EXIT_OK && pf) {
+    const ehl_solver *finest = ehl_family_finest(family);
     if (!finest) {
       cli_error("--profile: the library returned no solver to read");
       code = CLI_EXIT_RUNTIME;
@@ -125,17 +128,17 @@ static int solve(const cli_args *a, cli_profile *pf)
       code = CLI_EXIT_RUNTIME;
     }
     if (code != CLI_EXIT_OK) {
-      ehl_solver_free(finest);
+      ehl_family_free(family);
       return code;
     }
   }
   if (a->format == CLI_FORMAT_JSON)
     cli_print_json(stdout, &res, status);
   else
-    cli_print_text(stdout, &res, status, opts.n != 0);
+    cli_print_text(stdout, &res, status, opts.tuning.n != 0);
   if (code != CLI_EXIT_OK)
     report_failure(status, &res);
-  ehl_solver_free(finest);
+  ehl_family_free(family);
   return code;
 }
 

@@ -5,7 +5,7 @@
  *
  * Lifecycle (FFTW/FINUFFT style):
  *
- *     ehl_options o;  ehl_options_default(&o);  o.n = 4096;
+ *     ehl_options o;  ehl_options_default(&o);  o.tuning.n = 4096;
  *     ehl_solver *s;  ehl_solver_create(&o, 0.5, &s);      plan once
  *     ehl_result r;   ehl_solve_continuation(s, 0.5, 0.0, &r);
  *     ehl_solve(s, 0.4, 0.0, &r);                          warm start
@@ -131,13 +131,9 @@ typedef enum {
                               semantics as the default; thick and thin   */
 } ehl_method;
 
-/** Plain-data options: fill with ehl_options_default(), then change fields. */
+/** The problem: the substrate and the domain it is solved on. */
 typedef struct {
   ehl_substrate substrate; /**< EHL_THICK (default) or EHL_THIN            */
-  size_t n;                /**< grid points (graded, clustered: intervals);
-                                0 (default): chosen from Lambda and tol by
-                                ehl_compute(), which rounds a graded n up
-                                to a multiple of 8 (nested n/2, n/4, n/8) */
   double x_min, x_max;     /**< domain; 0, 0 (default): chosen from
                                 max(1, sqrt|c|) for the target Lambda     */
   double domain_factor;    /**< automatic domain is [-f L, f L] with
@@ -147,10 +143,16 @@ typedef struct {
                                 with Lambda); the thin coating 2 below
                                 1e-5 and 4 below 0.01; EHL_GRID_GRADED
                                 (cheap tails) 16 below 0.5, 128 above    */
-  double tol;              /**< ehl_compute(): requested relative error of
-                                c, A and B; default 1e-6                  */
-  ehl_method method;       /**< default EHL_NEWTON_KRYLOV                  */
-  ehl_scheme scheme;       /**< flux scheme; default EHL_SCHEME_AUTO     */
+  int farfield;            /**< 1 (default): the pressure tails beyond the
+                                domain, p ~ -+Lambda/(3 x^3), enter the
+                                boundary values, the deflection and the
+                                integrals A, B, E; 0: plain p = 0 at the
+                                ends and no tail terms                    */
+} ehl_problem;
+
+/** The discretization and the solver's tuning: how one grid is solved
+ * (ehl_solver_create() reads these and the problem). */
+typedef struct {
   ehl_grid grid;           /**< node placement; default EHL_GRID_UNIFORM.
                                 EHL_GRID_CLUSTERED, thick, Lambda < 1/2:
                                 if the grid of max(n, max_n) intervals
@@ -162,18 +164,12 @@ typedef struct {
                                 whole Jacobian, LAPACK dgetrf); otherwise
                                 the contact spacing is capped at
                                 2 Lambda^(4/5) for the band               */
-  size_t grid_ref_n;       /**< EHL_GRID_CLUSTERED: intervals of the
-                                reference grid whose spacing caps the
-                                coarsening (the coarsest grid of a
-                                refinement family, so that its grids
-                                share one node pattern); 0 (default):
-                                n / 4 (ehl_compute()'s n/8 level
-                                shares the pattern of n/4)                */
-  int farfield;            /**< 1 (default): the pressure tails beyond the
-                                domain, p ~ -+Lambda/(3 x^3), enter the
-                                boundary values, the deflection and the
-                                integrals A, B, E; 0: plain p = 0 at the
-                                ends and no tail terms                    */
+  size_t n;                /**< grid points (graded, clustered: intervals);
+                                0 (default): chosen from Lambda and tol by
+                                ehl_compute(), which rounds a graded n up
+                                to a multiple of 8 (nested n/2, n/4, n/8) */
+  ehl_scheme scheme;       /**< flux scheme; default EHL_SCHEME_AUTO     */
+  ehl_method method;       /**< default EHL_NEWTON_KRYLOV                  */
   double rtol;             /**< Newton: target of the relative residual
                                 (each cell's flux imbalance over the size
                                 of its flux terms, and the load); default
@@ -202,12 +198,14 @@ typedef struct {
                                 Krylov iterations, and each hat would
                                 cost a convolution there); 0 or 1: off;
                                 2 to 1024: that many                      */
+  int precond_hodlr;       /**< thick graded grid, from 1000 nodes: 1
+                                (default) the whole Jacobian factored as
+                                a HODLR matrix (off-diagonal blocks
+                                compressed to 1e-10; O(n^2 r) against
+                                O(n^3)); 0: its LU by dgetrf.  The two
+                                agree to the Newton tolerance            */
   int exact_jv;            /**< 1 (default): exact J*v through the FFT;
                                 0: KINSOL's difference quotient           */
-  size_t max_n;            /**< ehl_compute(): finest grid of the
-                                automatic refinement; default 1 << 19 (a
-                                thick solve there takes seconds; beyond,
-                                refinement reports EHL_EACCURACY)         */
   long max_convolutions;   /**< work budget of one call of ehl_solve(),
                                 ehl_solve_continuation() or ehl_compute():
                                 residual evaluations plus J*v products
@@ -221,12 +219,26 @@ typedef struct {
                                 (deterministic)                           */
   int verbose;             /**< 0 silent (default); 1 one line per Newton
                                 solve on stderr; 2 per Newton step        */
-  int precond_hodlr;       /**< thick graded grid, from 1000 nodes: 1
-                                (default) the whole Jacobian factored as
-                                a HODLR matrix (off-diagonal blocks
-                                compressed to 1e-10; O(n^2 r) against
-                                O(n^3)); 0: its LU by dgetrf.  The two
-                                agree to the Newton tolerance            */
+} ehl_tuning;
+
+/** The driver of ehl_compute() and of a refinement family (ehl_family):
+ * the error it aims at and the finest grid it may use. */
+typedef struct {
+  double tol;   /**< ehl_compute(): requested relative error of
+                     c, A and B; default 1e-6                  */
+  size_t max_n; /**< ehl_compute(): finest grid of the
+                     automatic refinement; default 1 << 19 (a
+                     thick solve there takes seconds; beyond,
+                     refinement reports EHL_EACCURACY)         */
+} ehl_driver;
+
+/** Plain-data options: fill with ehl_options_default(), then change fields
+ * of its three parts (opts.problem.substrate, opts.tuning.n,
+ * opts.driver.tol). */
+typedef struct {
+  ehl_problem problem; /**< what is solved                          */
+  ehl_tuning tuning;   /**< how one grid is solved                   */
+  ehl_driver driver;   /**< what a refinement aims at                */
 } ehl_options;
 
 /** @brief Fill *opts with the defaults documented above. */
@@ -297,8 +309,8 @@ typedef struct {
 typedef struct ehl_solver ehl_solver;   /**< opaque */
 
 /** @brief Make a solver for a fixed grid.
- * @param[in] opts  options (copied); NULL means defaults.  opts->n must be
- *                  >= 16 here (0 is replaced by 4096).
+ * @param[in] opts  options (copied); NULL means defaults.  opts->tuning.n
+ *                  must be >= 16 here (0 is replaced by 4096).
  * @param[in] Lambda_hint  target Lambda, used only to choose the automatic
  *                  domain when x_min = x_max = 0.
  * @param[out] out  the new solver.
@@ -331,31 +343,105 @@ const char *ehl_solver_last_error(const ehl_solver *s);
 /** @brief Free a solver; NULL is allowed. */
 void ehl_solver_free(ehl_solver *s);
 
+/** Work counters of a solver since it was made, and the preconditioner it
+ * chose (for benchmarks: what a solve cost and why). */
+typedef struct {
+  long residual_evals; /**< residual evaluations (each one deflection)   */
+  long jv_evals;       /**< J*v products (each one deflection, thick)    */
+  long pc_setups;      /**< preconditioner set-ups                       */
+  int dense_pc;        /**< 1: the whole Jacobian preconditions (LU or
+                            HODLR); 0: the near-field band              */
+  int coarse_pc;       /**< 1: the band has the two-level coarse
+                            correction on the contact                   */
+} ehl_solver_stats;
+
+/** @brief The counters of s into *st. */
+int ehl_solver_get_stats(const ehl_solver *s, ehl_solver_stats *st);
+
+/** The operators of one Newton step, one at a time (for benchmarks and
+ * verification; a solve calls them itself).  Vectors have
+ * ehl_solver_size() + 1 entries (p, then c), a pressure alone
+ * ehl_solver_size(). */
+typedef enum {
+  EHL_OP_RESIDUAL = 0,      /**< out = F(u): (R), (E)/(W), (L)            */
+  EHL_OP_DEFLECTION = 1,    /**< out = K in, in a pressure: the elastic
+                                 operator alone (FFT, remap or dense
+                                 product, as the grid has it); thick     */
+  EHL_OP_JTIMES = 2,        /**< out = J(u) in                           */
+  EHL_OP_PRECOND_SETUP = 3, /**< set the preconditioner up at u (in and
+                                 out unused)                             */
+  EHL_OP_PRECOND_SOLVE = 4  /**< out = P(u)^-1 in, after a set-up at u   */
+} ehl_operator;
+
+/** @brief Apply op at the state u.  EHL_EINVAL for a NULL argument, an
+ * unknown op, or EHL_OP_DEFLECTION on the thin coating (no kernel). */
+int ehl_solver_apply(ehl_solver *s, ehl_operator op, const double *u,
+                     const double *in, double *out);
+
+/** @brief Copy the current state (ehl_solver_size() + 1 values: p, then
+ * c) into u. */
+int ehl_solver_get_state(const ehl_solver *s, double *u);
+
+/** @brief The cold-start state of s at Lambda (the dry or the rigid limit,
+ * doc/model.md sec. 4) into u; s's own state is unchanged. */
+int ehl_solver_cold_state(ehl_solver *s, double Lambda, double *u);
+
 /** @brief Solve at Lambda with error estimates from grid refinement.
  *
- * Solves on grids of n, n/2, n/4 and n/8 points (n from opts, or, if
- * opts->n is 0, doubled from a starting size until the estimated relative
- * error of c, A and B is below opts->tol).  Reports the Richardson-
- * extrapolated value where the observed order supports it, with an error
- * bar from the convergence of the extrapolations (ehl-spectral(1),
- * ACCURACY; res->error_levels says how many grids it rests on).
- * @param[out] finest  if not NULL, receives the finest grid's solver (for
- *                     profiles); the caller frees it.
+ * Solves on grids of n, n/2, n/4 and n/8 points (n from
+ * opts->tuning.n, or, if that is 0, doubled from a starting size until the
+ * estimated relative error of c, A and B is below opts->driver.tol).
+ * Reports the Richardson-extrapolated value where the observed order
+ * supports it, with an error bar from the convergence of the
+ * extrapolations (ehl-spectral(1), ACCURACY; res->error_levels says how
+ * many grids it rests on).  One call of a refinement family made and freed
+ * for it (ehl_family_create()); keep a family to read its finest grid or
+ * to ask again at another torque.
  * @return EHL_SUCCESS, EHL_EINVAL, a negative code on failure
  *         (res->converged = 0 and res->message says why). */
 int ehl_compute(const ehl_options *opts, double Lambda, double T,
-                ehl_result *res, ehl_solver **finest);
+                ehl_result *res);
+
+/** A refinement family: the driver context of ehl_compute().  It owns the
+ * solvers of its grids n, n/2, n/4, n/8 (their nodes, kernel matrices or
+ * FFTW plans, KINSOL and preconditioner), the domain's truncation pair,
+ * and the work budget of a call (opts->tuning.max_convolutions).  The
+ * levels of the last call are kept until the next one: its finest solver
+ * stays readable, and a call at the same Lambda with another torque solves
+ * nothing (T enters no solve: it re-applies the torque, doc/model.md sec.
+ * 3, and gives what a new family would, bit for bit).  A new Lambda solves
+ * afresh: the graded nodes and the domain depend on Lambda, so no plan of
+ * one Lambda serves another, and a call's result never depends on the
+ * calls before it. */
+typedef struct ehl_family ehl_family; /**< opaque */
+
+/** @brief A family of these options (copied; NULL: the defaults). */
+int ehl_family_create(const ehl_options *opts, ehl_family **out);
+
+/** @brief ehl_compute() with this family: the same result, bit for bit.
+ * A call that fails (not EHL_SUCCESS or EHL_EACCURACY) keeps no levels. */
+int ehl_family_compute(ehl_family *f, double Lambda, double T,
+                       ehl_result *res);
+
+/** @brief The finest grid's solver of the last call (for
+ * ehl_solver_profile()), owned by the family: valid until its next call
+ * or ehl_family_free(); NULL if the last call kept no levels. */
+const ehl_solver *ehl_family_finest(const ehl_family *f);
+
+/** @brief Free a family and its solvers; NULL is allowed. */
+void ehl_family_free(ehl_family *f);
 
 /** @brief A sweep over a list of Lambda by continuation, on `threads`
  * threads.
  *
  * The list is split into `threads` contiguous segments of near-equal length
  * (at most `count`, at most 64); each segment has its own solver on the
- * fixed grid opts->n, reaches its first Lambda by continuation from the cold
- * start and each next Lambda from the previous solution.  All segments use
- * one domain: opts' x_min, x_max, or, if both are 0, the automatic domain
+ * fixed grid opts->tuning.n, reaches its first Lambda by continuation from
+ * the cold start and each next Lambda from the previous solution.  All
+ * segments use one domain: opts' x_min, x_max, or, if both are 0, the
+ * automatic domain
  * of the largest Lambda in the list.  Every point is converged to
- * opts->rtol on that grid, so the results equal the serial sweep's
+ * opts->tuning.rtol on that grid, so the results equal the serial sweep's
  * (threads = 1) to solver tolerance, whatever the thread count.  The values
  * carry no error bars (error = 0; use ehl_compute() per point for them);
  * results[i].wall_s is the time spent on point i.
@@ -561,7 +647,7 @@ typedef struct {
 } ehl_states;
 
 /** @brief Scan table for ehl_sliding_states(): at each Lambda[i] a solve on
- * a fixed grid (opts->n if set and smaller, else twice
+ * a fixed grid (opts->tuning.n if set and smaller, else twice
  * ehl_grid_size_hint()) with the automatic domain of that Lambda, from a
  * cold start; values only (error 0).  rows[i] is filled even on failure
  * (converged = 0).

@@ -69,10 +69,18 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
                          ehl_grid_spec *nodes)
 {
   size_t N = s->n - 1;
-  ehl_grid_spec g = {s->grid_Lambda,
-                     ehl_horizontal_length(s->opt.substrate, s->grid_Lambda),
-                     s->model, s->x_min, s->x_max, N, N,
-                     0, 0, 0, 0};
+  ehl_grid_spec g = {
+      s->grid_Lambda,
+      ehl_horizontal_length(s->opt.problem.substrate, s->grid_Lambda),
+      s->model,
+      s->x_min,
+      s->x_max,
+      N,
+      N,
+      0,
+      0,
+      0,
+      0};
   int rc;
   if (!s->graded)
     return EHL_EINVAL;
@@ -80,12 +88,12 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
   if (rc != EHL_SUCCESS)
     return rc;
   *o = s->opt;
-  o->n = ehl_graded_intervals(nodes);
-  o->x_min = s->x_min;
-  o->x_max = s->x_max;
-  if (o->n > o->max_n)
-    o->max_n = o->n;
-  return s->kernel && o->n > EHL_GRADED_MAX_N ? EHL_EINVAL : EHL_SUCCESS;
+  o->tuning.n = ehl_graded_intervals(nodes);
+  o->problem.x_min = s->x_min;
+  o->problem.x_max = s->x_max;
+  if (o->tuning.n > o->driver.max_n)
+    o->driver.max_n = o->tuning.n;
+  return s->kernel && o->tuning.n > EHL_GRADED_MAX_N ? EHL_EINVAL : EHL_SUCCESS;
 }
 
 /* GMRES (SUNDIALS SPGMR) on J d = -F at the state, right-preconditioned

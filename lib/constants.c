@@ -310,7 +310,7 @@ typedef struct {
 static double c_of_u(double u, void *p)
 {
   c_zero_ctx *ctx = p;
-  int rc = ehl_compute(ctx->opts, exp(u), 0.0, &ctx->last, NULL);
+  int rc = ehl_compute(ctx->opts, exp(u), 0.0, &ctx->last);
   ctx->solves++;
   if (rc != EHL_SUCCESS) {
     if (!ctx->status)

@@ -71,9 +71,9 @@ static int cold_start_from_coarse(ehl_solver *s, double Lambda, double T,
   int rc;
   /* the clustered grid: a quarter of its intervals; graded: half (every
    * other node) */
-  o.n = s->graded ? s->opt.n / 2 : s->opt.n / 4;
-  o.x_min = s->x_min;
-  o.x_max = s->x_max;
+  o.tuning.n = s->graded ? s->opt.tuning.n / 2 : s->opt.tuning.n / 4;
+  o.problem.x_min = s->x_min;
+  o.problem.x_max = s->x_max;
   rc = ehl_solver_create(&o, s->graded ? s->grid_Lambda : Lambda, &coarse);
   if (rc == EHL_SUCCESS) {
     coarse->budget = s->budget; /* one budget for the call */
@@ -101,9 +101,9 @@ static int continuation(ehl_solver *s, double Lambda, double T,
   double step = M_LN2, min_step = 0.01, t0 = now_s();
   int rc, steps = 0;
   long newton = 0, krylov = 0, failed_newton = 0;
-  if (!s->have_solution &&
-      (s->graded ? s->opt.n >= 2 * GRADED_START_N && s->opt.n % 2 == 0
-                 : s->opt.n > COARSE_START_N)) {
+  if (!s->have_solution && (s->graded ? s->opt.tuning.n >= 2 * GRADED_START_N &&
+                                            s->opt.tuning.n % 2 == 0
+                                      : s->opt.tuning.n > COARSE_START_N)) {
     rc = cold_start_from_coarse(s, Lambda, T, res);
     if (rc == EHL_SUCCESS || s->budget_hit) {
       res->wall_s = now_s() - t0;
@@ -113,7 +113,7 @@ static int continuation(ehl_solver *s, double Lambda, double T,
   if (!s->have_solution) {
     double start = fmin(fmax(Lambda, START_MIN), START_MAX);
     s->have_prev = 0;
-    if (s->opt.substrate == EHL_THIN && start != Lambda) {
+    if (s->opt.problem.substrate == EHL_THIN && start != Lambda) {
       /* Thin coating: Newton with the exact banded Jacobian converges from
        * the built-in guess at the target itself over 1e-6 <= Lambda <= 1e6
        * on any grid that resolves the Lambda^(1/2) boundary layers
@@ -167,7 +167,7 @@ static int continuation(ehl_solver *s, double Lambda, double T,
         break;
       /* a path that keeps failing is not worth unbounded work */
       failed_newton += res->newton_iterations;
-      if (failed_newton > 5L * s->opt.max_newton) {
+      if (failed_newton > 5L * s->opt.tuning.max_newton) {
         snprintf(res->message, sizeof res->message,
                  "continuation to Lambda = %g stopped at %g after %ld Newton "
                  "steps in failed attempts (limit 5 max_newton); the grid "

@@ -28,7 +28,7 @@
 #include <fftw3.h>
 
 #include "ehl.h"
-#include "kernel.h"
+#include "ehl_kernel.h"
 
 struct ehl_conv {
   size_t n;            /* points */

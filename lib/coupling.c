@@ -81,7 +81,8 @@ int ehl_scan_table(const ehl_options *opts, const double *Lambda,
     size_t n = 2 * ehl_grid_size_hint(&o, Lambda[i]);
     double t0 = now_s();
     int rc;
-    q.n = o.n ? o.n : n;       /* the domain: opts', or this Lambda's */
+    q.tuning.n =
+        o.tuning.n ? o.tuning.n : n; /* the domain: opts', or this Lambda's */
     memset(&rows[i], 0, sizeof rows[i]);
     rc = ehl_solver_create(&q, Lambda[i], &s);
     if (rc == EHL_SUCCESS)
@@ -95,7 +96,7 @@ int ehl_scan_table(const ehl_options *opts, const double *Lambda,
         first_rc = rc;
     }
     rows[i].Lambda = Lambda[i];
-    rows[i].substrate = o.substrate;
+    rows[i].substrate = o.problem.substrate;
     rows[i].wall_s = now_s() - t0;
     ehl_solver_free(s);
   }
@@ -151,7 +152,9 @@ static int fixed_create(const ehl_options *o, double Lambda_lo,
   size_t n_hi = ehl_grid_size_hint(o, Lambda_hi);
   size_t n = 4 * (n_lo > n_hi ? n_lo : n_hi);
   int rc;
-  q.n = o->n ? o->n : n < o->max_n ? n : o->max_n;
+  q.tuning.n = o->tuning.n           ? o->tuning.n
+               : n < o->driver.max_n ? n
+                                     : o->driver.max_n;
   f->s = NULL;
   f->status = EHL_SUCCESS;
   rc = ehl_solver_create(&q, Lambda_hi, &f->s);
@@ -284,7 +287,7 @@ static int solve_root(const ehl_options *o, const ehl_sliding_options *so,
   r1 = f.r;
   slope = (r1.lambda.value - r0.lambda.value) / (L * h);
   /* the root with error bars, then one Newton step */
-  rc = ehl_compute(o, L, T, &rc_res, NULL);
+  rc = ehl_compute(o, L, T, &rc_res);
   if (rc != EHL_SUCCESS) {
     snprintf(msg, msglen, "ehl_compute at Lambda = %.9g: %.150s", L,
              rc_res.message[0] ? rc_res.message : ehl_strerror(rc));
@@ -317,7 +320,7 @@ static int solve_root(const ehl_options *o, const ehl_sliding_options *so,
   st->result.lambda.value = lambda_s;
   st->result.lambda.error = 0;
   {
-    double kE = ehl_model_of(o->substrate)->k_E;
+    double kE = ehl_model_of(o->problem.substrate)->k_E;
     st->result.D.value = kE * st->result.E.value + T;
     st->result.D.error = kE * st->result.E.error;
   }
@@ -361,7 +364,7 @@ static void most_reversed(const ehl_options *opts, const ehl_options *fixed,
   if (refine_extremum(fixed, 0.0, T, Ls[imin - 1], Ls[imin], Ls[imin + 1],
                       1.0, &at, &ext) != EHL_SUCCESS)
     return;
-  if (ehl_compute(opts, at, T, &r, NULL) != EHL_SUCCESS)
+  if (ehl_compute(opts, at, T, &r) != EHL_SUCCESS)
     return;
   out->lambda_extremum = r.lambda.value;
   out->lambda_extremum_error = r.lambda.error;
@@ -388,7 +391,7 @@ static size_t usable_rows(const ehl_options *o, const ehl_sliding_options *so,
       return (size_t)-1;
     }
     Ls[m] = r->Lambda;
-    lam[m++] = ehl_sliding_speed(o->substrate, r->Lambda, r->A.value,
+    lam[m++] = ehl_sliding_speed(o->problem.substrate, r->Lambda, r->A.value,
                                  r->B.value, T);
   }
   return m;

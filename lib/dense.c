@@ -149,9 +149,9 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
   }
   /* the same test as the Newton-Krylov path: every row within rtol plus
    * its own round-off level (ehl_residual_excess) */
-  while (!(ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX) <= s->opt.rtol)) {
+  while (!(ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX) <= s->opt.tuning.rtol)) {
     double m0;
-    if (*steps >= s->opt.max_newton) {
+    if (*steps >= s->opt.tuning.max_newton) {
       rc = ehl_fail(s, EHL_ENOCONV, "dense Newton: %ld steps", *steps);
       goto done;
     }
@@ -204,7 +204,7 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
     memcpy(u, trial, N * sizeof(double));
     *resid = r = ehl_relative_residual(s, u);
     ++*steps;
-    if (s->opt.verbose >= 2)
+    if (s->opt.tuning.verbose >= 2)
       fprintf(stderr, "ehl: dense Newton %ld step %.3g residual %.2e\n",
               *steps, t, r);
   }

@@ -4,6 +4,7 @@
  * doc/model.md section 3. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -139,7 +140,7 @@ static double richardson(const double *q, int levels, double r_cap,
 
 static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
 {
-  double q[LEVELS];
+  double q[LEVELS] = {0};
 /* place: a place read between the nodes (place in richardson) */
 #define COMBINE(field, r_cap, place)                                         \
   do {                                                                       \
@@ -207,13 +208,15 @@ static size_t graded_start(const ehl_options *o, double Lambda)
   ehl_grid_spec g = {0}, ref;
   double X = ehl_domain_halfwidth(o, Lambda), ratio;
   g.Lambda = Lambda;
-  g.Lh = ehl_horizontal_length(o->substrate, Lambda);
-  g.model = ehl_model_of(o->substrate);
-  g.x_min = o->x_min != 0 || o->x_max != 0 ? o->x_min : -X;
-  g.x_max = o->x_min != 0 || o->x_max != 0 ? o->x_max : X;
+  g.Lh = ehl_horizontal_length(o->problem.substrate, Lambda);
+  g.model = ehl_model_of(o->problem.substrate);
+  g.x_min =
+      o->problem.x_min != 0 || o->problem.x_max != 0 ? o->problem.x_min : -X;
+  g.x_max =
+      o->problem.x_min != 0 || o->problem.x_max != 0 ? o->problem.x_max : X;
   ref = g;
   ref.Lambda = 1e-4;
-  ref.Lh = ehl_horizontal_length(o->substrate, 1e-4);
+  ref.Lh = ehl_horizontal_length(o->problem.substrate, 1e-4);
   X = ehl_domain_halfwidth(o, 1e-4);
   ref.x_min = -X;
   ref.x_max = X;
@@ -232,9 +235,10 @@ static size_t graded_start(const ehl_options *o, double Lambda)
  * Lambda^(1/2) (thin) (doc/model.md sec. 4), with about eight points. */
 static size_t starting_size(const ehl_options *o, double Lambda)
 {
-  size_t n = o->grid == EHL_GRID_GRADED ? graded_start(o, Lambda)
-                                        : 4 * ehl_grid_size_hint(o, Lambda);
-  return n < o->max_n ? n : o->max_n;
+  size_t n = o->tuning.grid == EHL_GRID_GRADED
+                 ? graded_start(o, Lambda)
+                 : 4 * ehl_grid_size_hint(o, Lambda);
+  return n < o->driver.max_n ? n : o->driver.max_n;
 }
 
 size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
@@ -247,10 +251,10 @@ size_t ehl_grid_size_hint(const ehl_options *opts, double Lambda)
     o = *opts;
   else
     ehl_options_default(&o);
-  m = ehl_model_of(o.substrate);
+  m = ehl_model_of(o.problem.substrate);
   if (!(Lambda > 0) || !isfinite(Lambda) || !m)
     return 0;
-  if (o.grid == EHL_GRID_GRADED)
+  if (o.tuning.grid == EHL_GRID_GRADED)
     return graded_start(&o, Lambda) / 4; /* as many nodes in every layer */
   width = fmin(1.0, pow(Lambda, m->layer_exponent));
   coarse = 2 * ehl_domain_halfwidth(&o, Lambda) / (width / 8);
@@ -295,13 +299,12 @@ static int domain_truncation(const ehl_options *o, ehl_solver *coarse,
   if (coarse->graded) {
     *base = *coarse_res;
   } else {
-    og.grid = EHL_GRID_GRADED;
-    og.scheme = EHL_SCHEME_AUTO;
-    og.x_min = coarse->x_min;
-    og.x_max = coarse->x_max;
-    og.n = graded_start(&og, Lambda) / 8;
-    og.max_n = og.n;
-    og.grid_ref_n = 0;
+    og.tuning.grid = EHL_GRID_GRADED;
+    og.tuning.scheme = EHL_SCHEME_AUTO;
+    og.problem.x_min = coarse->x_min;
+    og.problem.x_max = coarse->x_max;
+    og.tuning.n = graded_start(&og, Lambda) / 8;
+    og.driver.max_n = og.tuning.n;
     rc = ehl_solver_create(&og, Lambda, &g);
     if (rc == EHL_SUCCESS) {
       g->budget = coarse->budget;
@@ -312,7 +315,7 @@ static int domain_truncation(const ehl_options *o, ehl_solver *coarse,
   for (k = 0; k < 2 && rc == EHL_SUCCESS; k++) {
     rc = ehl_extended_options(g, ehl_tail_refine(g) << k, &oe, &nodes);
     if (rc == EHL_SUCCESS)
-      rc = ehl_solver_create_on(&oe, Lambda, &nodes, &e);
+      rc = ehl_solver_create_on(&oe, Lambda, &nodes, 0, &e);
     if (rc == EHL_SUCCESS) {
       e->budget = coarse->budget;
       rc = solve_level(e, g, Lambda, T, &ext[k]);
@@ -339,27 +342,41 @@ static int domain_truncation(const ehl_options *o, ehl_solver *coarse,
 }
 
 /* A refinement family: the solvers of the levels n, n/2, n/4 (n/8), finest
- * first, their results, and the one work budget they all draw on. */
+ * first, their results, the domain's truncation pair and the finest
+ * level's one more Newton step (the budget's two fixed parts), and the one
+ * work budget they all draw on. */
 typedef struct {
   ehl_options o;
   double Lambda, T;
   ehl_solver *s[LEVELS];
   ehl_result lv[LEVELS];
-  int levels, steps;
-  size_t n;
+  ehl_result dom_base, dom_ext[2], next;
+  int levels, steps, next_ok;
+  size_t n, grid_ref_n; /* grid_ref_n: the clustered grids' node pattern */
   long budget;
 } family;
+
+/* The public refinement family: one family's levels, kept after a call
+ * with the result they gave.  T enters no solve (doc/model.md sec. 3), so
+ * a call at the same Lambda re-applies the torque to them. */
+struct ehl_family {
+  ehl_options o; /* as given: each call starts from these */
+  family f;
+  int kept, kept_rc;
+  ehl_result kept_res;
+};
 
 static const char *compute_args_error(const ehl_options *o, double Lambda,
                                       double T)
 {
   return !ehl_inputs_valid(Lambda, 0.0) ? "Lambda must be in (0, 1e12]"
          : !ehl_inputs_valid(1.0, T)    ? "T must be in [-1e6, 1e6]"
-         : !(o->tol > 0) || !(o->tol < 1) ? "tol must be in (0, 1)"
-         : o->n != 0 && o->n < 32         ? "n must be 0 or >= 32"
-         : o->max_n < 64                  ? "max_n must be >= 64"
-         : o->max_convolutions < 0 ? "max_convolutions must be >= 0"
-                                   : NULL;
+         : !(o->driver.tol > 0) || !(o->driver.tol < 1)
+             ? "tol must be in (0, 1)"
+         : o->tuning.n != 0 && o->tuning.n < 32 ? "n must be 0 or >= 32"
+         : o->driver.max_n < 64                 ? "max_n must be >= 64"
+         : o->tuning.max_convolutions < 0 ? "max_convolutions must be >= 0"
+                                          : NULL;
 }
 
 static void family_free(family *f)
@@ -383,17 +400,16 @@ static int family_start(family *f, ehl_result *res)
    * Richardson values converge.  The graded grids are nested and their
    * hand-over exact, so the coarsest, n/8, comes first there, and each
    * finer one starts from it */
-  f->levels = o->grid == EHL_GRID_GRADED && f->n / 8 >= 16 ? 4
-              : f->n / 4 >= 16                            ? 3
-                                                          : 2;
+  f->levels = o->tuning.grid == EHL_GRID_GRADED && f->n / 8 >= 16 ? 4
+              : f->n / 4 >= 16                                    ? 3
+                                                                  : 2;
   /* one node pattern for the whole refinement, that of n/4 (coarsening it
    * to the n/8 level would put more nodes on every finer grid) */
-  if (f->o.grid_ref_n == 0)
-    f->o.grid_ref_n = f->n >> (f->levels - 1);
+  f->grid_ref_n = f->n >> (f->levels - 1);
   for (int k = f->levels - 1; k >= 0; k--) {
     ehl_options ok = *o;
-    ok.n = f->n >> k;
-    rc = ehl_solver_create(&ok, f->Lambda, &f->s[k]);
+    ok.tuning.n = f->n >> k;
+    rc = ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, &f->s[k]);
     if (rc != EHL_SUCCESS)
       return rc;
     f->s[k]->budget = &f->budget;
@@ -422,8 +438,9 @@ static int family_start(family *f, ehl_result *res)
 static int family_add_eighth(family *f, ehl_result *res)
 {
   ehl_options ok = f->o;
-  ok.n = f->n / 8;
-  if (ehl_solver_create(&ok, f->Lambda, &f->s[3]) != EHL_SUCCESS)
+  ok.tuning.n = f->n / 8;
+  if (ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, &f->s[3]) !=
+      EHL_SUCCESS)
     return EHL_SUCCESS;
   f->s[3]->budget = &f->budget;
   if (ehl_solver_guess_from(f->s[3], f->s[2]) == EHL_SUCCESS &&
@@ -441,25 +458,45 @@ static int family_add_eighth(family *f, ehl_result *res)
   return EHL_SUCCESS;
 }
 
+/* The finest level's one more Newton step, for the solver's part of the
+ * budget (once per finest level: its state does not change after). */
+static void family_step_effect(family *f)
+{
+  f->next_ok = ehl_solver_step_effect(f->s[0], &f->next) == EHL_SUCCESS;
+}
+
 /* The estimate of the family's levels into res: Richardson values and
  * their discretization bars, the torque's quantities, the domain's and the
  * solver's parts of the budget, their total. */
-static void family_estimate(family *f, const ehl_result *dom_base,
-                            const ehl_result dom_ext[2], ehl_result *res)
+static void family_estimate(family *f, ehl_result *res)
 {
-  ehl_result next;
   *res = f->lv[0];
   combine_levels(f->lv, f->levels, res);
   res->error_levels = f->levels;
   ehl_apply_torque(res, f->T); /* Omega, lambda, D and their discretization */
-  ehl_budget_domain(res, dom_base, &dom_ext[0], &dom_ext[1]);
-  if (ehl_solver_step_effect(f->s[0], &next) == EHL_SUCCESS) {
+  ehl_budget_domain(res, &f->dom_base, &f->dom_ext[0], &f->dom_ext[1]);
+  if (f->next_ok) {
+    ehl_result next = f->next;
     ehl_apply_torque(&next, f->T);
     ehl_budget_solver(res, &f->lv[0], &next);
   } else { /* unknown: NAN makes the call fail */
     ehl_budget_solver(res, &f->lv[0], &(ehl_result){.c = {NAN, 0, 0, 0, 0}});
   }
   ehl_budget_total(res);
+}
+
+/* The kept levels' estimate at another torque: the torque's quantities of
+ * every level and of the truncation pair follow from their A, B and E
+ * (ehl_apply_torque), and the estimate is then the one a new call at T
+ * would make of the same solves. */
+static void family_retorque(family *f, double T)
+{
+  f->T = T;
+  for (int k = 0; k < f->levels; k++)
+    ehl_apply_torque(&f->lv[k], T);
+  ehl_apply_torque(&f->dom_base, T);
+  ehl_apply_torque(&f->dom_ext[0], T);
+  ehl_apply_torque(&f->dom_ext[1], T);
 }
 
 /* One refinement: 2n from the n solution; the coarsest level is dropped
@@ -472,8 +509,8 @@ static int family_refine(family *f, ehl_result *res)
   ehl_solver *next = NULL;
   ehl_result lv_next;
   int rc;
-  ok.n = 2 * f->n;
-  rc = ehl_solver_create(&ok, f->Lambda, &next);
+  ok.tuning.n = 2 * f->n;
+  rc = ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, &next);
   if (rc != EHL_SUCCESS)
     return rc;
   next->budget = &f->budget;
@@ -489,7 +526,7 @@ static int family_refine(family *f, ehl_result *res)
     snprintf(res->message, sizeof res->message,
              "estimated relative error %.1e > tol %.1e on n = %zu: the "
              "refinement to n = %zu did not converge",
-             worst_relative_error(res), f->o.tol, f->n, 2 * f->n);
+             worst_relative_error(res), f->o.driver.tol, f->n, 2 * f->n);
     return EHL_EACCURACY;
   }
   if (f->levels == LEVELS)
@@ -510,121 +547,189 @@ static int family_refine(family *f, ehl_result *res)
  * else 0. */
 static int family_cannot_refine(const family *f, ehl_result *res)
 {
-  if (fixed_relative_error(res) > f->o.tol) {
+  if (fixed_relative_error(res) > f->o.driver.tol) {
     snprintf(res->message, sizeof res->message,
              "estimated relative error %.1e > tol %.1e, of which the "
              "domain's truncation and the solver's tolerance are %.1e "
              "whatever n: use a longer domain or a smaller rtol",
-             worst_relative_error(res), f->o.tol, fixed_relative_error(res));
+             worst_relative_error(res), f->o.driver.tol,
+             fixed_relative_error(res));
     return 1;
   }
-  if (2 * f->n > f->o.max_n) {
+  if (2 * f->n > f->o.driver.max_n) {
     snprintf(res->message, sizeof res->message,
              "estimated relative error %.1e > tol %.1e on the finest "
              "allowed grid n = %zu",
-             worst_relative_error(res), f->o.tol, f->n);
+             worst_relative_error(res), f->o.driver.tol, f->n);
     return 1;
   }
   return 0;
 }
 
-int ehl_compute(const ehl_options *opts, double Lambda, double T,
-                ehl_result *res, ehl_solver **finest)
+/* One call of the family on f (zeroed, f->o its options): the levels,
+ * the truncation pair, the refinement to tol. */
+static int family_run(family *f, double Lambda, double T, ehl_result *res)
 {
-  family f;
-  ehl_result dom_base, dom_ext[2];
   double t0 = now_s();
   int rc = EHL_SUCCESS, automatic;
   long limit;
   const char *bad;
 
-  if (finest)
-    *finest = NULL;
-  if (!res)
-    return EHL_EINVAL;
   memset(res, 0, sizeof *res);
-  memset(&f, 0, sizeof f);
-  if (opts)
-    f.o = *opts;
-  else
-    ehl_options_default(&f.o);
-  if ((bad = compute_args_error(&f.o, Lambda, T)) != NULL) {
+  if ((bad = compute_args_error(&f->o, Lambda, T)) != NULL) {
     snprintf(res->message, sizeof res->message, "%s", bad);
     return EHL_EINVAL;
   }
-  f.Lambda = Lambda;
-  f.T = T;
-  f.budget = limit = ehl_work_limit(&f.o); /* one budget for every grid */
-  if (f.o.grid == EHL_GRID_GRADED && f.o.substrate == EHL_THICK &&
-      f.o.max_n > EHL_GRADED_MAX_N)
-    f.o.max_n = EHL_GRADED_MAX_N; /* a dense n x n kernel per grid */
-  automatic = f.o.n == 0;
-  f.n = automatic ? starting_size(&f.o, Lambda) : f.o.n;
+  f->Lambda = Lambda;
+  f->T = T;
+  f->budget = limit = ehl_work_limit(&f->o); /* one budget for every grid */
+  if (f->o.tuning.grid == EHL_GRID_GRADED &&
+      f->o.problem.substrate == EHL_THICK &&
+      f->o.driver.max_n > EHL_GRADED_MAX_N)
+    f->o.driver.max_n = EHL_GRADED_MAX_N; /* a dense n x n kernel per grid */
+  automatic = f->o.tuning.n == 0;
+  f->n = automatic ? starting_size(&f->o, Lambda) : f->o.tuning.n;
   /* the graded levels n/2, n/4, n/8 must be nested in n: a level of odd
    * N (no node at 0: the centre cell straddles it) has another error
    * constant than one of even N, and Richardson across them fails (n =
    * 8001: levels 8001, 4000, 2000, 1000, E off by 1.6e-5 where 8000 and
    * 8008 agree to 1e-8; n = 16124 on a 4x domain: E's bar 3.7x short) */
-  if (!automatic && f.o.grid == EHL_GRID_GRADED && f.n % 8 != 0)
-    f.n += 8 - f.n % 8;
+  if (!automatic && f->o.tuning.grid == EHL_GRID_GRADED && f->n % 8 != 0)
+    f->n += 8 - f->n % 8;
   if (!automatic)
-    f.o.max_n = f.n; /* the finest grid of the call: its solvers plan for it */
+    f->o.driver.max_n = f->n; /* the call's finest grid: its solvers plan
+                                 for it */
 
-  if ((rc = family_start(&f, res)) != EHL_SUCCESS)
+  if ((rc = family_start(f, res)) != EHL_SUCCESS)
     goto fail;
-  if (f.levels == 3 && f.n / 8 >= 16 && f.o.grid != EHL_GRID_GRADED &&
-      (rc = family_add_eighth(&f, res)) != EHL_SUCCESS)
+  if (f->levels == 3 && f->n / 8 >= 16 && f->o.tuning.grid != EHL_GRID_GRADED &&
+      (rc = family_add_eighth(f, res)) != EHL_SUCCESS)
     goto fail;
-  if (f.levels < 2) {
-    *res = f.lv[0];
+  if (f->levels < 2) {
+    *res = f->lv[0];
     rc = EHL_ENOCONV;
     snprintf(res->message, sizeof res->message,
              "the grid n/2 = %zu for the error estimate did not converge: "
-             "use a larger n", f.n / 2);
+             "use a larger n", f->n / 2);
     goto fail;
   }
   /* the domain's truncation, once: it does not shrink with n */
-  rc = domain_truncation(&f.o, f.s[f.levels - 1], &f.lv[f.levels - 1], Lambda,
-                         T, &dom_base, dom_ext, &f.steps);
+  rc = domain_truncation(&f->o, f->s[f->levels - 1], &f->lv[f->levels - 1],
+                         Lambda, T, &f->dom_base, f->dom_ext, &f->steps);
   if (rc != EHL_SUCCESS) {
-    *res = dom_ext[0];
+    *res = f->dom_ext[0];
     goto fail;
   }
   for (;;) {
-    family_estimate(&f, &dom_base, dom_ext, res);
-    if (!automatic || worst_relative_error(res) <= f.o.tol)
+    family_step_effect(f);
+    family_estimate(f, res);
+    if (!automatic || worst_relative_error(res) <= f->o.driver.tol)
       break;
-    if (family_cannot_refine(&f, res)) {
+    if (family_cannot_refine(f, res)) {
       rc = EHL_EACCURACY;
       break;
     }
-    rc = family_refine(&f, res);
+    rc = family_refine(f, res);
     if (rc == EHL_EACCURACY)
       break;
     if (rc != EHL_SUCCESS)
       goto fail;
   }
   res->converged = 1;
-  res->continuation_steps = f.steps;
-  res->n = f.n;
+  res->continuation_steps = f->steps;
+  res->n = f->n;
   res->wall_s = now_s() - t0;
-  res->total_convolutions = limit - f.budget;
-  if (finest) {
-    f.s[0]->budget = NULL; /* the call's budget ends with it */
-    *finest = f.s[0];
-    f.s[0] = NULL;
-  }
-  family_free(&f);
+  res->total_convolutions = limit - f->budget;
   return rc;
 fail:
   res->converged = 0;
-  res->substrate = f.o.substrate; /* the call's, not a continuation step's */
+  res->substrate = f->o.problem.substrate; /* the call's, not a step's */
   res->Lambda = Lambda;
   res->T = T;
   res->wall_s = now_s() - t0;
-  res->total_convolutions = limit - f.budget;
+  res->total_convolutions = limit - f->budget;
   if (!res->message[0])
     snprintf(res->message, sizeof res->message, "%s", ehl_strerror(rc));
-  family_free(&f);
+  return rc;
+}
+
+int ehl_family_create(const ehl_options *opts, ehl_family **out)
+{
+  ehl_family *F;
+  if (!out)
+    return EHL_EINVAL;
+  *out = NULL;
+  if (!(F = calloc(1, sizeof *F)))
+    return EHL_ENOMEM;
+  if (opts)
+    F->o = *opts;
+  else
+    ehl_options_default(&F->o);
+  *out = F;
+  return EHL_SUCCESS;
+}
+
+int ehl_family_compute(ehl_family *F, double Lambda, double T,
+                       ehl_result *res)
+{
+  int rc;
+  if (!F || !res)
+    return EHL_EINVAL;
+  if (F->kept && Lambda == F->f.Lambda && ehl_inputs_valid(Lambda, T)) {
+    /* the same Lambda: the kept solves at the new torque */
+    double t0 = now_s();
+    family_retorque(&F->f, T);
+    family_estimate(&F->f, res);
+    res->converged = F->kept_res.converged;
+    res->continuation_steps = F->kept_res.continuation_steps;
+    res->n = F->kept_res.n;
+    res->total_convolutions = F->kept_res.total_convolutions;
+    memcpy(res->message, F->kept_res.message, sizeof res->message);
+    res->wall_s = now_s() - t0;
+    F->kept_res = *res;
+    return F->kept_rc;
+  }
+  family_free(&F->f);
+  F->kept = 0;
+  memset(&F->f, 0, sizeof F->f);
+  F->f.o = F->o;
+  rc = family_run(&F->f, Lambda, T, res);
+  if (rc == EHL_SUCCESS || rc == EHL_EACCURACY) {
+    F->kept = 1;
+    F->kept_rc = rc;
+    F->kept_res = *res;
+  } else {
+    family_free(&F->f);
+  }
+  return rc;
+}
+
+const ehl_solver *ehl_family_finest(const ehl_family *F)
+{
+  return F && F->kept ? F->f.s[0] : NULL;
+}
+
+void ehl_family_free(ehl_family *F)
+{
+  if (!F)
+    return;
+  family_free(&F->f);
+  free(F);
+}
+
+int ehl_compute(const ehl_options *opts, double Lambda, double T,
+                ehl_result *res)
+{
+  ehl_family *F = NULL;
+  int rc;
+  if (!res)
+    return EHL_EINVAL;
+  if ((rc = ehl_family_create(opts, &F)) != EHL_SUCCESS) {
+    memset(res, 0, sizeof *res);
+    snprintf(res->message, sizeof res->message, "%s", ehl_strerror(rc));
+    return rc;
+  }
+  rc = ehl_family_compute(F, Lambda, T, res);
+  ehl_family_free(F);
   return rc;
 }

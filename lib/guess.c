@@ -95,7 +95,7 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
     memcpy(a + i * N, s->kmat + i * n, n * sizeof(double));
     a[i * N + n] = 1.0;
     rhs[i] = s->x2[i] - s->c_ref - rhs[i] - /* unknowns p and c - c_ref */
-             (s->opt.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
+             (s->opt.problem.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
   }
   for (size_t j = 0; j < n; j++)
     a[n * N + j] = s->wload[j];
@@ -112,7 +112,7 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
     }
   {
     double XL = -s->x_min, XR = s->x_max, tail = 0.0;
-    if (s->opt.farfield)
+    if (s->opt.problem.farfield)
       tail = s->Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
     u[n] = s->load - tail; /* rhs[n]: dtmp has n entries, u has n + 1 */
   }

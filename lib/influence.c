@@ -34,7 +34,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "kernel.h"
+#include "ehl_kernel.h"
 
 /* First k at which the series replaces the closed form (see above). */
 enum { SERIES_FROM = 5 };

@@ -4,7 +4,7 @@
  * alone now. */
 #include <math.h>
 
-#include "kernel.h"
+#include "ehl_kernel.h"
 #include "model.h"
 #include "solver_impl.h"
 

@@ -114,7 +114,7 @@ static int setup_dense(ehl_solver *s, const double *u)
 {
   ehl_precond *pc = &s->pc;
   lapack_int N = (lapack_int)s->n + 1;
-  if ((size_t)N >= HODLR_FROM && s->opt.precond_hodlr && s->kmat) {
+  if ((size_t)N >= HODLR_FROM && s->opt.tuning.precond_hodlr && s->kmat) {
     int rc = ehl_hodlr_jacobian_setup(s, u, HODLR_TOL);
     s->pc_setups++;
     return rc;

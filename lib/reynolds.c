@@ -42,7 +42,7 @@
 void ehl_face_h3(const ehl_solver *s, const double *h, size_t i, double *H3,
                  double dH3[2])
 {
-  if (s->opt.scheme == EHL_MIDPOINT) {
+  if (s->opt.tuning.scheme == EHL_MIDPOINT) {
     double hm = 0.5 * (h[i] + h[i + 1]);
     *H3 = hm * hm * hm;
     dH3[0] = dH3[1] = 1.5 * hm * hm;
@@ -55,7 +55,7 @@ void ehl_face_h3(const ehl_solver *s, const double *h, size_t i, double *H3,
 
 void ehl_face_weights(const ehl_solver *s, size_t i, double a[3])
 {
-  ehl_scheme scheme = s->opt.scheme;
+  ehl_scheme scheme = s->opt.tuning.scheme;
   a[0] = 0.0;
   a[1] = 0.5; /* central; also the first face, which has one upstream node */
   a[2] = 0.5;
@@ -129,7 +129,7 @@ void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
 {
   double kappa = s->model->far_log, dl = 0.0, dr = 0.0;
   double XL = -s->x_min, XR = s->x_max;
-  if (!s->opt.farfield) {
+  if (!s->opt.problem.farfield) {
     *p_left = *p_right = 0.0;
   } else {
     *p_left = Lambda * farfield_magnitude(XL, c, kappa, &dl);
@@ -138,16 +138,16 @@ void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
     dr *= -Lambda;
   }
   if (dleft_dc)
-    *dleft_dc = s->opt.farfield ? dl : 0.0;
+    *dleft_dc = s->opt.problem.farfield ? dl : 0.0;
   if (dright_dc)
-    *dright_dc = s->opt.farfield ? dr : 0.0;
+    *dright_dc = s->opt.problem.farfield ? dr : 0.0;
 }
 
 /* Load carried by the two tails (they nearly cancel). */
 static double tail_load(const ehl_solver *s, double Lambda)
 {
   double XL = -s->x_min, XR = s->x_max;
-  if (!s->opt.farfield)
+  if (!s->opt.problem.farfield)
     return 0.0;
   return Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
 }
@@ -185,7 +185,8 @@ void ehl_film(ehl_solver *s, const double *p, double dc, double *delta,
   for (size_t i = 0; i < n; i++)
     s->q[i] = p[i] - s->p_ref[i];
   s->model->deflect(s, s->q, delta); /* (E) or (W) */
-  if (s->model->nonlocal && s->opt.farfield) /* the tails beyond the ends */
+  if (s->model->nonlocal &&
+      s->opt.problem.farfield) /* the tails beyond the ends */
     for (size_t i = 0; i < n; i++)
       delta[i] += s->Lambda * s->tail_shape[i];
   for (size_t i = 0; i < n; i++)
@@ -652,7 +653,7 @@ static double film_at(double xq, void *data)
   const film_params *f = data;
   ehl_solver *s = f->s;
   double tail = 0.0, d;
-  if (s->opt.farfield)
+  if (s->opt.problem.farfield)
     ehl_tail_shape(1, &xq, s->x_min, s->x_max, &tail);
   d = s->model->deflection_at(s->model_data, s->n, s->x, f->p, xq) +
       s->Lambda * tail;
@@ -773,7 +774,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
     Qmin = fmin(Qmin, Q);
     Qmax = fmax(Qmax, Q);
   }
-  if (s->opt.farfield) {
+  if (s->opt.problem.farfield) {
     double pL, pR, hs = -face_flux(s, p, h, n - 2) / Lam;
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
     ehl_boundary_pressure(s, Lam, c, &pL, &pR, NULL, NULL);
@@ -792,7 +793,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
       imax = i;
   }
   memset(res, 0, sizeof *res);
-  res->substrate = s->opt.substrate;
+  res->substrate = s->opt.problem.substrate;
   res->Lambda = Lam;
   res->c.value = c;
   res->A.value = A;
@@ -817,6 +818,6 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->x_max = s->x_max;
   res->n = s->iu ? s->nu - 1 : s->graded ? n - 1 : n;
   res->nodes = n;
-  res->grid = s->opt.grid;
+  res->grid = s->opt.tuning.grid;
   res->dx_min = s->dx;
 }

@@ -124,7 +124,7 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
    * Lambda = 1e-4 changes by 3.8e-6 from 4 L to 8 L (thick), so 8 L stays.
    * The thin coating tolerates smaller domains at small Lambda: A changes by
    * at most 6.7e-8 from 2 L below 1e-5 and 5.1e-8 from 4 L below 0.01. */
-  int thin = o->substrate == EHL_THIN;
+  int thin = o->problem.substrate == EHL_THIN;
   /* The graded grid's tails cost a few nodes per decade of distance, so
    * its default domain is 4x (thin: 8x to 16x) longer and the truncation
    * falls below its bars: at Lambda = 1e-4 (thick, n = 3200) E moves by
@@ -132,41 +132,46 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
    * 128 L; at 10, c moves by 9.6e-7 from 32 L to 128 L and by 5.8e-9
    * beyond; the thin coating's E at 3.16e-6 by 4.8e-5 relative from 2 L to
    * 8 L, and by 1e-11 beyond. */
-  if (o->grid == EHL_GRID_GRADED && o->domain_factor == 0)
-    return (Lambda < 0.5 ? 16 : 128) * ehl_horizontal_length(o->substrate, Lambda);
-  double f = o->domain_factor > 0  ? o->domain_factor
-             : thin && Lambda < 1e-5 ? 2
-             : thin && Lambda < 0.01 ? 4
-             : Lambda < 0.05         ? 8
-             : Lambda < 0.5          ? 16
-                                     : 32;
-  return f * ehl_horizontal_length(o->substrate, Lambda);
+  if (o->tuning.grid == EHL_GRID_GRADED && o->problem.domain_factor == 0)
+    return (Lambda < 0.5 ? 16 : 128) *
+           ehl_horizontal_length(o->problem.substrate, Lambda);
+  double f = o->problem.domain_factor > 0 ? o->problem.domain_factor
+             : thin && Lambda < 1e-5      ? 2
+             : thin && Lambda < 0.01      ? 4
+             : Lambda < 0.05              ? 8
+             : Lambda < 0.5               ? 16
+                                          : 32;
+  return f * ehl_horizontal_length(o->problem.substrate, Lambda);
 }
 
 long ehl_work_limit(const ehl_options *o)
 {
-  return o->max_convolutions > 0 ? o->max_convolutions
-                                 : EHL_DEFAULT_MAX_CONVOLUTIONS;
+  return o->tuning.max_convolutions > 0 ? o->tuning.max_convolutions
+                                        : EHL_DEFAULT_MAX_CONVOLUTIONS;
 }
 
 static int options_valid(const ehl_options *o)
 {
-  return (o->substrate == EHL_THICK || o->substrate == EHL_THIN) &&
-         o->n >= 16 && o->n <= ((size_t)1 << 26) && isfinite(o->x_min) &&
-         isfinite(o->x_max) &&
-         (o->domain_factor == 0 || o->domain_factor >= 2) &&
-         o->domain_factor <= 1e3 && o->rtol > 0 && o->rtol < 1 &&
-         o->max_newton > 0 && o->max_newton <= 10000 && o->krylov_dim > 0 &&
-         o->krylov_dim <= 1000 && o->precond_band >= -1 &&
-         o->precond_band <= 1000 && o->precond_coarse >= -1 &&
-         o->precond_coarse <= 1024 && o->max_convolutions >= 0 &&
-         (o->precond_hodlr == 0 || o->precond_hodlr == 1) &&
-         (o->method == EHL_NEWTON_KRYLOV || o->method == EHL_DENSE) &&
-         (o->grid == EHL_GRID_UNIFORM || o->grid == EHL_GRID_CLUSTERED ||
-          o->grid == EHL_GRID_GRADED) &&
-         (o->scheme == EHL_UPWIND2 || o->scheme == EHL_CENTRAL ||
-          o->scheme == EHL_UPWIND1 || o->scheme == EHL_MIDPOINT ||
-          o->scheme == EHL_SCHEME_AUTO);
+  return (o->problem.substrate == EHL_THICK ||
+          o->problem.substrate == EHL_THIN) &&
+         o->tuning.n >= 16 && o->tuning.n <= ((size_t)1 << 26) &&
+         isfinite(o->problem.x_min) && isfinite(o->problem.x_max) &&
+         (o->problem.domain_factor == 0 || o->problem.domain_factor >= 2) &&
+         o->problem.domain_factor <= 1e3 && o->tuning.rtol > 0 &&
+         o->tuning.rtol < 1 && o->tuning.max_newton > 0 &&
+         o->tuning.max_newton <= 10000 && o->tuning.krylov_dim > 0 &&
+         o->tuning.krylov_dim <= 1000 && o->tuning.precond_band >= -1 &&
+         o->tuning.precond_band <= 1000 && o->tuning.precond_coarse >= -1 &&
+         o->tuning.precond_coarse <= 1024 && o->tuning.max_convolutions >= 0 &&
+         (o->tuning.precond_hodlr == 0 || o->tuning.precond_hodlr == 1) &&
+         (o->tuning.method == EHL_NEWTON_KRYLOV ||
+          o->tuning.method == EHL_DENSE) &&
+         (o->tuning.grid == EHL_GRID_UNIFORM ||
+          o->tuning.grid == EHL_GRID_CLUSTERED ||
+          o->tuning.grid == EHL_GRID_GRADED) &&
+         (o->tuning.scheme == EHL_UPWIND2 || o->tuning.scheme == EHL_CENTRAL ||
+          o->tuning.scheme == EHL_UPWIND1 || o->tuning.scheme == EHL_MIDPOINT ||
+          o->tuning.scheme == EHL_SCHEME_AUTO);
 }
 
 /* ---- create / free ------------------------------------------------------ */
@@ -230,7 +235,7 @@ static sunrealtype dot4(N_Vector x, N_Vector y)
 int ehl_solver_create(const ehl_options *opts, double Lambda_hint,
                       ehl_solver **out)
 {
-  return ehl_solver_create_on(opts, Lambda_hint, NULL, out);
+  return ehl_solver_create_on(opts, Lambda_hint, NULL, 0, out);
 }
 
 /* The grid kind and size: s->n nodes (graded: n intervals of the smooth
@@ -242,26 +247,29 @@ static int choose_grid(ehl_solver *s, double Lambda_hint, int *dense_pc_out)
   const ehl_options o = s->opt;
   int rc = EHL_SUCCESS, kernel = s->kernel, dense_pc = 0;
   size_t n;
-  if (o.grid == EHL_GRID_GRADED) {
+  if (o.tuning.grid == EHL_GRID_GRADED) {
     /* n intervals, n + 1 nodes of the smooth map of graded.c; the
      * deflection is the dense product with the exact hat coefficients */
     s->graded = 1;
-    s->n = s->nu = o.n + 1;
+    s->n = s->nu = o.tuning.n + 1;
     s->dx = 0.0; /* set below: the finest spacing */
     dense_pc = kernel;
-  } else if (o.grid == EHL_GRID_CLUSTERED) {
+  } else if (o.tuning.grid == EHL_GRID_CLUSTERED) {
     /* nodes on a uniform grid of n intervals (grid.c) */
-    s->nu = o.n + 1;
-    s->dx = (s->x_max - s->x_min) / (double)o.n;
+    s->nu = o.tuning.n + 1;
+    s->dx = (s->x_max - s->x_min) / (double)o.tuning.n;
     ehl_grid_spec g = {Lambda_hint,
-                       ehl_horizontal_length(o.substrate, Lambda_hint),
+                       ehl_horizontal_length(o.problem.substrate, Lambda_hint),
                        s->model,
                        s->x_min,
                        s->x_max,
-                       o.n,
-                       o.grid_ref_n ? o.grid_ref_n : o.n / 4,
-                       0, 0, 0, 0};
-    if (kernel && o.precond_band >= 0 && Lambda_hint < 0.5) {
+                       o.tuning.n,
+                       s->grid_ref_n ? s->grid_ref_n : o.tuning.n / 4,
+                       0,
+                       0,
+                       0,
+                       0};
+    if (kernel && o.tuning.precond_band >= 0 && Lambda_hint < 0.5) {
       /* A coarse contact, with the whole Jacobian as preconditioner, when
        * even the finest grid these options allow (max_n, or n) keeps at
        * most DENSE_PC_NODES nodes so, and saves nodes on it: every grid of
@@ -270,7 +278,7 @@ static int choose_grid(ehl_solver *s, double Lambda_hint, int *dense_pc_out)
       ehl_grid_spec f = g, capped;
       size_t n_free;
       f.free_contact = 1;
-      f.N = o.n > o.max_n ? o.n : o.max_n;
+      f.N = o.tuning.n > o.driver.max_n ? o.tuning.n : o.driver.max_n;
       capped = f;
       capped.free_contact = 0;
       n_free = ehl_grid_cluster(&f, NULL);
@@ -286,7 +294,7 @@ static int choose_grid(ehl_solver *s, double Lambda_hint, int *dense_pc_out)
           s->nu);
     ehl_grid_cluster(&g, s->iu);
   } else {
-    n = s->n = s->nu = o.n;
+    n = s->n = s->nu = o.tuning.n;
     s->dx = (s->x_max - s->x_min) / (double)(n - 1);
   }
 
@@ -319,13 +327,21 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
         EHL_ENOMEM, "cannot allocate %zu-point grid", n);
   if (s->graded) {
     ehl_grid_spec g = {Lambda_hint,
-                       ehl_horizontal_length(o.substrate, Lambda_hint),
-                       s->model, s->x_min, s->x_max, o.n, o.n, 0, 0, 0, 0};
+                       ehl_horizontal_length(o.problem.substrate, Lambda_hint),
+                       s->model,
+                       s->x_min,
+                       s->x_max,
+                       o.tuning.n,
+                       o.tuning.n,
+                       0,
+                       0,
+                       0,
+                       0};
     if (nodes) /* a domain's extension (budget.c): its ends are the map's */
       g = *nodes;
-    CHECK(ehl_graded_intervals(&g) == o.n, EHL_EINVAL,
+    CHECK(ehl_graded_intervals(&g) == o.tuning.n, EHL_EINVAL,
           "graded nodes for %zu intervals, not %zu", ehl_graded_intervals(&g),
-          o.n);
+          o.tuning.n);
     rc = ehl_grid_graded(&g, s->x);
     CHECK(rc == EHL_SUCCESS, rc, "cannot place %zu graded nodes", n);
     s->x_min = s->x[0];
@@ -385,7 +401,7 @@ static int plan_deflection(ehl_solver *s, double Lambda_hint, int dense_pc)
   int rc = EHL_SUCCESS, kernel = s->kernel;
   size_t n = s->n;
   if (kernel && !s->graded) {
-    rc = ehl_conv_create_with(s->nu, s->dx, o.fftw_flags,
+    rc = ehl_conv_create_with(s->nu, s->dx, o.tuning.fftw_flags,
                               s->model->influence, s->model_data, &s->conv);
     CHECK(rc == EHL_SUCCESS, rc, "FFT plan for n = %zu failed", s->nu);
     s->K = ehl_conv_coefficients(s->conv);
@@ -407,15 +423,17 @@ static int plan_deflection(ehl_solver *s, double Lambda_hint, int dense_pc)
                            2.0 * (double)s->nu * log2((double)s->nu);
     }
   }
-  rc = ehl_precond_alloc(&s->pc, n, o.precond_band < 0 ? 0 : o.precond_band,
+  rc = ehl_precond_alloc(&s->pc, n,
+                         o.tuning.precond_band < 0 ? 0 : o.tuning.precond_band,
                          kernel, dense_pc);
   CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the preconditioner");
-  if (kernel && !dense_pc && o.precond_band >= 0 && o.precond_coarse != 0 &&
-      !(o.precond_coarse < 0 && s->iu)) {
+  if (kernel && !dense_pc && o.tuning.precond_band >= 0 &&
+      o.tuning.precond_coarse != 0 && !(o.tuning.precond_coarse < 0 && s->iu)) {
     /* the hats span the contact and a quarter beyond (coarse.c) */
-    double X = 1.25 * ehl_horizontal_length(o.substrate, Lambda_hint);
+    double X = 1.25 * ehl_horizontal_length(o.problem.substrate, Lambda_hint);
     rc = ehl_coarse_plan(s, -X, X,
-                         o.precond_coarse < 0 ? COARSE_HATS : o.precond_coarse);
+                         o.tuning.precond_coarse < 0 ? COARSE_HATS
+                                                     : o.tuning.precond_coarse);
     CHECK(rc == EHL_SUCCESS, rc, "cannot allocate the coarse correction");
   }
 
@@ -457,18 +475,19 @@ static int plan_kinsol(ehl_solver *s, int dense_pc)
 #else
   retval |= KINSetErrHandlerFn(s->kmem, kin_errhandler, s);
 #endif
-  s->ls = SUNLinSol_SPGMR(s->u, o.precond_band >= 0 || !kernel ? SUN_PREC_RIGHT
-                                                             : SUN_PREC_NONE,
-                          o.krylov_dim, s->ctx);
+  s->ls = SUNLinSol_SPGMR(s->u,
+                          o.tuning.precond_band >= 0 || !kernel ? SUN_PREC_RIGHT
+                                                                : SUN_PREC_NONE,
+                          o.tuning.krylov_dim, s->ctx);
   CHECK(s->ls, EHL_EEXTERNAL, "SUNLinSol_SPGMR failed");
   retval |= KINSetLinearSolver(s->kmem, s->ls, NULL);
-  if (o.exact_jv)
+  if (o.tuning.exact_jv)
     retval |= KINSetJacTimesVecFn(s->kmem, kin_jtimes);
-  if (o.precond_band >= 0 || !kernel)
+  if (o.tuning.precond_band >= 0 || !kernel)
     retval |= KINSetPreconditioner(s->kmem, kin_psetup, kin_psolve);
   s->pc_reuse = dense_pc && n >= DENSE_PC_REUSE_NODES ? DENSE_PC_REUSE : 1;
   retval |= KINSetMaxSetupCalls(s->kmem, s->pc_reuse);
-  retval |= KINSetNumMaxIters(s->kmem, o.max_newton);
+  retval |= KINSetNumMaxIters(s->kmem, o.tuning.max_newton);
   retval |= KINSetScaledStepTol(s->kmem, 1e-15);
   retval |= KINSetMaxNewtonStep(s->kmem, 1e6 * (double)n);
   CHECK(retval == 0, EHL_EEXTERNAL, "KINSOL configuration failed");
@@ -478,7 +497,8 @@ fail:
 }
 
 int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
-                         const ehl_grid_spec *nodes, ehl_solver **out)
+                         const ehl_grid_spec *nodes, size_t grid_ref_n,
+                         ehl_solver **out)
 {
   ehl_options o;
   ehl_solver *s = NULL;
@@ -491,25 +511,28 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
     o = *opts;
   else
     ehl_options_default(&o);
-  if (o.n == 0)
-    o.n = 4096;
+  if (o.tuning.n == 0)
+    o.tuning.n = 4096;
   if (!options_valid(&o) || !ehl_inputs_valid(Lambda_hint, 0.0))
     return EHL_EINVAL;
-  if ((o.x_min != 0 || o.x_max != 0) &&
-      !(o.x_min < -1 && o.x_max > 1 && isfinite(o.x_max - o.x_min) &&
-        o.x_max - o.x_min < 1e6))
+  if ((o.problem.x_min != 0 || o.problem.x_max != 0) &&
+      !(o.problem.x_min < -1 && o.problem.x_max > 1 &&
+        isfinite(o.problem.x_max - o.problem.x_min) &&
+        o.problem.x_max - o.problem.x_min < 1e6))
     return EHL_EINVAL; /* contain the contact, with a representable width */
-  if (o.grid == EHL_GRID_GRADED && o.substrate == EHL_THICK &&
-      o.n > EHL_GRADED_MAX_N)
+  if (o.tuning.grid == EHL_GRID_GRADED && o.problem.substrate == EHL_THICK &&
+      o.tuning.n > EHL_GRADED_MAX_N)
     return EHL_EINVAL; /* a dense n x n kernel */
 
-  if (o.scheme == EHL_SCHEME_AUTO)
-    o.scheme = o.grid == EHL_GRID_GRADED ? EHL_MIDPOINT : EHL_UPWIND2;
+  if (o.tuning.scheme == EHL_SCHEME_AUTO)
+    o.tuning.scheme =
+        o.tuning.grid == EHL_GRID_GRADED ? EHL_MIDPOINT : EHL_UPWIND2;
   s = calloc(1, sizeof *s);
   if (!s)
     return EHL_ENOMEM;
   s->opt = o;
-  s->model = ehl_model_of(o.substrate);
+  s->grid_ref_n = grid_ref_n;
+  s->model = ehl_model_of(o.problem.substrate);
   if (s->model->create &&
       (rc = s->model->create(&o, &s->model_data)) != EHL_SUCCESS) {
     free(s);
@@ -517,13 +540,13 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
   }
   s->kernel = s->model->nonlocal;
   s->load = s->model->load;
-  if (o.x_min == 0 && o.x_max == 0) {
+  if (o.problem.x_min == 0 && o.problem.x_max == 0) {
     double X = ehl_domain_halfwidth(&o, Lambda_hint);
     s->x_min = -X;
     s->x_max = X;
   } else {
-    s->x_min = o.x_min;
-    s->x_max = o.x_max;
+    s->x_min = o.problem.x_min;
+    s->x_max = o.problem.x_max;
   }
   s->Lambda = s->grid_Lambda = Lambda_hint;
   if ((rc = choose_grid(s, Lambda_hint, &dense_pc)) != EHL_SUCCESS ||
@@ -634,12 +657,12 @@ static int state_converged(ehl_solver *s, double *resid, double *target)
   double excess;
   *resid = ehl_relative_residual(s, u);
   if (!isfinite(*resid)) {
-    *target = s->opt.rtol;
+    *target = s->opt.tuning.rtol;
     return 0;
   }
   excess = ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX);
-  *target = s->opt.rtol + (*resid - excess);
-  return excess <= s->opt.rtol;
+  *target = s->opt.tuning.rtol + (*resid - excess);
+  return excess <= s->opt.tuning.rtol;
 }
 
 /* Newton counts and residuals of one solve_at() */
@@ -670,11 +693,11 @@ static int kinsol_attempts(ehl_solver *s, double Lambda, attempt_log *g)
      * Newton reaches it in 3 or 4 steps, and below it KINSOL only
      * crawled with line-search cuts (Lambda = 1e-8, n = 1601: 11 steps
      * for 4 useful ones) */
-    KINSetFuncNormTol(s->kmem,
-                      FNORM_SHARE * s->opt.rtol +
-                          floor_share *
-                              fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
-                                   EHL_ROUNDOFF_MAX));
+    KINSetFuncNormTol(
+        s->kmem,
+        FNORM_SHARE * s->opt.tuning.rtol +
+            floor_share * fmin(ehl_residual_floor(s, N_VGetArrayPointer(s->u)),
+                               EHL_ROUNDOFF_MAX));
     g->flag = KINSol(s->kmem, s->u, KIN_LINESEARCH, s->uscale, s->fscale);
     KINGetNumNonlinSolvIters(s->kmem, &it);
     KINGetNumLinIters(s->kmem, &li);
@@ -754,7 +777,7 @@ static int report_no_convergence(ehl_solver *s, double Lambda, double T,
            ? EHL_ELINSOLVE
            : EHL_ENOCONV;
   memset(res, 0, sizeof *res);
-  res->substrate = s->opt.substrate;
+  res->substrate = s->opt.problem.substrate;
   res->Lambda = Lambda;
   res->T = T;
   res->residual = isfinite(g->resid) ? g->resid : 1.0; /* 1: undefined */
@@ -762,13 +785,14 @@ static int report_no_convergence(ehl_solver *s, double Lambda, double T,
   res->krylov_iterations = (int)g->nli;
   res->n = s->iu ? s->nu - 1 : s->graded ? s->n - 1 : s->n;
   res->nodes = s->n;
-  res->grid = s->opt.grid;
+  res->grid = s->opt.tuning.grid;
   res->wall_s = now_s() - t0;
   if (s->budget_hit)
     ehl_fail(s, rc = EHL_ENOCONV,
              "work limit reached at Lambda = %g on n = %zu: %ld "
              "convolutions (max_convolutions) spent, residual %.2e > %.1e",
-             Lambda, s->n, ehl_work_limit(&s->opt), g->resid, s->opt.rtol);
+             Lambda, s->n, ehl_work_limit(&s->opt), g->resid,
+             s->opt.tuning.rtol);
   else
     ehl_fail(s, rc,
              "no convergence at Lambda = %g on n = %zu: residual %.2e > %.1e "
@@ -777,7 +801,7 @@ static int report_no_convergence(ehl_solver *s, double Lambda, double T,
              g->dense_rc ? "dense Newton status" : "KINSOL flag",
              g->dense_rc ? g->dense_rc : g->flag, kin[0] ? "; " : "", kin);
   snprintf(res->message, sizeof res->message, "%s", s->errmsg);
-  if (s->opt.verbose)
+  if (s->opt.tuning.verbose)
     fprintf(stderr, "ehl: %s\n", s->errmsg);
   return rc;
 }
@@ -786,7 +810,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
   double t0 = now_s();
   long evals0 = s ? s->residual_evals + s->jv_evals : 0;
-  attempt_log g = {0, 0, INFINITY, s->opt.rtol, 0, 0};
+  attempt_log g = {0, 0, INFINITY, s->opt.tuning.rtol, 0, 0};
   int ok;
   s->errmsg[0] = '\0';
   N_VScale(1.0, s->u, s->usave);
@@ -794,13 +818,13 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
   if (!s->have_solution)
     ehl_initial_guess(s, Lambda, N_VGetArrayPointer(s->u));
 
-  if (s->opt.method == EHL_DENSE) { /* the baseline of dense.c */
+  if (s->opt.tuning.method == EHL_DENSE) { /* the baseline of dense.c */
     g.dense_rc = ehl_dense_newton(s, &g.nni, &g.resid);
     ok = state_converged(s, &g.resid, &g.target);
   } else {
     ok = kinsol_attempts(s, Lambda, &g);
   }
-  if (!ok && s->opt.method != EHL_DENSE && s->graded && s->kernel &&
+  if (!ok && s->opt.tuning.method != EHL_DENSE && s->graded && s->kernel &&
       s->n <= DENSE_FALLBACK_NODES && !s->budget_hit && g.flag != 0)
     ok = dense_fallback(s, Lambda, &g);
   if (!ok)
@@ -815,7 +839,7 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
   res->wall_s = now_s() - t0;
   s->have_solution = 1;
   s->sol_Lambda = Lambda;
-  if (s->opt.verbose)
+  if (s->opt.tuning.verbose)
     fprintf(stderr,
             "ehl: Lambda %-10.4g n %-7zu c %-14.10g Newton %3ld Krylov %4ld "
             "residual %.1e\n",

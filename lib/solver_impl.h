@@ -11,7 +11,7 @@
 #include <sundials/sundials_linearsolver.h>
 
 #include "ehl.h"
-#include "kernel.h"
+#include "ehl_kernel.h"
 #include "model.h"
 
 /* The banded preconditioner of precond.c. */
@@ -57,6 +57,7 @@ typedef struct {
 
 struct ehl_solver {
   ehl_options opt;
+  size_t grid_ref_n;   /* ehl_solver_create_on */
   size_t n;            /* nodes; unknowns are p[0..n-1] and c         */
   double x_min, x_max;
   double dx;           /* spacing of the uniform (convolution) grid   */
@@ -283,15 +284,18 @@ double ehl_graded_range(const ehl_grid_spec *g);
 int ehl_graded_extend(const ehl_grid_spec *g, double factor, int refine,
                       ehl_grid_spec *out);
 size_t ehl_graded_intervals(const ehl_grid_spec *g);
-int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat);
 /* The deflection (2/pi) Int ln|xq - s| p(s) ds of the piecewise-linear p on
  * the nodes x, at any point xq (the row of K at xq: O(n)). */
 double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
                              double xq);
 /* solver.c: ehl_solver_create, with the graded nodes of `nodes` if not
- * NULL (opts->grid EHL_GRID_GRADED, opts->n its intervals). */
+ * NULL (opts->tuning.grid EHL_GRID_GRADED, opts->tuning.n its intervals)
+ * and, on the clustered grid, the intervals grid_ref_n of the reference
+ * grid whose spacing caps the contact's coarsening (a refinement family's
+ * coarsest, so that its grids share one node pattern; 0: n / 4). */
 int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
-                         const ehl_grid_spec *nodes, ehl_solver **out);
+                         const ehl_grid_spec *nodes, size_t grid_ref_n,
+                         ehl_solver **out);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 /* delta = K p at the nodes (thick): the FFT convolution, through the exact

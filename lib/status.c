@@ -53,28 +53,27 @@ int ehl_fail(ehl_solver *s, int status, const char *fmt, ...)
 
 void ehl_options_default(ehl_options *opts)
 {
-  opts->substrate = EHL_THICK;
-  opts->n = 0;
-  opts->x_min = 0.0;
-  opts->x_max = 0.0;
-  opts->domain_factor = 0.0;
-  opts->tol = 1e-6;
-  opts->method = EHL_NEWTON_KRYLOV;
-  opts->scheme = EHL_SCHEME_AUTO;
-  opts->grid = EHL_GRID_UNIFORM;
-  opts->grid_ref_n = 0;
-  opts->farfield = 1;
-  opts->rtol = 1e-10;
-  opts->max_newton = 30;
-  opts->krylov_dim = 40;
-  opts->precond_band = 8;
-  opts->precond_coarse = -1;
-  opts->precond_hodlr = 1;
-  opts->exact_jv = 1;
-  opts->max_n = (size_t)1 << 19;
-  opts->max_convolutions = 0;
-  opts->fftw_flags = FFTW_ESTIMATE;
-  opts->verbose = 0;
+  opts->problem.substrate = EHL_THICK;
+  opts->tuning.n = 0;
+  opts->problem.x_min = 0.0;
+  opts->problem.x_max = 0.0;
+  opts->problem.domain_factor = 0.0;
+  opts->driver.tol = 1e-6;
+  opts->tuning.method = EHL_NEWTON_KRYLOV;
+  opts->tuning.scheme = EHL_SCHEME_AUTO;
+  opts->tuning.grid = EHL_GRID_UNIFORM;
+  opts->problem.farfield = 1;
+  opts->tuning.rtol = 1e-10;
+  opts->tuning.max_newton = 30;
+  opts->tuning.krylov_dim = 40;
+  opts->tuning.precond_band = 8;
+  opts->tuning.precond_coarse = -1;
+  opts->tuning.precond_hodlr = 1;
+  opts->tuning.exact_jv = 1;
+  opts->driver.max_n = (size_t)1 << 19;
+  opts->tuning.max_convolutions = 0;
+  opts->tuning.fftw_flags = FFTW_ESTIMATE;
+  opts->tuning.verbose = 0;
 }
 
 /* The n x n matrices of the graded grid (the kernel matrix, the dense

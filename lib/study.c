@@ -24,15 +24,15 @@ int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,
   else
     ehl_options_default(&o);
   memset(rows, 0, (size_t)levels * sizeof *rows);
-  if (o.grid_ref_n == 0) /* the clustered grids: one node pattern */
-    o.grid_ref_n = n0;
   for (int k = 0; k < levels; k++) {
     ehl_solver *s = NULL;
-    o.n = n0 << k;
-    rc = ehl_solver_create(&o, Lambda, &s);
+    o.tuning.n = n0 << k;
+    /* the clustered grids: one node pattern, n0's */
+    rc = ehl_solver_create_on(&o, Lambda, NULL, n0, &s);
     if (rc != EHL_SUCCESS) {
       snprintf(rows[k].message, sizeof rows[k].message,
-               "cannot create the n = %zu grid: %s", o.n, ehl_strerror(rc));
+               "cannot create the n = %zu grid: %s", o.tuning.n,
+               ehl_strerror(rc));
       break;
     }
     /* from the coarser grid's solution when it gets there, else cold */

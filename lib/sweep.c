@@ -66,7 +66,7 @@ int ehl_sweep(const ehl_options *opts, const double *Lambda, size_t count,
   double Lmax = 0.0;
 
   if (!opts || !Lambda || !results || count == 0 || threads < 1 ||
-      !isfinite(T) || opts->n == 0)
+      !isfinite(T) || opts->tuning.n == 0)
     return EHL_EINVAL;
   for (size_t i = 0; i < count; i++) {
     if (!(Lambda[i] > 0) || !isfinite(Lambda[i]))
@@ -76,9 +76,9 @@ int ehl_sweep(const ehl_options *opts, const double *Lambda, size_t count,
   o = *opts;
   /* one domain for every segment (the serial sweep's: that of the largest
    * Lambda), else the segments would solve different discrete problems */
-  if (o.x_min == 0 && o.x_max == 0) {
-    o.x_max = ehl_domain_halfwidth(&o, Lmax);
-    o.x_min = -o.x_max;
+  if (o.problem.x_min == 0 && o.problem.x_max == 0) {
+    o.problem.x_max = ehl_domain_halfwidth(&o, Lmax);
+    o.problem.x_min = -o.problem.x_max;
   }
   if ((size_t)threads > count)
     threads = (int)count;

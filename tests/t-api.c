@@ -138,10 +138,9 @@ static void null_pointers(void)
 {
   ehl_options o;
   ehl_result r;
-  ehl_solver *s = NULL;
   double x[N];
   ehl_options_default(&o);
-  o.n = N;
+  o.tuning.n = N;
   ok(ehl_solver_create(&o, 1.0, NULL) == EHL_EINVAL,
      "ehl_solver_create(out = NULL): EHL_EINVAL");
   bad_solve(0, NULL, 1.0, 0.0, 0, "s = NULL");
@@ -160,10 +159,10 @@ static void null_pointers(void)
      "ehl_solver_last_error(NULL) = \"\"");
   ehl_solver_free(NULL);
   ok(1, "ehl_solver_free(NULL) is a no-op");
-  ok(ehl_compute(&o, 1.0, 0.0, NULL, &s) == EHL_EINVAL && s == NULL,
-     "ehl_compute(res = NULL): EHL_EINVAL, *finest = NULL");
+  ok(ehl_compute(&o, 1.0, 0.0, NULL) == EHL_EINVAL,
+     "ehl_compute(res = NULL): EHL_EINVAL");
   memset(&r, 0x5a, sizeof r);
-  ok(ehl_compute(NULL, -1.0, 0.0, &r, NULL) == EHL_EINVAL && !r.converged &&
+  ok(ehl_compute(NULL, -1.0, 0.0, &r) == EHL_EINVAL && !r.converged &&
          r.message[0] != '\0',
      "ehl_compute(opts = NULL, Lambda = -1): EHL_EINVAL with a message "
      "('%s')", r.message);
@@ -227,21 +226,18 @@ static void bad_numbers(void)
     for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
       ehl_options o;
       ehl_result r;
-      ehl_solver *fin = (ehl_solver *)&fin;
       int rc;
       ehl_options_default(&o);
-      o.n = c[i].n;
-      o.tol = c[i].tol;
+      o.tuning.n = c[i].n;
+      o.driver.tol = c[i].tol;
       if (c[i].max_n)
-        o.max_n = c[i].max_n;
+        o.driver.max_n = c[i].max_n;
       memset(&r, 0x5a, sizeof r);
-      rc = ehl_compute(&o, c[i].Lambda, c[i].T, &r, &fin);
-      ok(rc == EHL_EINVAL && fin == NULL && !r.converged &&
-             r.message[0] != '\0' && strlen(r.message) < sizeof r.message,
-         "ehl_compute(%s): EHL_EINVAL (got %d), *finest = NULL, message '%s'",
-         c[i].what, rc, rc == EHL_EINVAL ? r.message : "");
-      if (rc == EHL_SUCCESS || rc < 0)
-        ehl_solver_free(fin);
+      rc = ehl_compute(&o, c[i].Lambda, c[i].T, &r);
+      ok(rc == EHL_EINVAL && !r.converged && r.message[0] != '\0' &&
+             strlen(r.message) < sizeof r.message,
+         "ehl_compute(%s): EHL_EINVAL (got %d), message '%s'", c[i].what, rc,
+         rc == EHL_EINVAL ? r.message : "");
     }
   }
 }
@@ -251,7 +247,7 @@ static void bad_options(void)
   ehl_options d, o;
   memset(&d, 0, sizeof d); /* padding too: bad_create compares bytes */
   ehl_options_default(&d);
-  d.n = N;
+  d.tuning.n = N;
   /* grid sizes */
   {
     size_t sizes[] = {1, 2, 7, 15, ((size_t)1 << 26) + 1, (size_t)1 << 40,
@@ -259,9 +255,9 @@ static void bad_options(void)
     for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
       char what[48];
       o = d;
-      o.n = sizes[i];
+      o.tuning.n = sizes[i];
       snprintf(what, sizeof what, "n = %zu", sizes[i]);
-      /* ehl.h: opts->n must be >= 16 here */
+      /* ehl.h: opts->tuning.n must be >= 16 here */
       bad_create(&o, 1.0, EHL_EINVAL, -1, what);
     }
   }
@@ -272,35 +268,35 @@ static void bad_options(void)
     o.field = value;                                                         \
     bad_create(&o, 1.0, EHL_EINVAL, -1, label);                              \
   } while (0)
-  BAD(rtol, 0.0, "rtol = 0");
-  BAD(rtol, -1e-10, "rtol = -1e-10");
-  BAD(rtol, 1.0, "rtol = 1");
-  BAD(rtol, 2.0, "rtol = 2");
-  BAD(rtol, NAN, "rtol = NaN");
-  BAD(rtol, INFINITY, "rtol = inf");
-  BAD(max_newton, 0, "max_newton = 0");
-  BAD(max_newton, -1, "max_newton = -1");
-  BAD(krylov_dim, 0, "krylov_dim = 0");
-  BAD(krylov_dim, INT_MIN, "krylov_dim = INT_MIN");
-  BAD(max_convolutions, -1, "max_convolutions = -1");
-  BAD(max_convolutions, LONG_MIN, "max_convolutions = LONG_MIN");
-  BAD(precond_band, -2, "precond_band = -2");
-  BAD(precond_band, INT_MIN, "precond_band = INT_MIN");
-  BAD(precond_coarse, -2, "precond_coarse = -2");
-  BAD(precond_coarse, 1025, "precond_coarse = 1025");
-  BAD(precond_coarse, INT_MIN, "precond_coarse = INT_MIN");
+  BAD(tuning.rtol, 0.0, "rtol = 0");
+  BAD(tuning.rtol, -1e-10, "rtol = -1e-10");
+  BAD(tuning.rtol, 1.0, "rtol = 1");
+  BAD(tuning.rtol, 2.0, "rtol = 2");
+  BAD(tuning.rtol, NAN, "rtol = NaN");
+  BAD(tuning.rtol, INFINITY, "rtol = inf");
+  BAD(tuning.max_newton, 0, "max_newton = 0");
+  BAD(tuning.max_newton, -1, "max_newton = -1");
+  BAD(tuning.krylov_dim, 0, "krylov_dim = 0");
+  BAD(tuning.krylov_dim, INT_MIN, "krylov_dim = INT_MIN");
+  BAD(tuning.max_convolutions, -1, "max_convolutions = -1");
+  BAD(tuning.max_convolutions, LONG_MIN, "max_convolutions = LONG_MIN");
+  BAD(tuning.precond_band, -2, "precond_band = -2");
+  BAD(tuning.precond_band, INT_MIN, "precond_band = INT_MIN");
+  BAD(tuning.precond_coarse, -2, "precond_coarse = -2");
+  BAD(tuning.precond_coarse, 1025, "precond_coarse = 1025");
+  BAD(tuning.precond_coarse, INT_MIN, "precond_coarse = INT_MIN");
   /* invalid enums */
-  BAD(substrate, (ehl_substrate)2, "substrate = 2");
-  BAD(substrate, (ehl_substrate)-1, "substrate = -1");
-  BAD(method, (ehl_method)7, "method = 7");
-  BAD(scheme, (ehl_scheme)5, "scheme = 5");
-  BAD(scheme, (ehl_scheme)-1, "scheme = -1");
+  BAD(problem.substrate, (ehl_substrate)2, "substrate = 2");
+  BAD(problem.substrate, (ehl_substrate)-1, "substrate = -1");
+  BAD(tuning.method, (ehl_method)7, "method = 7");
+  BAD(tuning.scheme, (ehl_scheme)5, "scheme = 5");
+  BAD(tuning.scheme, (ehl_scheme)-1, "scheme = -1");
   /* absurd domains */
-  BAD(domain_factor, 1.0, "domain_factor = 1 (< 2)");
-  BAD(domain_factor, -8.0, "domain_factor = -8");
-  BAD(domain_factor, 1e4, "domain_factor = 1e4 (> 1e3)");
-  BAD(domain_factor, NAN, "domain_factor = NaN");
-  BAD(domain_factor, INFINITY, "domain_factor = inf");
+  BAD(problem.domain_factor, 1.0, "domain_factor = 1 (< 2)");
+  BAD(problem.domain_factor, -8.0, "domain_factor = -8");
+  BAD(problem.domain_factor, 1e4, "domain_factor = 1e4 (> 1e3)");
+  BAD(problem.domain_factor, NAN, "domain_factor = NaN");
+  BAD(problem.domain_factor, INFINITY, "domain_factor = inf");
 #undef BAD
   {
     struct {
@@ -319,12 +315,12 @@ static void bad_options(void)
     };
     for (size_t i = 0; i < sizeof dom / sizeof dom[0]; i++) {
       o = d;
-      o.x_min = dom[i].lo;
-      o.x_max = dom[i].hi;
+      o.problem.x_min = dom[i].lo;
+      o.problem.x_max = dom[i].hi;
       char what[96];
       snprintf(what, sizeof what, "thick, %s", dom[i].what);
       bad_create(&o, 1.0, EHL_EINVAL, -1, what);
-      o.substrate = EHL_THIN;
+      o.problem.substrate = EHL_THIN;
       snprintf(what, sizeof what, "thin, %s", dom[i].what);
       bad_create(&o, 1.0, EHL_EINVAL, -1, what);
     }
@@ -341,7 +337,7 @@ static void bad_options(void)
   /* FFTW_WISDOM_ONLY (1U << 21) without wisdom: kernel.h says the planner
    * returns no plan, EHL_EEXTERNAL */
   o = d;
-  o.fftw_flags = 1U << 21;
+  o.tuning.fftw_flags = 1U << 21;
   bad_create(&o, 1.0, EHL_EEXTERNAL, -1, "fftw_flags = FFTW_WISDOM_ONLY");
   /* limits so large that the workspaces cannot exist: the solver must say
    * so (EINVAL or ENOMEM) instead of overflowing int arithmetic or
@@ -358,8 +354,8 @@ static void bad_options(void)
     for (size_t i = 0; i < sizeof big / sizeof big[0]; i++) {
       int st;
       o = d;
-      o.precond_band = big[i].band;
-      o.krylov_dim = big[i].krylov;
+      o.tuning.precond_band = big[i].band;
+      o.tuning.krylov_dim = big[i].krylov;
       st = in_child(child_create, &o);
       ok(st == 10 + EHL_EINVAL || st == 10 + EHL_ENOMEM,
          "ehl_solver_create(%s): EHL_EINVAL or EHL_ENOMEM (child exit %d = "
@@ -399,7 +395,7 @@ static void extreme_values(void)
     ehl_solver *s = NULL;
     ehl_options o;
     ehl_options_default(&o);
-    o.n = N;
+    o.tuning.n = N;
     memset(&r, 0, sizeof r);
     rc = ehl_solver_create(&o, L[i], &s);
     if (rc == EHL_SUCCESS)
@@ -421,11 +417,11 @@ static void extreme_values(void)
     ehl_options o;
     ehl_solver *s = NULL;
     ehl_options_default(&o);
-    o.n = N;
-    o.x_min = -1e200;
-    o.x_max = 1e200;
+    o.tuning.n = N;
+    o.problem.x_min = -1e200;
+    o.problem.x_max = 1e200;
     for (int sub = 0; sub < 2; sub++) {
-      o.substrate = sub ? EHL_THIN : EHL_THICK;
+      o.problem.substrate = sub ? EHL_THIN : EHL_THICK;
       memset(&r, 0, sizeof r);
       rc = ehl_solver_create(&o, 1.0, &s);
       if (rc == EHL_SUCCESS)
@@ -440,17 +436,16 @@ static void extreme_values(void)
   /* compute: an unreachable tolerance within a small max_n */
   {
     ehl_options o;
-    ehl_solver *fin = NULL;
     ehl_options_default(&o);
-    o.tol = 1e-300;
-    o.max_n = 512;
-    o.domain_factor = 4; /* [-4, 4]: n/4 = 64 points resolve the contact */
+    o.driver.tol = 1e-300;
+    o.driver.max_n = 512;
+    o.problem.domain_factor =
+        4; /* [-4, 4]: n/4 = 64 points resolve the contact */
     memset(&r, 0, sizeof r);
-    rc = ehl_compute(&o, 1.0, 0.0, &r, &fin);
+    rc = ehl_compute(&o, 1.0, 0.0, &r);
     ok(rc == EHL_EACCURACY && r.message[0] != '\0' && all_finite(&r),
        "ehl_compute(tol = 1e-300, max_n = 512): EHL_EACCURACY with finite "
        "numbers and a message (status %d: '%.70s')", rc, r.message);
-    ehl_solver_free(fin);
   }
 }
 
@@ -466,9 +461,9 @@ static void failed_path_totals(void)
   struct timespec ts;
   int rc;
   ehl_options_default(&o);
-  o.substrate = EHL_THIN;
-  o.n = 8192;
-  o.max_newton = 6;
+  o.problem.substrate = EHL_THIN;
+  o.tuning.n = 8192;
+  o.tuning.max_newton = 6;
   rc = ehl_solver_create(&o, Lambda, &s);
   clock_gettime(CLOCK_MONOTONIC, &ts);
   t0 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
@@ -491,11 +486,11 @@ static void work_budget(void)
 {
   ehl_options o;
   ehl_result r, r1;
-  ehl_solver *s = NULL, *fin = NULL;
+  ehl_solver *s = NULL;
   long need;
   int rc;
   ehl_options_default(&o);
-  o.n = N;
+  o.tuning.n = N;
   /* a solve that converges: exactly its reported count suffices */
   rc = ehl_solver_create(&o, 1.0, &s);
   rc = rc ? rc : ehl_solve_continuation(s, 1.0, 0.0, &r);
@@ -504,7 +499,7 @@ static void work_budget(void)
   ok(rc == EHL_SUCCESS && need >= r.convolutions && need > 0,
      "continuation to Lambda = 1 on n = %d: %ld convolutions in all, %ld in "
      "its last solve", N, need, r.convolutions);
-  o.max_convolutions = need;
+  o.tuning.max_convolutions = need;
   s = NULL;
   rc = ehl_solver_create(&o, 1.0, &s);
   rc = rc ? rc : ehl_solve_continuation(s, 1.0, 0.0, &r1);
@@ -513,7 +508,7 @@ static void work_budget(void)
      "max_convolutions = %ld (its count): the same solve, bit for bit", need);
   ehl_solver_free(s);
   /* half of it: KINSOL's callbacks refuse to go on */
-  o.max_convolutions = need / 2;
+  o.tuning.max_convolutions = need / 2;
   s = NULL;
   rc = ehl_solver_create(&o, 1.0, &s);
   rc = rc ? rc : ehl_solve_continuation(s, 1.0, 0.0, &r1);
@@ -525,30 +520,29 @@ static void work_budget(void)
   ehl_solver_free(s);
 
   /* ehl_compute: one budget for all its grids */
-  o.max_convolutions = 0;
-  o.n = 512;
-  rc = ehl_compute(&o, 1.0, 0.0, &r, NULL);
+  o.tuning.max_convolutions = 0;
+  o.tuning.n = 512;
+  rc = ehl_compute(&o, 1.0, 0.0, &r);
   need = r.total_convolutions;
-  o.max_convolutions = need / 2;
-  rc = rc ? rc : ehl_compute(&o, 1.0, 0.0, &r1, &fin);
-  ok(rc == EHL_ENOCONV && fin == NULL && !r1.converged &&
+  o.tuning.max_convolutions = need / 2;
+  rc = rc ? rc : ehl_compute(&o, 1.0, 0.0, &r1);
+  ok(rc == EHL_ENOCONV && !r1.converged &&
          r1.total_convolutions == need / 2 && all_finite(&r1) &&
          strstr(r1.message, "work limit") != NULL,
      "ehl_compute(n = 512, max_convolutions = %ld, half the %ld it needs): "
      "EHL_ENOCONV, '%.60s'", need / 2, need, r1.message);
-  o.max_convolutions = need;
-  rc = ehl_compute(&o, 1.0, 0.0, &r1, &fin);
+  o.tuning.max_convolutions = need;
+  rc = ehl_compute(&o, 1.0, 0.0, &r1);
   ok(rc == EHL_SUCCESS && r1.c.value == r.c.value &&
          r1.c.error == r.c.error && r1.total_convolutions == need,
      "ehl_compute with max_convolutions = %ld: the same c = %.12g +- %.1e",
      need, r1.c.value, r1.c.error);
-  ehl_solver_free(fin);
 
   /* an under-resolved path (n = 1024 cannot resolve Lambda = 1e-5; without
    * a budget the continuation spends about 4000 convolutions before it
    * gives up): it stops at the budget */
-  o.n = 1024;
-  o.max_convolutions = 1000;
+  o.tuning.n = 1024;
+  o.tuning.max_convolutions = 1000;
   s = NULL;
   rc = ehl_solver_create(&o, 1e-5, &s);
   rc = rc ? rc : ehl_solve_continuation(s, 1e-5, 0.0, &r1);
@@ -565,13 +559,74 @@ static void work_budget(void)
   ehl_solver_free(s);
 }
 
+/* Two results the same bit for bit apart from the call's own time: every
+ * field, estimates whole. */
+static int same_result(const ehl_result *a, const ehl_result *b)
+{
+  ehl_result x, y;
+  memcpy(&x, a, sizeof x);
+  memcpy(&y, b, sizeof y);
+  x.wall_s = y.wall_s = 0;
+  return memcmp(&x, &y, sizeof x) == 0;
+}
+
+/* The refinement family: a call at the same Lambda and another torque
+ * solves nothing and gives what a new family gives; a call's result does
+ * not depend on the calls before it; the finest solver is readable while
+ * levels are kept. */
+static void family(void)
+{
+  ehl_options o;
+  ehl_family *f = NULL;
+  ehl_result r0, rT, fresh, other, again;
+  const double L = 1e-3, T = 0.02;
+  int rc;
+  ehl_options_default(&o);
+  o.tuning.grid = EHL_GRID_GRADED;
+  ok(ehl_family_create(&o, NULL) == EHL_EINVAL,
+     "ehl_family_create(out = NULL): EHL_EINVAL");
+  ok(ehl_family_compute(NULL, L, 0.0, &r0) == EHL_EINVAL,
+     "ehl_family_compute(f = NULL): EHL_EINVAL");
+  ok(ehl_family_finest(NULL) == NULL, "ehl_family_finest(NULL) = NULL");
+  ehl_family_free(NULL);
+  rc = ehl_family_create(&o, &f);
+  ok(rc == EHL_SUCCESS && ehl_family_finest(f) == NULL,
+     "a new family: no finest solver yet");
+  memset(&r0, 0, sizeof r0);
+  memset(&rT, 0, sizeof rT);
+  memset(&fresh, 0, sizeof fresh);
+  rc = rc ? rc : ehl_family_compute(f, L, 0.0, &r0);
+  ok(rc == EHL_SUCCESS && ehl_family_finest(f) != NULL &&
+         ehl_solver_size(ehl_family_finest(f)) == r0.nodes,
+     "family at Lambda = %g: success (%d), finest solver of %zu nodes", L,
+     rc, r0.nodes);
+  rc = rc ? rc : ehl_family_compute(f, L, T, &rT);
+  ehl_compute(&o, L, T, &fresh);
+  ok(rc == EHL_SUCCESS && same_result(&rT, &fresh) && rT.T == T &&
+         rT.Omega.value != r0.Omega.value,
+     "the same Lambda at T = %g: the result of a new family bit for bit "
+     "(Omega %.12g +- %.1e, against %.12g at T = 0), in %.2g s against "
+     "%.2g s", T, rT.Omega.value, rT.Omega.error, r0.Omega.value, rT.wall_s,
+     fresh.wall_s);
+  rc = rc ? rc : ehl_family_compute(f, 0.1, 0.0, &other);
+  rc = rc ? rc : ehl_family_compute(f, L, 0.0, &again);
+  ok(rc == EHL_SUCCESS && same_result(&again, &r0),
+     "Lambda = %g, then 0.1, then %g again: the first result bit for bit", L,
+     L);
+  rc = ehl_family_compute(f, -1.0, 0.0, &other);
+  ok(rc == EHL_EINVAL && ehl_family_finest(f) == NULL && other.message[0],
+     "a refused call (Lambda = -1): EHL_EINVAL, no levels kept ('%s')",
+     other.message);
+  ehl_family_free(f);
+}
+
 int main(void)
 {
   ehl_options o;
   ehl_result r;
   int rc;
   ehl_options_default(&o);
-  o.n = N;
+  o.tuning.n = N;
   saved = malloc((N + 1) * sizeof *saved);
   rc = ehl_solver_create(&o, 1.0, &S);
   if (rc != EHL_SUCCESS || !saved) {
@@ -590,6 +645,7 @@ int main(void)
   extreme_values();
   work_budget();
   failed_path_totals();
+  family();
   ehl_solver_free(S);
   free(saved);
   return tap_done();

@@ -54,9 +54,9 @@ static void galerkin(ehl_grid grid, size_t n, int hats, const char *what)
   ehl_result r;
   unsigned seed = 7u;
   ehl_options_default(&o);
-  o.grid = grid;
-  o.n = n;
-  o.precond_coarse = hats;
+  o.tuning.grid = grid;
+  o.tuning.n = n;
+  o.tuning.precond_coarse = hats;
   if (ehl_solver_create(&o, 1e-2, &s) != EHL_SUCCESS ||
       ehl_solve_continuation(s, 1e-2, 0.0, &r) != EHL_SUCCESS ||
       s->coarse.m < 2) {
@@ -90,8 +90,8 @@ static int solve_pair(size_t n, int hats, ehl_result *cold, ehl_result *warm)
   ehl_solver *s = NULL;
   int rc;
   ehl_options_default(&o);
-  o.n = n;
-  o.precond_coarse = hats;
+  o.tuning.n = n;
+  o.tuning.precond_coarse = hats;
   rc = ehl_solver_create(&o, 1e-2, &s);
   if (rc == EHL_SUCCESS)
     rc = ehl_solve_continuation(s, 1e-2, 0.0, cold);

@@ -106,9 +106,9 @@ static void test_c_zero(void)
   double slope;
   int solves, rc;
   ehl_options_default(&o);
-  o.n = 1024;                 /* fixed grids n, n/2, n/4: fast */
-  o.x_min = -40;
-  o.x_max = 40;
+  o.tuning.n = 1024; /* fixed grids n, n/2, n/4: fast */
+  o.problem.x_min = -40;
+  o.problem.x_max = 40;
   rc = ehl_c_zero(&o, 3, 8, &root, &slope, &solves);
   ok(rc == EHL_SUCCESS && fabs(root.value - 5) < 0.5,
      "thick zero of c: %.8g +- %.2g (%d solves, status %d)", root.value,
@@ -117,8 +117,8 @@ static void test_c_zero(void)
   ok(root.error > 0 && root.error < 0.1, "its error bar %.2g is < 0.1",
      root.error);
   /* independent check: c changes sign across the root */
-  ehl_compute(&o, root.value * (1 - 1e-3), 0, &a, NULL);
-  ehl_compute(&o, root.value * (1 + 1e-3), 0, &b, NULL);
+  ehl_compute(&o, root.value * (1 - 1e-3), 0, &a);
+  ehl_compute(&o, root.value * (1 + 1e-3), 0, &b);
   ok(a.c.value > 0 && b.c.value < 0, "c(root - 0.1%%) = %.3g > 0 > "
      "c(root + 0.1%%) = %.3g", a.c.value, b.c.value);
   ok(slope < 0 && fabs((b.c.value - a.c.value) / (2e-3 * root.value) - slope)
@@ -134,10 +134,10 @@ static void test_back_spin(void)
   ehl_result r, t;
   const double L[3] = {0.1, 5, 200};
   ehl_options_default(&o);
-  o.n = 2048;
+  o.tuning.n = 2048;
   for (int i = 0; i < 3; i++) {
     double f;
-    ehl_compute(&o, L[i], 0, &r, NULL);
+    ehl_compute(&o, L[i], 0, &r);
     f = ehl_back_spin_torque(EHL_THICK, r.A.value, r.B.value);
     t = r;
     ehl_apply_torque(&t, f - 1e-6);

@@ -15,7 +15,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "ehl.h"
-#include "kernel.h"
+#include "ehl_kernel.h"
 #include "tap.h"
 
 #define EPS DBL_EPSILON

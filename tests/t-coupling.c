@@ -151,8 +151,8 @@ static void test_sliding_round_trip(ehl_substrate sub)
   double grid[40];
   ehl_result table[40];
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.n = 2048;
+  o.problem.substrate = sub;
+  o.tuning.n = 2048;
   ehl_sliding_options_default(&so);
   so.Lambda_min = 0.005;
   so.Lambda_max = 100;
@@ -167,7 +167,7 @@ static void test_sliding_round_trip(ehl_substrate sub)
       ehl_result fwd;
       ehl_states st;
       double best = INFINITY, err = 0;
-      int rc = ehl_compute(&o, Ls[i], Ts[j], &fwd, NULL), src;
+      int rc = ehl_compute(&o, Ls[i], Ts[j], &fwd), src;
       if (rc != EHL_SUCCESS) {
         ok(0, "%s: forward solve at Lambda = %g: %s", name, Ls[i],
            fwd.message);
@@ -207,7 +207,7 @@ static void test_fold(void)
   double lambda_s = -0.0105, T = 0.15;
   int rc;
   ehl_options_default(&o);
-  o.n = 2048;
+  o.tuning.n = 2048;
   ehl_sliding_options_default(&so);
   so.Lambda_min = 0.002;
   so.Lambda_max = 2;
@@ -221,7 +221,7 @@ static void test_fold(void)
   for (size_t k = 0; k < st.count; k++) {
     ehl_result fwd;
     double L = st.state[k].Lambda.value;
-    ehl_compute(&o, L, T, &fwd, NULL);
+    ehl_compute(&o, L, T, &fwd);
     is_abs(fwd.lambda.value, lambda_s,
            fabs(st.state[k].slope) * st.state[k].Lambda.error +
                fwd.lambda.error + 1e-12,
@@ -245,10 +245,10 @@ static void test_interpolation(void)
   size_t N = 11;
   double wA = 0, wB = 0, wO = 0, wc = 0;
   ehl_options_default(&o);
-  o.substrate = EHL_THIN;
-  o.n = 4096;
-  o.x_min = -30;
-  o.x_max = 30;
+  o.problem.substrate = EHL_THIN;
+  o.tuning.n = 4096;
+  o.problem.x_min = -30;
+  o.problem.x_max = 30;
   for (size_t i = 0; i < N; i++)
     L[i] = 0.1 * pow(10, (double)i / 5);   /* 0.1 .. 10, 5 per decade */
   for (size_t i = 0; i + 1 < N; i++)

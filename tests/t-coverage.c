@@ -71,19 +71,19 @@ int main(void)
     ehl_result r, f;
     int rc, rf;
     ehl_options_default(&o);
-    o.substrate = points[i].sub;
-    o.grid = EHL_GRID_GRADED;
-    rc = ehl_compute(&o, points[i].Lambda, 0.0, &r, NULL);
-    o.n = 4 * r.n;
-    o.x_min = 4 * r.x_min;
-    o.x_max = 4 * r.x_max;
-    rf = rc == EHL_SUCCESS ? ehl_compute(&o, points[i].Lambda, 0.0, &f, NULL)
+    o.problem.substrate = points[i].sub;
+    o.tuning.grid = EHL_GRID_GRADED;
+    rc = ehl_compute(&o, points[i].Lambda, 0.0, &r);
+    o.tuning.n = 4 * r.n;
+    o.problem.x_min = 4 * r.x_min;
+    o.problem.x_max = 4 * r.x_max;
+    rf = rc == EHL_SUCCESS ? ehl_compute(&o, points[i].Lambda, 0.0, &f)
                            : rc;
     solved = solved && rc == EHL_SUCCESS && rf == EHL_SUCCESS;
     if (rc != EHL_SUCCESS || rf != EHL_SUCCESS) {
       diag("%s Lambda=%g: status %d, reference %d (%s%s)",
-           o.substrate == EHL_THIN ? "thin" : "thick", points[i].Lambda, rc,
-           rf, r.message, f.message);
+           o.problem.substrate == EHL_THIN ? "thin" : "thick", points[i].Lambda,
+           rc, rf, r.message, f.message);
       continue;
     }
     for (int k = 0; k < NQ; k++) {
@@ -104,8 +104,8 @@ int main(void)
       worst_miss = fmax(worst_miss, miss);
       diag("%s Lambda=%-8g n %5zu %-6s %+.12e bar %.1e (disc %.1e dom "
            "%.1e sol %.1e) |q - q_ref| %.1e (ref bar %.1e)%s",
-           o.substrate == EHL_THIN ? "thin" : "thick", points[i].Lambda, r.n,
-           names[k], a->value, a->error, a->discretization, a->domain,
+           o.problem.substrate == EHL_THIN ? "thin" : "thick", points[i].Lambda,
+           r.n, names[k], a->value, a->error, a->discretization, a->domain,
            a->solver, diff, b->error, cover ? "" : "  MISSED");
     }
   }

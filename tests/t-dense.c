@@ -26,10 +26,10 @@ static int solve(ehl_substrate sub, ehl_method method, double Lambda,
   ehl_solver *s = NULL;
   int rc;
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.method = method;
-  o.n = N;
-  o.rtol = RTOL;
+  o.problem.substrate = sub;
+  o.tuning.method = method;
+  o.tuning.n = N;
+  o.tuning.rtol = RTOL;
   rc = ehl_solver_create(&o, Lambda, &s);
   if (rc == EHL_SUCCESS)
     rc = ehl_solve_continuation(s, Lambda, 0.0, r);
@@ -79,8 +79,8 @@ static void jacobian_times_v(ehl_substrate sub, double Lambda)
   double *J = malloc(M * M * sizeof(double)), *v = malloc(M * sizeof(double));
   double *Jv = malloc(M * sizeof(double)), *u, worst = 0.0;
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.n = n;
+  o.problem.substrate = sub;
+  o.tuning.n = n;
   ehl_solver_create(&o, Lambda, &s);
   ehl_solve_continuation(s, Lambda, 0.0, &r);
   u = ehl_solver_state(s);
@@ -118,11 +118,12 @@ static void failure_restores(void)
   double *saved = malloc((n + 1) * sizeof(double));
   int rc;
   ehl_options_default(&o);
-  o.n = n;
+  o.tuning.n = n;
   ehl_solver_create(&o, 1.0, &good);
   ehl_solve_continuation(good, 1.0, 0.0, &r);
-  o.method = EHL_DENSE;
-  o.max_newton = 1; /* a converged state needs none, a new Lambda several */
+  o.tuning.method = EHL_DENSE;
+  o.tuning.max_newton =
+      1; /* a converged state needs none, a new Lambda several */
   ehl_solver_create(&o, 1.0, &s);
   memcpy(ehl_solver_state(s), ehl_solver_state(good), (n + 1) * sizeof(double));
   rc = ehl_solve(s, 1.0, 0.0, &r);

@@ -94,12 +94,12 @@ static void against_finer(ehl_substrate sub, double Lambda, size_t n)
   int rc_r, rc_f;
   const char *names[3] = {"c", "A", "B"};
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.grid = EHL_GRID_CLUSTERED;
-  o.n = n;
-  rc_r = ehl_compute(&o, Lambda, 0.0, &r, NULL);
-  o.n = 8 * n;
-  rc_f = ehl_compute(&o, Lambda, 0.0, &f, NULL);
+  o.problem.substrate = sub;
+  o.tuning.grid = EHL_GRID_CLUSTERED;
+  o.tuning.n = n;
+  rc_r = ehl_compute(&o, Lambda, 0.0, &r);
+  o.tuning.n = 8 * n;
+  rc_f = ehl_compute(&o, Lambda, 0.0, &f);
   ok(rc_r == EHL_SUCCESS && rc_f == EHL_SUCCESS && r.error_levels == 4 &&
          f.error_levels == 4,
      "%s Lambda=%g: n = %zu and %zu solved, on %d and %d grids",
@@ -131,22 +131,22 @@ static void refinement_fails(void)
   ehl_result r, f;
   int rc;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_UNIFORM;
-  o.krylov_dim = 2;
-  o.precond_coarse = 0;
-  o.tol = 1e-10;
-  rc = ehl_compute(&o, 1e-2, 0.0, &r, NULL);
+  o.tuning.grid = EHL_GRID_UNIFORM;
+  o.tuning.krylov_dim = 2;
+  o.tuning.precond_coarse = 0;
+  o.driver.tol = 1e-10;
+  rc = ehl_compute(&o, 1e-2, 0.0, &r);
   /* at tol 1e-10 the domain's truncation (8 L: 4.7e-7 on A) alone may
    * exceed tol, which ends the refinement as surely, with its own message */
-  ok(rc == EHL_EACCURACY && r.converged && r.n < o.max_n &&
+  ok(rc == EHL_EACCURACY && r.converged && r.n < o.driver.max_n &&
          r.error_levels >= 3 &&
          (strstr(r.message, "did not converge") ||
           strstr(r.message, "whatever n")),
      "refinement failure: status %d, n = %zu < max_n, %d grids, \"%s\"", rc,
      r.n, r.error_levels, r.message);
-  o.tol = 1e-6; /* the same solver on the grids n to n/8 alone */
-  o.n = r.n;
-  rc = ehl_compute(&o, 1e-2, 0.0, &f, NULL);
+  o.driver.tol = 1e-6; /* the same solver on the grids n to n/8 alone */
+  o.tuning.n = r.n;
+  rc = ehl_compute(&o, 1e-2, 0.0, &f);
   ok(rc == EHL_SUCCESS && fabs(r.c.value - f.c.value) <= 1e-9 &&
          fabs(r.B.value - f.B.value) <= 1e-9 * fabs(f.B.value),
      "refinement failure: c and B equal those of a fixed n = %zu "

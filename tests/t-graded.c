@@ -371,10 +371,10 @@ static int compute(ehl_substrate sub, ehl_grid grid, size_t n, double Lambda,
 {
   ehl_options o;
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.grid = grid;
-  o.n = n;
-  return ehl_compute(&o, Lambda, 0.0, r, NULL);
+  o.problem.substrate = sub;
+  o.tuning.grid = grid;
+  o.tuning.n = n;
+  return ehl_compute(&o, Lambda, 0.0, r);
 }
 
 /* (a) observed order and the error bar of A at n = 1600 */
@@ -440,8 +440,8 @@ static void flat_error(void)
     int rc;
     memset(&r, 0, sizeof r);
     ehl_options_default(&o);
-    o.grid = EHL_GRID_GRADED;
-    o.n = 800;
+    o.tuning.grid = EHL_GRID_GRADED;
+    o.tuning.n = 800;
     rc = ehl_solver_create(&o, ref_Lambda[k], &s);
     if (rc == EHL_SUCCESS)
       rc = ehl_solve_continuation(s, ref_Lambda[k], 0.0, &r);
@@ -530,17 +530,16 @@ static void far_field_handover(void)
   ehl_result r, re;
   int rc;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_GRADED;
-  o.n = 400;
-  o.max_n = 3200;
-  o.grid_ref_n = 400;
+  o.tuning.grid = EHL_GRID_GRADED;
+  o.tuning.n = 400;
+  o.driver.max_n = 3200;
   rc = ehl_solver_create(&o, 1e-12, &s);
   if (rc == EHL_SUCCESS)
     rc = ehl_solve_continuation(s, 1e-12, 0.0, &r);
   if (rc == EHL_SUCCESS)
     rc = ehl_extended_options(s, ehl_tail_refine(s), &oe, &nodes);
   if (rc == EHL_SUCCESS)
-    rc = ehl_solver_create_on(&oe, 1e-12, &nodes, &e);
+    rc = ehl_solver_create_on(&oe, 1e-12, &nodes, 0, &e);
   if (rc == EHL_SUCCESS)
     rc = ehl_solver_guess_from(e, s);
   if (rc == EHL_SUCCESS)
@@ -570,14 +569,16 @@ static void near_dry_default(void)
   int rc, rf, all = 1;
   double worst = 0.0;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_GRADED; /* the command line's choice for one Lambda */
-  rc = ehl_compute(&o, 1e-12, 0.0, &r, NULL);
-  ok(rc == EHL_SUCCESS && r.residual <= o.rtol,
+  o.tuning.grid =
+      EHL_GRID_GRADED; /* the command line's choice for one Lambda */
+  rc = ehl_compute(&o, 1e-12, 0.0, &r);
+  ok(rc == EHL_SUCCESS && r.residual <= o.tuning.rtol,
      "Lambda = 1e-12, default options: tolerance met (status %d, n = %zu, "
-     "%.2f s), finest residual %.1e <= rtol %.0e%s%s", rc, r.n, r.wall_s,
-     r.residual, o.rtol, rc ? ": " : "", rc ? r.message : "");
-  o.n = 8192;
-  rf = ehl_compute(&o, 1e-12, 0.0, &f, NULL);
+     "%.2f s), finest residual %.1e <= rtol %.0e%s%s",
+     rc, r.n, r.wall_s, r.residual, o.tuning.rtol, rc ? ": " : "",
+     rc ? r.message : "");
+  o.tuning.n = 8192;
+  rf = ehl_compute(&o, 1e-12, 0.0, &f);
 #define COVERS(q)                                                            \
   do {                                                                       \
     double d = fabs(r.q.value - f.q.value), b = r.q.error + f.q.error;       \

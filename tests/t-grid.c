@@ -89,12 +89,12 @@ static void remap_exact_kind(double Lambda, int coarse_contact)
   double worst = 0.0, scale = 0.0;
   unsigned seed = 12345;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_CLUSTERED;
-  o.n = 2048;
-  o.x_min = -3;
-  o.x_max = 3;
+  o.tuning.grid = EHL_GRID_CLUSTERED;
+  o.tuning.n = 2048;
+  o.problem.x_min = -3;
+  o.problem.x_max = 3;
   if (coarse_contact) /* enough points that the product is the cheaper */
-    o.max_n = o.n = 16384;
+    o.driver.max_n = o.tuning.n = 16384;
   if (ehl_solver_create(&o, Lambda, &s) != EHL_SUCCESS) {
     ok(0, "clustered solver for the remap test");
     return;
@@ -145,9 +145,9 @@ static int compute(double Lambda, ehl_grid grid, size_t n, ehl_result *r)
 {
   ehl_options o;
   ehl_options_default(&o);
-  o.grid = grid;
-  o.n = n;
-  return ehl_compute(&o, Lambda, 0.0, r, NULL);
+  o.tuning.grid = grid;
+  o.tuning.n = n;
+  return ehl_compute(&o, Lambda, 0.0, r);
 }
 
 /* The same discrete problem on fewer unknowns: c, A, B agree with the
@@ -196,17 +196,22 @@ static double c_1e4 = NAN; /* c(1e-4) of near_dry */
 static void near_dry(void)
 {
   ehl_options o;
-  ehl_solver *s = NULL;
+  ehl_family *family = NULL;
+  ehl_solver *s;
   ehl_result r, r3;
   double hmin = INFINITY;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_CLUSTERED;
-  int rc = ehl_compute(&o, 1e-4, 0.0, &r, &s);
-  rc |= ehl_compute(&o, 1e-3, 0.0, &r3, NULL);
+  o.tuning.grid = EHL_GRID_CLUSTERED;
+  int rc = ehl_family_create(&o, &family);
+  rc = rc ? rc : ehl_family_compute(family, 1e-4, 0.0, &r);
+  s = (ehl_solver *)ehl_family_finest(family);
+  rc |= ehl_compute(&o, 1e-3, 0.0, &r3);
   ok(rc == EHL_SUCCESS && s, "Lambda=1e-4 and 1e-3, clustered, automatic "
      "grid: converge (%zu nodes of n = %zu, %.2f s)", r.nodes, r.n, r.wall_s);
-  if (!s)
+  if (!s) {
+    ehl_family_free(family);
     return;
+  }
   double *u = ehl_solver_state(s);
   ehl_film(s, u, u[s->n], s->delta, s->h);
   for (size_t i = 0; i < s->n; i++)
@@ -223,7 +228,7 @@ static void near_dry(void)
   ok(r3.c.value < r.c.value && r.c.value < 0.5 + M_LN2,
      "c(1e-3) = %.8f < c(1e-4) = %.8f < c_dry = %.8f", r3.c.value, r.c.value,
      0.5 + M_LN2);
-  ehl_solver_free(s);
+  ehl_family_free(family);
 }
 
 /* Lambda = 1e-6 on a coarse contact (the dense preconditioner): about a
@@ -231,19 +236,22 @@ static void near_dry(void)
  * lies below c_dry and above c(1e-4) (near_dry's). */
 static void coarse_contact(void)
 {
-  ehl_solver *s = NULL;
+  ehl_family *family = NULL;
+  ehl_solver *s;
   ehl_result r, r2;
   ehl_options o;
   double hmin = INFINITY;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_CLUSTERED;
-  o.n = 131072;
-  int rc = ehl_compute(&o, 1e-6, 0.0, &r, &s);
+  o.tuning.grid = EHL_GRID_CLUSTERED;
+  o.tuning.n = 131072;
+  int rc = ehl_family_create(&o, &family);
+  rc = rc ? rc : ehl_family_compute(family, 1e-6, 0.0, &r);
+  s = (ehl_solver *)ehl_family_finest(family);
   rc |= compute(1e-6, EHL_GRID_CLUSTERED, 262144, &r2);
-  ok(rc == EHL_SUCCESS && s && s->pc.dense && r.nodes < o.n / 100,
+  ok(rc == EHL_SUCCESS && s && s->pc.dense && r.nodes < o.tuning.n / 100,
      "Lambda=1e-6, n=%zu: converges on %zu nodes with the dense "
-     "preconditioner (%d Krylov in %d Newton steps, %.2f s)", o.n, r.nodes,
-     r.krylov_iterations, r.newton_iterations, r.wall_s);
+     "preconditioner (%d Krylov in %d Newton steps, %.2f s)",
+     o.tuning.n, r.nodes, r.krylov_iterations, r.newton_iterations, r.wall_s);
   ok(fabs(r.c.value - r2.c.value) <= r.c.error,
      "Lambda=1e-6: c = %.10f +- %.1e covers c = %.10f of n=262144 (%zu "
      "nodes)", r.c.value, r.c.error, r2.c.value, r2.nodes);
@@ -256,7 +264,7 @@ static void coarse_contact(void)
   ok(hmin > 0 && r.c.value > c_1e4 && r.c.value < 0.5 + M_LN2,
      "Lambda=1e-6: h > 0 (min %.2e); c(1e-4) = %.8f < c = %.8f < c_dry",
      hmin, c_1e4, r.c.value);
-  ehl_solver_free(s);
+  ehl_family_free(family);
 }
 
 static void remap_exact(double Lambda) { remap_exact_kind(Lambda, 0); }

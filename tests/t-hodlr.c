@@ -125,9 +125,9 @@ static void jacobian(double Lambda)
   double *J = NULL, *b = NULL, *v = NULL, *Jv = NULL, d = INFINITY;
   int used = 0, rc;
   ehl_options_default(&o);
-  o.grid = EHL_GRID_GRADED;
-  o.n = 1600;
-  o.max_n = 1600;
+  o.tuning.grid = EHL_GRID_GRADED;
+  o.tuning.n = 1600;
+  o.driver.max_n = 1600;
   rc = ehl_solver_create(&o, Lambda, &s);
   if (rc == EHL_SUCCESS)
     rc = ehl_solve_continuation(s, Lambda, 0.0, &r);
@@ -187,10 +187,10 @@ static void same_solution(void)
   for (int h = 0; h < 2; h++) {
     ehl_options o;
     ehl_options_default(&o);
-    o.grid = EHL_GRID_GRADED;
-    o.n = 2400;
-    o.precond_hodlr = h;
-    rc[h] = ehl_compute(&o, 1e-8, 0.0, &r[h], NULL);
+    o.tuning.grid = EHL_GRID_GRADED;
+    o.tuning.n = 2400;
+    o.tuning.precond_hodlr = h;
+    rc[h] = ehl_compute(&o, 1e-8, 0.0, &r[h]);
   }
   for (int q = 0; q < 3; q++) {
     const ehl_estimate *a = q == 0 ? &r[0].c : q == 1 ? &r[0].A : &r[0].B;

@@ -23,7 +23,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "ehl.h"
-#include "kernel.h"
+#include "ehl_kernel.h"
 #include "layer.h"
 #include "tap.h"
 

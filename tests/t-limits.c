@@ -16,8 +16,8 @@ static int run(ehl_substrate sub, double Lambda, size_t n, ehl_result *r,
   ehl_solver *s;
   int rc;
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.n = n;
+  o.problem.substrate = sub;
+  o.tuning.n = n;
   ehl_solver_create(&o, Lambda, &s);
   rc = ehl_solve_continuation(s, Lambda, 0.0, r);
   if (keep)

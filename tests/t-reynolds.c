@@ -32,11 +32,11 @@ static ehl_solver *mms_solver(size_t n)
   ehl_solver *s = NULL;
   double *src = malloc(n * sizeof(double));
   ehl_options_default(&o);
-  o.substrate = EHL_THIN;
-  o.farfield = 0; /* the Gaussian is 1e-16 at the ends */
-  o.n = n;
-  o.x_min = -6;
-  o.x_max = 6;
+  o.problem.substrate = EHL_THIN;
+  o.problem.farfield = 0; /* the Gaussian is 1e-16 at the ends */
+  o.tuning.n = n;
+  o.problem.x_min = -6;
+  o.problem.x_max = 6;
   if (ehl_solver_create(&o, LAMBDA_MMS, &s) != EHL_SUCCESS)
     return NULL;
   for (size_t i = 0; i < n; i++)
@@ -118,9 +118,9 @@ static void taylor_test(ehl_substrate sub, double Lambda, ehl_grid grid)
   size_t n = 512;
   unsigned seed = 2385;
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.n = n;
-  o.grid = grid;
+  o.problem.substrate = sub;
+  o.tuning.n = n;
+  o.tuning.grid = grid;
   ehl_solver_create(&o, Lambda, &s);
   ehl_solve_continuation(s, Lambda, 0.0, &r);
   n = ehl_solver_size(s);
@@ -179,14 +179,14 @@ static void precond_exact_kind(ehl_substrate sub, ehl_grid grid,
   unsigned seed = 77;
   int rc;
   ehl_options_default(&o);
-  o.substrate = sub;
-  o.n = n;
-  o.grid = grid;
-  o.x_min = -3;
-  o.x_max = 3;
-  o.precond_band = dense ? 8 : (int)n;
+  o.problem.substrate = sub;
+  o.tuning.n = n;
+  o.tuning.grid = grid;
+  o.problem.x_min = -3;
+  o.problem.x_max = 3;
+  o.tuning.precond_band = dense ? 8 : (int)n;
   if (dense)
-    o.max_n = n;
+    o.driver.max_n = n;
   ehl_solver_create(&o, Lambda, &s);
   rc = ehl_solve_continuation(s, Lambda, 0.0, &r);
   n = ehl_solver_size(s);

@@ -17,9 +17,9 @@ static int solve_on(size_t n, double Lambda, double x_max, ehl_result *r,
   ehl_solver *s;
   int rc;
   ehl_options_default(&o);
-  o.n = n;
-  o.x_min = -x_max;
-  o.x_max = x_max;
+  o.tuning.n = n;
+  o.problem.x_min = -x_max;
+  o.problem.x_max = x_max;
   if (ehl_solver_create(&o, Lambda, &s) != EHL_SUCCESS)
     return -100;
   rc = ehl_solve_continuation(s, Lambda, 0.0, r);
@@ -103,7 +103,7 @@ static void krylov_flat(void)
     ehl_solver *s;
     ehl_result r;
     ehl_options_default(&o);
-    o.n = sizes[k];
+    o.tuning.n = sizes[k];
     ehl_solver_create(&o, 0.3, &s);
     ehl_solve_continuation(s, 0.3, 0.0, &r);
     ehl_solve(s, 0.2, 0.0, &r); /* a warm step, as in continuation */
@@ -140,10 +140,10 @@ static void error_estimate_honest(void)
   ehl_options o;
   ehl_result coarse, fine;
   ehl_options_default(&o);
-  o.n = 2048;
-  ehl_compute(&o, 0.5, 0.0, &coarse, NULL);
-  o.n = 32768;
-  ehl_compute(&o, 0.5, 0.0, &fine, NULL);
+  o.tuning.n = 2048;
+  ehl_compute(&o, 0.5, 0.0, &coarse);
+  o.tuning.n = 32768;
+  ehl_compute(&o, 0.5, 0.0, &fine);
   double err = fabs(coarse.c.value - fine.c.value);
   ok(coarse.converged && err <= 2 * coarse.c.error + fine.c.error,
      "error bar of c at n=2048 (%.2e) covers its distance %.2e to n=32768",
@@ -164,19 +164,19 @@ static void error_paths(void)
   ehl_result r;
   int rc;
   ehl_options_default(&o);
-  o.n = 2;
+  o.tuning.n = 2;
   ok(ehl_solver_create(&o, 1.0, &s) == EHL_EINVAL && s == NULL,
      "n=2 is rejected with EHL_EINVAL");
-  o.n = 1024;
+  o.tuning.n = 1024;
   ok(ehl_solver_create(&o, NAN, &s) == EHL_EINVAL, "Lambda hint NaN: EINVAL");
-  o.rtol = -1;
+  o.tuning.rtol = -1;
   ok(ehl_solver_create(&o, 1.0, &s) == EHL_EINVAL, "rtol < 0: EINVAL");
-  o.rtol = 1e-10;
-  o.x_min = -0.5;
-  o.x_max = 3;
+  o.tuning.rtol = 1e-10;
+  o.problem.x_min = -0.5;
+  o.problem.x_max = 3;
   ok(ehl_solver_create(&o, 1.0, &s) == EHL_EINVAL,
      "domain not containing the contact: EINVAL");
-  o.x_min = o.x_max = 0;
+  o.problem.x_min = o.problem.x_max = 0;
   ok(ehl_solver_create(&o, 1.0, &s) == EHL_SUCCESS, "valid options: created");
   ok(ehl_solve(s, -1.0, 0.0, &r) == EHL_EINVAL, "solve at Lambda=-1: EINVAL");
   ok(ehl_solve(s, INFINITY, 0.0, &r) == EHL_EINVAL, "solve at Lambda=inf: EINVAL");
@@ -197,8 +197,8 @@ static void error_paths(void)
   ok(strcmp(ehl_strerror(EHL_ENOCONV), "unknown status code") != 0 &&
          strcmp(ehl_strerror(12345), "unknown status code") == 0,
      "ehl_strerror knows the codes and says so for others");
-  o.max_newton = 1;
-  o.n = 1024;
+  o.tuning.max_newton = 1;
+  o.tuning.n = 1024;
   ehl_solver_create(&o, 0.05, &s);
   rc = ehl_solve(s, 0.05, 0.0, &r);
   ok(rc == EHL_ENOCONV && !r.converged,

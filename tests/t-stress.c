@@ -223,7 +223,7 @@ static int verify_graded_film(ehl_solver *s, double Lambda, double *hd,
   const size_t n = s->n;
   const double *u = N_VGetArrayPointer(s->u), *p = u, c = ehl_state_c(s, u);
   const double eps = DBL_EPSILON;
-  const int thick = s->opt.substrate == EHL_THICK;
+  const int thick = s->opt.problem.substrate == EHL_THICK;
   size_t rows[GRADED_ROWS];
   gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
   gsl_integration_qaws_table *tab = gsl_integration_qaws_table_alloc(0, 0, 0, 0);
@@ -256,8 +256,8 @@ static int verify_graded_film(ehl_solver *s, double Lambda, double *hd,
     goto done;
   }
   for (size_t i = 0; i < n; i++) {
-    double d = 0, mag = 0, tail = s->opt.farfield ? Lambda * s->tail_shape[i]
-                                                   : 0.0;
+    double d = 0, mag = 0,
+           tail = s->opt.problem.farfield ? Lambda * s->tail_shape[i] : 0.0;
     for (size_t j = 0; j < n; j++) {
       d += s->kmat[i * n + j] * p[j];
       mag += fabs(s->kmat[i * n + j] * p[j]);
@@ -298,7 +298,7 @@ static int verify_graded_film(ehl_solver *s, double Lambda, double *hd,
       err += ve;
       mag += fabs(v);
     }
-    tail = s->opt.farfield ? Lambda * s->tail_shape[i] : 0.0;
+    tail = s->opt.problem.farfield ? Lambda * s->tail_shape[i] : 0.0;
     d = 2 / M_PI * sum + tail;
     {
       double hq = s->x2[i] - c - d, diff = fabs(hq - hd[i]);
@@ -327,7 +327,7 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
 {
   const size_t n = s->n, nu = s->nu; /* nodes; points of the FFT grid */
   const double *u = N_VGetArrayPointer(s->u), *p = u, c = ehl_state_c(s, u);
-  const int thick = s->opt.substrate == EHL_THICK;
+  const int thick = s->opt.problem.substrate == EHL_THICK;
   const double eps = DBL_EPSILON, dx = s->dx;
   const double load = thick ? M_PI / 2 : 4.0 / 3; /* eq. (L) */
   double *K = malloc(nu * sizeof *K), *dd = malloc(nu * sizeof *dd);
@@ -345,7 +345,7 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
     snprintf(why, whylen, "out of memory in the test");
     goto done;
   }
-  if (s->opt.grid == EHL_GRID_GRADED) {
+  if (s->opt.tuning.grid == EHL_GRID_GRADED) {
     rc = verify_graded_film(s, Lambda, hd, b, dxf, &pmax, why, whylen);
     if (rc)
       goto done;
@@ -403,7 +403,7 @@ static int verify_state(ehl_solver *s, double Lambda, double rtol, char *why,
     film_eps = ((double)nu + 5 * sqrt((double)nu) * log2(2.0 * nu) +
                 (n < nu ? 2 : 0)) * eps;
     for (size_t i = 0; i < n; i++) {
-      double tail = s->opt.farfield ? Lambda * s->tail_shape[i] : 0.0;
+      double tail = s->opt.problem.farfield ? Lambda * s->tail_shape[i] : 0.0;
       double d = dd[iu[i]] + tail;
       hd[i] = s->x2[i] - c - d;
       b[i] = film_eps * ksum * pmax +
@@ -451,16 +451,16 @@ film_known:
    * (weights . b): allowed on top of rtol, with 16 eps for the sums. */
   for (size_t i = 0; i + 1 < n; i++) {
     double a0 = 0, a1 = 0.5, a2 = 0.5, H3, g, hc, Q, mag, dQ;
-    if (s->opt.scheme == EHL_UPWIND1) {
+    if (s->opt.tuning.scheme == EHL_UPWIND1) {
       a1 = 1, a2 = 0;
-    } else if (s->opt.scheme == EHL_UPWIND2 && i >= 1) {
+    } else if (s->opt.tuning.scheme == EHL_UPWIND2 && i >= 1) {
       /* h extrapolated linearly from nodes i-1, i to the face's midpoint:
        * (3 h_i - h_{i-1}) / 2 on the uniform grid */
       double r = 0.5 * dxf[i] / dxf[i - 1];
       a0 = -r, a1 = 1 + r, a2 = 0;
     }
     H3 = 0.5 * (hd[i] * hd[i] * hd[i] + hd[i + 1] * hd[i + 1] * hd[i + 1]);
-    if (s->opt.scheme == EHL_MIDPOINT) { /* central, face film cubed */
+    if (s->opt.tuning.scheme == EHL_MIDPOINT) { /* central, face film cubed */
       double hm = 0.5 * (hd[i] + hd[i + 1]);
       H3 = hm * hm * hm;
     }
@@ -494,7 +494,7 @@ film_known:
   /* load (L): trapezoid plus the tails' load Lambda/6 (1/XL^2 - 1/XR^2) of
    * p ~ -+Lambda/(3 x^3) beyond the domain (doc/model.md sec. 4) */
   sum = 0.0;
-  if (s->opt.grid == EHL_GRID_GRADED && !thick && (n - 1) % 2 == 0)
+  if (s->opt.tuning.grid == EHL_GRID_GRADED && !thick && (n - 1) % 2 == 0)
     /* the thin graded grid's load is Simpson's rule on pairs of intervals,
      * exact for quadratics (solver.c) */
     for (size_t i = 0; i + 2 < n; i += 2) {
@@ -505,7 +505,7 @@ film_known:
   else
     for (size_t i = 0; i + 1 < n; i++)
       sum += 0.5 * (p[i] + p[i + 1]) * dxf[i];
-  if (s->opt.farfield)
+  if (s->opt.problem.farfield)
     sum += Lambda / 6 *
            (1 / (s->x_min * s->x_min) - 1 / (s->x_max * s->x_max));
   {
@@ -554,13 +554,14 @@ static void coverage(const ehl_options *oc, double Lambda, double T,
   }
   if (!coverage_on)
     return;
-  of.n = 4 * r->n;
-  of.max_n = of.n;
-  of.x_min = 4 * r->x_min;
-  of.x_max = 4 * r->x_max;
-  if ((of.grid == EHL_GRID_GRADED && of.substrate == EHL_THICK &&
-       of.n > EHL_GRADED_MAX_N) || of.n > ((size_t)1 << 20) ||
-      ehl_compute(&of, Lambda, T, &f, NULL) != EHL_SUCCESS) {
+  of.tuning.n = 4 * r->n;
+  of.driver.max_n = of.tuning.n;
+  of.problem.x_min = 4 * r->x_min;
+  of.problem.x_max = 4 * r->x_max;
+  if ((of.tuning.grid == EHL_GRID_GRADED && of.problem.substrate == EHL_THICK &&
+       of.tuning.n > EHL_GRADED_MAX_N) ||
+      of.tuning.n > ((size_t)1 << 20) ||
+      ehl_compute(&of, Lambda, T, &f) != EHL_SUCCESS) {
     cnt->cov_skipped++;
     return;
   }
@@ -610,29 +611,29 @@ static void random_options(group_plan *g)
 {
   ehl_options *o = &g->o;
   ehl_options_default(o);
-  o->substrate = rng_unif() < 0.5 ? EHL_THICK : EHL_THIN;
-  o->n = random_size();
-  o->rtol = rng_logunif(1e-13, 1e-6);
+  o->problem.substrate = rng_unif() < 0.5 ? EHL_THICK : EHL_THIN;
+  o->tuning.n = random_size();
+  o->tuning.rtol = rng_logunif(1e-13, 1e-6);
   if (rng_unif() < 0.2)
-    o->scheme = rng_unif() < 0.5 ? EHL_CENTRAL : EHL_UPWIND1;
+    o->tuning.scheme = rng_unif() < 0.5 ? EHL_CENTRAL : EHL_UPWIND1;
   if (rng_unif() < 0.1)
-    o->farfield = 0;
+    o->problem.farfield = 0;
   if (rng_unif() < 0.15)
-    o->precond_band = rng_int(0, 16);
+    o->tuning.precond_band = rng_int(0, 16);
   if (rng_unif() < 0.1) /* off, or hats on either grid (coarse.c) */
-    o->precond_coarse = rng_int(0, 128);
+    o->tuning.precond_coarse = rng_int(0, 128);
   if (rng_unif() < 0.1)
-    o->krylov_dim = rng_int(5, 60);
+    o->tuning.krylov_dim = rng_int(5, 60);
   if (rng_unif() < 0.1)
-    o->max_newton = rng_int(1, 20);
+    o->tuning.max_newton = rng_int(1, 20);
   g->hint = rng_logunif(1e-6, 1e6);
   {
     double u = rng_unif();
     if (u < 0.1) {
-      o->domain_factor = rng_range(2, 64);
+      o->problem.domain_factor = rng_range(2, 64);
     } else if (u < 0.15) {
-      o->x_min = -rng_range(1.1, 60);
-      o->x_max = rng_range(1.1, 60);
+      o->problem.x_min = -rng_range(1.1, 60);
+      o->problem.x_max = rng_range(1.1, 60);
     }
   }
   g->ops = rng_int(1, 6);
@@ -640,29 +641,29 @@ static void random_options(group_plan *g)
    * converge ends after at most this many convolutions.  At n = 8192 with a
    * 40-vector Krylov basis one costs up to 1.6 ms here (measured, Gram-
    * Schmidt dominating), so 1e4 of them stay well inside EHL_STRESS_HANG */
-  o->max_convolutions = (long)rng_logunif(1e3, 1e4);
+  o->tuning.max_convolutions = (long)rng_logunif(1e3, 1e4);
   /* the graded grid: n intervals, n + 1 nodes; thick at most 1024 (its
    * dense LU), a third of them near dry */
   if (rng_unif() < 0.25) {
-    o->grid = EHL_GRID_GRADED;
-    if (o->substrate == EHL_THICK && o->n > 1024)
-      o->n = 1024;
+    o->tuning.grid = EHL_GRID_GRADED;
+    if (o->problem.substrate == EHL_THICK && o->tuning.n > 1024)
+      o->tuning.n = 1024;
     if (rng_unif() < 0.33)
       g->hint = rng_logunif(1e-12, 1e-4);
     return;
   }
   /* n is then the intervals of the FFT grid; the nodes are fewer */
   if (rng_unif() < 0.3) {
-    o->grid = EHL_GRID_CLUSTERED;
+    o->tuning.grid = EHL_GRID_CLUSTERED;
     /* half of them plan for no finer grid: below Lambda = 1/2 (thick)
      * that gives the coarse contact and the dense preconditioner, and half
      * of those thick groups are put near dry, where it matters */
     if (rng_unif() < 0.5) {
-      o->max_n = o->n;
-      if (o->substrate == EHL_THICK && rng_unif() < 0.5) {
+      o->driver.max_n = o->tuning.n;
+      if (o->problem.substrate == EHL_THICK && rng_unif() < 0.5) {
         g->hint = rng_logunif(1e-6, 1e-3);
-        o->n = (size_t)1 << rng_int(11, 13);
-        o->max_n = o->n;
+        o->tuning.n = (size_t)1 << rng_int(11, 13);
+        o->driver.max_n = o->tuning.n;
       }
     }
   }
@@ -676,13 +677,16 @@ static void describe(char *buf, size_t len, long group, int k, int op,
            "scheme=%d farfield=%d band=%d coarse=%d krylov=%d max_newton=%d "
            "domain_factor=%.17g x=[%.17g, %.17g] tol=%.3g max_n=%zu "
            "max_convolutions=%ld",
-           group, k, op_name[op], o->substrate == EHL_THICK ? "thick" : "thin",
-           o->grid == EHL_GRID_CLUSTERED ? "clustered"
-           : o->grid == EHL_GRID_GRADED  ? "graded"
-                                         : "uniform", o->n,
-           Lambda, T, o->rtol, (int)o->scheme, o->farfield, o->precond_band,
-           o->precond_coarse, o->krylov_dim, o->max_newton, o->domain_factor, o->x_min, o->x_max,
-           o->tol, o->max_n, o->max_convolutions);
+           group, k, op_name[op],
+           o->problem.substrate == EHL_THICK ? "thick" : "thin",
+           o->tuning.grid == EHL_GRID_CLUSTERED ? "clustered"
+           : o->tuning.grid == EHL_GRID_GRADED  ? "graded"
+                                                : "uniform",
+           o->tuning.n, Lambda, T, o->tuning.rtol, (int)o->tuning.scheme,
+           o->problem.farfield, o->tuning.precond_band,
+           o->tuning.precond_coarse, o->tuning.krylov_dim, o->tuning.max_newton,
+           o->problem.domain_factor, o->problem.x_min, o->problem.x_max,
+           o->driver.tol, o->driver.max_n, o->tuning.max_convolutions);
 }
 
 /* Tally one finished case; returns 1 if it was verified or cleanly failed. */
@@ -792,10 +796,12 @@ static void run_group(long group, group_plan *g)
   ehl_result r;
   double *saved = NULL, good_Lambda = 0, Lambda = g->hint, T, t0, wall;
   double wall_compute = -1;
-  int rc, have_good = 0, thick = g->o.substrate == EHL_THICK;
+  int rc, have_good = 0, thick = g->o.problem.substrate == EHL_THICK;
   size_t n;
 
-  cur_grid = g->o.grid == EHL_GRID_GRADED ? 3 : g->o.grid == EHL_GRID_CLUSTERED;
+  cur_grid = g->o.tuning.grid == EHL_GRID_GRADED
+                 ? 3
+                 : g->o.tuning.grid == EHL_GRID_CLUSTERED;
   describe(cnt->current_case, sizeof cnt->current_case, group, 0, OP_CONTINUATION, &g->o,
            g->hint, 0.0);
   rc = ehl_solver_create(&g->o, g->hint, &s);
@@ -812,9 +818,9 @@ static void run_group(long group, group_plan *g)
   saved = malloc((n + 1) * sizeof *saved);
   for (int k = 0; k < g->ops; k++) {
     int op;
-    double u = rng_unif(), rtol = g->o.rtol;
+    double u = rng_unif(), rtol = g->o.tuning.rtol;
     ehl_solver *state = s;
-    ehl_solver *finest = NULL;
+    ehl_family *family = NULL;
     /* the first operation: a continuation to the hint */
     if (k == 0)
       op = OP_CONTINUATION, Lambda = g->hint;
@@ -844,15 +850,17 @@ static void run_group(long group, group_plan *g)
     } else {
       ehl_options oc = g->o;
       if (rng_unif() < 0.5) {
-        oc.n = 0; /* automatic refinement to tol, within max_n */
-        oc.tol = rng_logunif(1e-9, 1e-2);
-        oc.max_n = (size_t)1 << rng_int(8, 13);
+        oc.tuning.n = 0; /* automatic refinement to tol, within max_n */
+        oc.driver.tol = rng_logunif(1e-9, 1e-2);
+        oc.driver.max_n = (size_t)1 << rng_int(8, 13);
       }
       describe(cnt->current_case, sizeof cnt->current_case, group, k, op, &oc, Lambda,
                T);
-      rc = ehl_compute(&oc, Lambda, T, &r, &finest);
-      state = finest;
-      rtol = oc.rtol;
+      rc = ehl_family_create(&oc, &family);
+      if (rc == EHL_SUCCESS)
+        rc = ehl_family_compute(family, Lambda, T, &r);
+      state = (ehl_solver *)ehl_family_finest(family);
+      rtol = oc.tuning.rtol;
       if (rc == EHL_SUCCESS) {
         wall_compute = now_s() - t0; /* the reference's time is not its */
         alarm((unsigned)(16 * hang_limit)); /* the reference: 4n */
@@ -863,11 +871,11 @@ static void run_group(long group, group_plan *g)
     alarm(0);
     /* an ehl_compute result's numbers are extrapolated; its finest grid's
      * state is what gets verified */
-    tally(op, rc, &r, rc == EHL_SUCCESS || (rc == EHL_EACCURACY && r.converged)
-                         ? state
-                         : NULL,
-          Lambda, rtol, g->o.max_convolutions, thick ? 0 : 1, wall);
-    ehl_solver_free(finest);
+    tally(op, rc, &r,
+          rc == EHL_SUCCESS || (rc == EHL_EACCURACY && r.converged) ? state
+                                                                    : NULL,
+          Lambda, rtol, g->o.tuning.max_convolutions, thick ? 0 : 1, wall);
+    ehl_family_free(family);
     if (op == OP_COMPUTE) {
       continue; /* s untouched */
     }
@@ -897,8 +905,8 @@ static void run_group(long group, group_plan *g)
     alarm(0);
     cnt->recoveries++;
     if (rc != EHL_SUCCESS ||
-        !tally(OP_RECOVER, rc, &r, s, Lambda, g->o.rtol,
-               g->o.max_convolutions, thick ? 0 : 1, wall)) {
+        !tally(OP_RECOVER, rc, &r, s, Lambda, g->o.tuning.rtol,
+               g->o.tuning.max_convolutions, thick ? 0 : 1, wall)) {
       char why[300];
       snprintf(why, sizeof why, "status %d: %s", rc, r.message);
       report("no recovery after a failure", why);

@@ -31,7 +31,7 @@ static void near_dry_state(void)
   ehl_solver *s;
   ehl_result r, r3;
   ehl_options_default(&o);
-  o.n = 65536;
+  o.tuning.n = 65536;
   ehl_solver_create(&o, 1e-4, &s);
   int rc = ehl_solve_continuation(s, 1e-3, 0.0, &r3);
   ok(rc == EHL_SUCCESS, "Lambda=1e-3 on n=65536 from a cold start");
@@ -84,11 +84,11 @@ static void layer_exponents(void)
   double L[3] = {1e-4, 1e-3, 1e-2}, h0[3], hmin[3], A[3], off[3], inl[3];
   ehl_options o;
   ehl_options_default(&o);
-  o.tol = 1e-5;
+  o.driver.tol = 1e-5;
   for (int k = 0; k < 3; k++) {
     ehl_result r;
-    o.n = k == 0 ? 65536 : 32768;
-    int rc = ehl_compute(&o, L[k], 0.0, &r, NULL);
+    o.tuning.n = k == 0 ? 65536 : 32768;
+    int rc = ehl_compute(&o, L[k], 0.0, &r);
     ok(rc == EHL_SUCCESS, "Lambda=%g solved with error bars (n=%zu)", L[k], r.n);
     h0[k] = r.h0.value;
     hmin[k] = r.h_min.value;

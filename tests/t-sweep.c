@@ -14,11 +14,11 @@
 static void options(ehl_options *o, ehl_substrate sub)
 {
   ehl_options_default(o);
-  o->substrate = sub;
-  o->n = N;
-  o->rtol = RTOL;
-  o->x_min = -8; /* resolves Lambda = 1e-2 .. 10 with n = 1024 */
-  o->x_max = 8;
+  o->problem.substrate = sub;
+  o->tuning.n = N;
+  o->tuning.rtol = RTOL;
+  o->problem.x_min = -8; /* resolves Lambda = 1e-2 .. 10 with n = 1024 */
+  o->problem.x_max = 8;
 }
 
 /* Every point passes the same residual test on the same grid and domain:
@@ -68,7 +68,7 @@ static void failing_points(void)
   double Lambda[4] = {0.5, 1.0, 2.0, 4.0};
   int rc, all = 1;
   options(&o, EHL_THICK);
-  o.max_newton = 1;
+  o.tuning.max_newton = 1;
   rc = ehl_sweep(&o, Lambda, 4, 0.0, 2, r);
   for (int i = 0; i < 4; i++)
     all &= !r[i].converged && r[i].message[0] && r[i].Lambda == Lambda[i];
@@ -89,7 +89,7 @@ static void bad_arguments(void)
   bad[0] = ehl_sweep(&o, Lambda, 2, 0.0, 1, r);
   bad[1] = ehl_sweep(&o, good, 2, 0.0, 0, r);
   bad[2] = ehl_sweep(&o, good, 0, 0.0, 1, r);
-  o.n = 0;
+  o.tuning.n = 0;
   bad[3] = ehl_sweep(&o, good, 2, 0.0, 1, r);
   ok(bad[0] == EHL_EINVAL && bad[1] == EHL_EINVAL && bad[2] == EHL_EINVAL &&
          bad[3] == EHL_EINVAL && memcmp(r, before, sizeof r) == 0,

@@ -75,10 +75,10 @@ static int solve_fixed(double Lambda, size_t n, double X, double T,
   ehl_solver *s = NULL;
   int rc;
   ehl_options_default(&o);
-  o.substrate = EHL_THIN;
-  o.n = n;
-  o.x_min = -X;
-  o.x_max = X;
+  o.problem.substrate = EHL_THIN;
+  o.tuning.n = n;
+  o.problem.x_min = -X;
+  o.problem.x_max = X;
   rc = ehl_solver_create(&o, Lambda, &s);
   if (rc == EHL_SUCCESS)
     rc = ehl_solve_continuation(s, Lambda, T, r);
@@ -93,13 +93,13 @@ static int compute(double Lambda, double T, ehl_result *r)
 {
   ehl_options o;
   ehl_options_default(&o);
-  o.substrate = EHL_THIN;
+  o.problem.substrate = EHL_THIN;
   /* the default domain of the uniform grid (32 L) truncates Omega by
    * ~1e-3 at Lambda = 1e5 (its error budget's domain part, and the graded
    * grid's 128 L): more than the deviations below resolve */
   if (Lambda >= 100)
-    o.domain_factor = 128;
-  return ehl_compute(&o, Lambda, T, r, NULL);
+    o.problem.domain_factor = 128;
+  return ehl_compute(&o, Lambda, T, r);
 }
 
 static double local_slope(double y1, double y2, double L1, double L2)
@@ -338,15 +338,21 @@ static void balances(void)
   for (int l = 0; l < 3; l++) {
     ehl_options o;
     ehl_solver *s = NULL;
+    ehl_family *family = NULL;
     ehl_result r, rT;
     double T = -0.1, Tback, mag_sum = 0, Qmax = 0, prev = 0;
     int rc;
     ehl_options_default(&o);
-    o.substrate = EHL_THIN;
-    rc = ehl_compute(&o, L[l], 0.0, &r, &s);
+    o.problem.substrate = EHL_THIN;
+    rc = ehl_family_create(&o, &family);
+    if (rc == EHL_SUCCESS)
+      rc = ehl_family_compute(family, L[l], 0.0, &r);
+    s = (ehl_solver *)ehl_family_finest(family);
     ok(rc == EHL_SUCCESS && s, "thin Lambda=%g: ehl_compute n=%zu", L[l], r.n);
-    if (!s)
+    if (!s) {
+      ehl_family_free(family);
       continue;
+    }
     /* the residual test bounds each cell's flux imbalance by rtol times
      * its flux terms, so the first integral h^3 p' - Lambda h = const
      * holds to rtol times their sum over the cells */
@@ -363,12 +369,14 @@ static void balances(void)
         Qmax = fmax(Qmax, fabs(pois - cou));
       }
     }
-    ok(r.load_error <= o.rtol,
+    ok(r.load_error <= o.tuning.rtol,
        "thin Lambda=%g: load |Int p - 4/3| / (4/3) = %.2e <= rtol %.0e "
-       "(the load row is in the residual test)", L[l], r.load_error, o.rtol);
-    ok(r.flux_error <= o.rtol * mag_sum / Qmax,
+       "(the load row is in the residual test)",
+       L[l], r.load_error, o.tuning.rtol);
+    ok(r.flux_error <= o.tuning.rtol * mag_sum / Qmax,
        "thin Lambda=%g: first integral, flux spread %.2e <= rtol sum|flux "
-       "terms| / |Q| = %.2e", L[l], r.flux_error, o.rtol * mag_sum / Qmax);
+       "terms| / |Q| = %.2e",
+       L[l], r.flux_error, o.tuning.rtol * mag_sum / Qmax);
     /* A = -2E: Int h p' = -Int p h' and h' = 2x + p' (eq. W) */
     is_abs(r.A.value, -2 * r.E.value,
            r.A.error + 2 * r.E.error + 16 * DBL_EPSILON * fabs(r.A.value),
@@ -381,12 +389,12 @@ static void balances(void)
     is_abs(Tback, T, 64 * DBL_EPSILON * (fabs(r.A.value) + fabs(r.B.value)),
            "thin Lambda=%g: T = (3/16)(A - (Lambda - 2 Omega)/(3 Lambda) B) "
            "from Omega(T = %g) (64 eps (|A| + |B|), cancellation)", L[l], T);
-    rc = ehl_compute(&o, L[l], T, &rT, NULL);
+    rc = ehl_compute(&o, L[l], T, &rT);
     is_abs(rT.Omega.value, r.Omega.value,
            r.Omega.error + rT.Omega.error,
            "thin Lambda=%g: Omega from a solve at T = %g equals the T = 0 "
            "solve post-processed (the torque does not enter eq. R)", L[l], T);
-    ehl_solver_free(s);
+    ehl_family_free(family);
   }
 }
 

@@ -62,8 +62,8 @@ static void run_job(const job_spec *j, job_out *out)
   ehl_solver *s = NULL;
   memset(out, 0, sizeof *out);
   ehl_options_default(&o);
-  o.substrate = j->substrate;
-  o.n = j->n;
+  o.problem.substrate = j->substrate;
+  o.tuning.n = j->n;
   out->create_status = ehl_solver_create(&o, j->Lambda[0], &s);
   if (out->create_status != EHL_SUCCESS)
     return;
@@ -78,9 +78,9 @@ static void run_job(const job_spec *j, job_out *out)
                        out->profile + 2 * out->n, out->profile + 3 * out->n);
   ehl_solver_free(s);
   /* ehl_compute on a small grid: three solvers made and freed inside */
-  o.n = j->n / 2;
+  o.tuning.n = j->n / 2;
   out->status[STEPS] = ehl_compute(&o, j->Lambda[STEPS - 1], j->T,
-                                   &out->res[STEPS], NULL);
+                                   &out->res[STEPS]);
 }
 
 static void free_out(job_out *out)

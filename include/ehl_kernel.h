@@ -1,4 +1,6 @@
-/* kernel.h -- the log-kernel deflection of the thick substrate (eq. E).
+/* ehl_kernel.h -- the log-kernel deflection of the thick substrate (eq. E
+ * of doc/model.md): its exact influence coefficients and their fast
+ * products, public for benchmarks and for other solvers.
  *
  * For a piecewise-linear pressure with nodal values p_j on a uniform grid
  * x_j = x_0 + j dx, j = 0..n-1, the deflection at node i is exactly
@@ -58,5 +60,13 @@ void ehl_conv_free(ehl_conv *c);
  * overlap. */
 void ehl_conv_direct(size_t n, const double *K, const double *p,
                      double *delta);
+
+/* The exact influence coefficients of piecewise-linear hats on the
+ * nodes x[0] < ... < x[n-1] (any spacing): kmat (n x n, row-major) gets
+ * K(m, j) = (2/pi) Int ln|x_m - s| hat_j(s) ds, the half-space deflection
+ * at node m of a unit pressure at node j (doc/model.md, eq. E), in closed
+ * form (lib/graded.c).  O(n^2), on the cores online.  Returns 0 or
+ * EHL_ENOMEM. */
+int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat);
 
 #endif /* EHL_KERNEL_H */
