@@ -152,8 +152,12 @@ AS_IF([test "x$ehl_cv_sundials_double" != xyes],
 # SUNDIALS 7 keeps SUNContext and the other shared pieces in
 # libsundials_core, which every other SUNDIALS library needs: look for it
 # first.  SUNDIALS 6 has no libsundials_core (it copies those pieces into
-# every library), so "no" is fine here.
-AC_SEARCH_LIBS([SUNContext_Create], [sundials_core], [], [], [$LIBM])
+# every library), so "no" is fine there; with 7 the solver calls
+# SUNContext_Create itself, so the library must be named.
+AC_SEARCH_LIBS([SUNContext_Create], [sundials_core], [],
+  [AS_IF([test "$ehl_sundials_major" -ge 7],
+     [AC_MSG_ERROR([SUNDIALS $ehl_sundials_major needs libsundials_core, not found])])],
+  [$LIBM])
 # Each AC_SEARCH_LIBS prepends its library to LIBS.  SUNDIALS 6 also copies
 # the serial vector and the SPGMR/SPFGMR solvers into libsundials_kinsol, so
 # search the small libraries first: each is then named explicitly.
