@@ -5,6 +5,7 @@
  * Lambda; the model's dry_pressure, dry_film and rigid_h0), and a state
  * interpolated from another grid's solution. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -52,32 +53,79 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
  *
  *     sum_j K(i, j) p_j + c = x_i^2 - h_i - Lambda tail_i,  sum_j w_j p_j = load - tail load,
  *
- * (eqs. E and L) by one LU (the dense preconditioner's storage: its next
- * setup overwrites it).  The flux rows are then the only ones off. */
-static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
+ * (eqs. E and L) for i in the thin film, the other p kept.  The flux rows
+ * are then the only ones off. */
+
+/* the target film: the source's nodal films, linear in x between them;
+ * 0 if one is not positive (no film to aim at) */
+static int target_film(ehl_solver *s, const ehl_solver *src, double *film)
 {
-  size_t n = s->n, N = n + 1;
-  double *a, *h = s->h, *rhs = s->dtmp, *film = s->dh;
-  double worst = INFINITY;
-  lapack_int *ipiv = s->pc.ipiv;
-  ehl_film(s, u, u[n], s->delta, s->h);
-  for (size_t i = 0; i < n; i++)
-    worst = fmin(worst, h[i]);
-  if (worst > 0 || src->n < 2)
-    return;
-  /* the target film: the source's nodal films, linear in x between them */
   ehl_film((ehl_solver *)src, N_VGetArrayPointer(src->u),
            N_VGetArrayPointer(src->u)[src->n], src->delta, src->h);
-  for (size_t i = 0, k = 0; i < n; i++) {
+  for (size_t i = 0, k = 0; i < s->n; i++) {
     double x = s->x[i], t;
     while (k + 2 < src->n && src->x[k + 1] < x)
       k++;
     t = (x - src->x[k]) / (src->x[k + 1] - src->x[k]);
     t = fmin(fmax(t, 0.0), 1.0);
-    film[i] = rhs[i] = (1 - t) * src->h[k] + t * src->h[k + 1];
-    if (!(rhs[i] > 0))
-      return; /* no positive film to aim at: keep the interpolant */
+    film[i] = (1 - t) * src->h[k] + t * src->h[k + 1];
+    if (!(film[i] > 0))
+      return 0;
   }
+  return 1;
+}
+
+/* The system on the thin-film nodes T alone (the rows of the others were
+ * identities): [K_TT 1; w_T 0] [p_T; c - c_ref] = [b_T - K_TN p_N;
+ * load' - w_N p_N], row major in a (m + 1)^2, solved as its transpose
+ * (dense.c).  T is 69% of the nodes at Lambda = 1e-12, so the LU costs a
+ * third of the whole bordered one (n = 3201: 0.60 s, 0.16 s). */
+static int thin_system(ehl_solver *s, const size_t *T, size_t m,
+                       const double *film, const double *u, double *a,
+                       double *b)
+{
+  size_t n = s->n, M = m + 1;
+  double XL = -s->x_min, XR = s->x_max, tail = 0.0, g;
+  if (s->opt.farfield)
+    tail = s->Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
+  g = s->load - tail;
+  for (size_t j = 0; j < n; j++)
+    g -= s->wload[j] * u[j]; /* T's share added back below */
+  for (size_t r = 0; r < m; r++) {
+    size_t i = T[r];
+    const double *K = s->kmat + i * n;
+    double sum = 0.0;
+    for (size_t j = 0; j < n; j++)
+      sum += K[j] * u[j];
+    for (size_t q = 0; q < m; q++) {
+      a[r * M + q] = K[T[q]];
+      sum -= K[T[q]] * u[T[q]]; /* K_TN u_N: the kept pressures */
+    }
+    a[r * M + m] = 1.0;
+    a[m * M + r] = s->wload[i];
+    g += s->wload[i] * u[i];
+    b[r] = s->x2[i] - s->c_ref - film[i] - sum -
+           (s->opt.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
+  }
+  a[m * M + m] = 0.0;
+  b[m] = g;
+  return LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)M, (lapack_int)M,
+                             a, (lapack_int)M, s->pc.ipiv) != 0 ||
+         LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)M, 1, a,
+                             (lapack_int)M, s->pc.ipiv, b,
+                             (lapack_int)M) != 0;
+}
+
+static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
+{
+  size_t n = s->n, m = 0, *T;
+  double *a, *b, *h = s->h, *film = s->dh;
+  double worst = INFINITY;
+  ehl_film(s, u, u[n], s->delta, s->h);
+  for (size_t i = 0; i < n; i++)
+    worst = fmin(worst, h[i]);
+  if (worst > 0 || src->n < 2 || !target_film(s, src, film))
+    return; /* else no positive film to aim at: keep the interpolant */
   if (!s->kernel) {
     /* (W) is local: the pressure that gives the aimed film, node by node
      * (c stays; the load row is Newton's to correct) */
@@ -86,46 +134,29 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
         u[i] = film[i] - s->x2[i] + ehl_state_c(s, u);
     return;
   }
-  /* row-major bordered matrix, solved as its transpose (dense.c), in the
-   * dense preconditioner's storage (allocated here if no LU has been) */
-  if (!s->pc.a && !(s->pc.a = ehl_big_alloc(N * N * sizeof(double))))
-    return;
-  a = s->pc.a;
-  for (size_t i = 0; i < n; i++) {
-    memcpy(a + i * N, s->kmat + i * n, n * sizeof(double));
-    a[i * N + n] = 1.0;
-    rhs[i] = s->x2[i] - s->c_ref - rhs[i] - /* unknowns p and c - c_ref */
-             (s->opt.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
-  }
-  for (size_t j = 0; j < n; j++)
-    a[n * N + j] = s->wload[j];
-  a[n * N + n] = 0.0;
   /* Only the thin film is aimed at: elsewhere (and at the ends) p keeps
    * the interpolant.  The deflection of the wide hats away from the
    * contact is nearly a constant over it, which c would absorb: aimed at
    * everywhere, the system is nearly singular. */
-  for (size_t i = 0; i < n; i++)
-    if (i == 0 || i == n - 1 || !(film[i] < THIN_FILM)) {
-      memset(a + i * N, 0, N * sizeof(double));
-      a[i * N + i] = 1.0;
-      rhs[i] = u[i];
-    }
-  {
-    double XL = -s->x_min, XR = s->x_max, tail = 0.0;
-    if (s->opt.farfield)
-      tail = s->Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
-    u[n] = s->load - tail; /* rhs[n]: dtmp has n entries, u has n + 1 */
-  }
-  N_VScale(1.0, s->u, s->usave); /* u is s->u: keep the interpolant */
-  memcpy(u, rhs, n * sizeof(double));
-  s->pc.factored = 0;
-  if (LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)N, (lapack_int)N, a,
-                          (lapack_int)N, ipiv) != 0 ||
-      LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)N, 1, a,
-                          (lapack_int)N, ipiv, u, (lapack_int)N) != 0) {
-    /* singular: back to the interpolant (Newton copes or refuses) */
-    N_VScale(1.0, s->usave, s->u);
-  }
+  if (!(T = malloc(n * sizeof *T)))
+    return;
+  for (size_t i = 1; i + 1 < n; i++)
+    if (film[i] < THIN_FILM)
+      T[m++] = i;
+  /* the dense preconditioner's storage if it has some (its next setup
+   * overwrites it), else a buffer of this solve's */
+  a = s->pc.a ? s->pc.a : ehl_big_alloc((m + 1) * (m + 1) * sizeof *a);
+  b = malloc((m + 1) * sizeof *b);
+  s->pc.factored = s->pc.a ? 0 : s->pc.factored;
+  if (a && b && thin_system(s, T, m, film, u, a, b) == 0) {
+    for (size_t r = 0; r < m; r++)
+      u[T[r]] = b[r];
+    u[n] = b[m];
+  } /* singular: the interpolant stays (Newton copes or refuses) */
+  if (a != s->pc.a)
+    free(a);
+  free(b);
+  free(T);
 }
 
 int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src)
