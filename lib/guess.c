@@ -4,14 +4,17 @@
  * rigid-cylinder pressure with the small-deformation indentation at large
  * Lambda; the model's dry_pressure, dry_film and rigid_h0), and a state
  * interpolated from another grid's solution. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_cblas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 #include <lapacke.h>
 
+#include "hodlr.h"
 #include "solver_impl.h"
 
 /* Below this Lambda the Hertz guess is used, above it the rigid one. */
@@ -75,11 +78,94 @@ static int target_film(ehl_solver *s, const ehl_solver *src, double *film)
   return 1;
 }
 
+/* From this many thin-film nodes the system is factored by HODLR
+ * (hodlr.c: the log kernel's blocks off the diagonal have low rank) and
+ * refined against the kernel rows themselves, instead of dgetrf: n =
+ * 3201 at Lambda = 1e-12, 2211 nodes, 0.28 s -> 0.05 s. */
+#define THIN_HODLR_FROM ((size_t)1000)
+#define THIN_HODLR_TOL 1e-10
+#define MAX_REFINE 10
+
+/* d = [A 1; w 0]^{-1} r by the Schur complement: z = A^{-1} 1 and wz =
+ * w . z given (A by its HODLR factors h, w the last row of a) */
+static int bordered_solve(const ehl_hodlr *h, const double *a, size_t m,
+                          const double *z, double wz, double *d)
+{
+  double wy = 0.0, dc;
+  if (ehl_hodlr_solve(h, d) != 0)
+    return -1;
+  for (size_t q = 0; q < m; q++)
+    wy += a[m * (m + 1) + q] * d[q];
+  dc = (wy - d[m]) / wz;
+  for (size_t q = 0; q < m; q++)
+    d[q] -= dc * z[q];
+  d[m] = dc;
+  return 0;
+}
+
+/* r = b - [A 1; w 0] x; returns max |r| */
+static double bordered_residual(const double *a, size_t m, const double *b,
+                                const double *x, double *r)
+{
+  size_t M = m + 1;
+  double big = 0.0;
+  memcpy(r, b, M * sizeof *r);
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)M, (int)M, -1.0, a, (int)M,
+              x, 1, 1.0, r, 1);
+  for (size_t q = 0; q < M; q++)
+    big = fmax(big, fabs(r[q]));
+  return big;
+}
+
+/* b <- the solution, by HODLR and iterative refinement until the
+ * residual stops falling (a factor 2 a step) or is at round-off (eps of
+ * b); 0 on success */
+static int thin_solve_hodlr(const double *a, size_t m, double *b)
+{
+  size_t M = m + 1;
+  ehl_hodlr *h = ehl_hodlr_factor(m, a, M, THIN_HODLR_TOL);
+  double *z = malloc(3 * M * sizeof *z), *x = z + M, *r = x + M;
+  double wz = 0.0, last = INFINITY, bmax = 0.0, res;
+  int rc = -1;
+  if (!h || !z)
+    goto done;
+  for (size_t q = 0; q < m; q++)
+    z[q] = 1.0;
+  if (ehl_hodlr_solve(h, z) != 0)
+    goto done;
+  for (size_t q = 0; q < m; q++)
+    wz += a[m * M + q] * z[q];
+  if (!(wz != 0) || !isfinite(wz))
+    goto done;
+  for (size_t q = 0; q < M; q++)
+    bmax = fmax(bmax, fabs(b[q]));
+  memset(x, 0, M * sizeof *x);
+  memcpy(r, b, M * sizeof *r);
+  for (int it = 0; it < MAX_REFINE; it++) {
+    if (bordered_solve(h, a, m, z, wz, r) != 0)
+      goto done;
+    for (size_t q = 0; q < M; q++)
+      x[q] += r[q];
+    res = bordered_residual(a, m, b, x, r);
+    if (!isfinite(res))
+      goto done;
+    if (res <= 4 * DBL_EPSILON * bmax || res > 0.5 * last)
+      break;
+    last = res;
+  }
+  memcpy(b, x, M * sizeof *b);
+  rc = 0;
+done:
+  ehl_hodlr_free(h);
+  free(z);
+  return rc;
+}
+
 /* The system on the thin-film nodes T alone (the rows of the others were
  * identities): [K_TT 1; w_T 0] [p_T; c - c_ref] = [b_T - K_TN p_N;
- * load' - w_N p_N], row major in a (m + 1)^2, solved as its transpose
- * (dense.c).  T is 69% of the nodes at Lambda = 1e-12, so the LU costs a
- * third of the whole bordered one (n = 3201: 0.60 s, 0.16 s). */
+ * load' - w_N p_N], row major in a (m + 1)^2 (by LU: solved as its
+ * transpose, dense.c).  T is 69% of the nodes at Lambda = 1e-12, so the
+ * LU costs a third of the whole bordered one. */
 static int thin_system(ehl_solver *s, const size_t *T, size_t m,
                        const double *film, const double *u, double *a,
                        double *b)
@@ -109,6 +195,8 @@ static int thin_system(ehl_solver *s, const size_t *T, size_t m,
   }
   a[m * M + m] = 0.0;
   b[m] = g;
+  if (m >= THIN_HODLR_FROM && thin_solve_hodlr(a, m, b) == 0)
+    return 0;
   return LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)M, (lapack_int)M,
                              a, (lapack_int)M, s->pc.ipiv) != 0 ||
          LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)M, 1, a,
