@@ -88,27 +88,32 @@ static int cold_start_from_coarse(ehl_solver *s, double Lambda, double T,
   return rc;
 }
 
-/* The secant step t, shortened to s so that no film thins faster than
- * geometrically: the film is affine in the state, so u1 + s (u1 - u0) has
- * h1 + s (h1 - h0), and s <= (rho^t - 1) / (1 - 1/rho), rho = h1 / h0 < 1,
- * keeps node i at h1 rho^t or above (s -> t as rho -> 1).  Near dry
- * h ~ Lambda^(3/5): a step of 4 in Lambda took h0 = 2.3 h1 to h1 - 1.3 h1
- * < 0 by the plain secant, and every such step was tried twice (n = 201,
- * 0.1 to 1e-12: 18 of 37 solves failed at once with h <= 0). */
+/* The secant step t, where it would take a film to zero or below,
+ * shortened to s so that no film thins faster than geometrically: the
+ * film is affine in the state, so u1 + s (u1 - u0) has h1 + s (h1 - h0),
+ * and s <= (rho^t - 1) / (1 - 1/rho), rho = h1 / h0 < 1, keeps node i at
+ * h1 rho^t or above (s -> t as rho -> 1).  Near dry h ~ Lambda^(3/5): a
+ * step of 4 in Lambda took h0 = 2.3 h1 to h1 - 1.3 h1 < 0 by the plain
+ * secant, and every such step was tried twice (n = 201, 0.1 to 1e-12: 18
+ * of 37 solves failed at once with h <= 0).  Where the secant keeps the
+ * film positive it stands (shortened everywhere, a uniform continuation
+ * with GMRES(2) at Lambda = 0.01 crawled and failed on n = 1024). */
 static double film_step(ehl_solver *s, N_Vector u1, N_Vector u0, double t)
 {
   const double *a = N_VGetArrayPointer(u1), *b = N_VGetArrayPointer(u0);
   double *h1 = s->dh, *h0 = s->h, step = t;
   size_t n = s->n;
+  int thins = 0;
   ehl_film(s, a, a[n], s->delta, s->h);
   memcpy(h1, s->h, n * sizeof *h1);
   ehl_film(s, b, b[n], s->dtmp, h0);
   for (size_t i = 0; i < n; i++)
     if (h1[i] > 0 && h0[i] > h1[i]) {
       double rho = h1[i] / h0[i];
+      thins |= !(h1[i] + t * (h1[i] - h0[i]) > 0);
       step = fmin(step, (pow(rho, t) - 1) / (1 - 1 / rho));
     }
-  return step;
+  return thins ? step : t;
 }
 
 /* u = u1 + (u1 - u0) * t: the secant predictor in log Lambda. */
