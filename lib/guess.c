@@ -4,13 +4,17 @@
  * rigid-cylinder pressure with the small-deformation indentation at large
  * Lambda; the model's dry_pressure, dry_film and rigid_h0), and a state
  * interpolated from another grid's solution. */
+#include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_cblas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 #include <lapacke.h>
 
+#include "hodlr.h"
 #include "solver_impl.h"
 
 /* Below this Lambda the Hertz guess is used, above it the rigid one. */
@@ -52,32 +56,164 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
  *
  *     sum_j K(i, j) p_j + c = x_i^2 - h_i - Lambda tail_i,  sum_j w_j p_j = load - tail load,
  *
- * (eqs. E and L) by one LU (the dense preconditioner's storage: its next
- * setup overwrites it).  The flux rows are then the only ones off. */
-static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
+ * (eqs. E and L) for i in the thin film, the other p kept.  The flux rows
+ * are then the only ones off. */
+
+/* the target film: the source's nodal films, linear in x between them;
+ * 0 if one is not positive (no film to aim at) */
+static int target_film(ehl_solver *s, const ehl_solver *src, double *film)
 {
-  size_t n = s->n, N = n + 1;
-  double *a, *h = s->h, *rhs = s->dtmp, *film = s->dh;
-  double worst = INFINITY;
-  lapack_int *ipiv = s->pc.ipiv;
-  ehl_film(s, u, u[n], s->delta, s->h);
-  for (size_t i = 0; i < n; i++)
-    worst = fmin(worst, h[i]);
-  if (worst > 0 || src->n < 2)
-    return;
-  /* the target film: the source's nodal films, linear in x between them */
   ehl_film((ehl_solver *)src, N_VGetArrayPointer(src->u),
            N_VGetArrayPointer(src->u)[src->n], src->delta, src->h);
-  for (size_t i = 0, k = 0; i < n; i++) {
+  for (size_t i = 0, k = 0; i < s->n; i++) {
     double x = s->x[i], t;
     while (k + 2 < src->n && src->x[k + 1] < x)
       k++;
     t = (x - src->x[k]) / (src->x[k + 1] - src->x[k]);
     t = fmin(fmax(t, 0.0), 1.0);
-    film[i] = rhs[i] = (1 - t) * src->h[k] + t * src->h[k + 1];
-    if (!(rhs[i] > 0))
-      return; /* no positive film to aim at: keep the interpolant */
+    film[i] = (1 - t) * src->h[k] + t * src->h[k + 1];
+    if (!(film[i] > 0))
+      return 0;
   }
+  return 1;
+}
+
+/* From this many thin-film nodes the system is factored by HODLR
+ * (hodlr.c: the log kernel's blocks off the diagonal have low rank) and
+ * refined against the kernel rows themselves, instead of dgetrf: n =
+ * 3201 at Lambda = 1e-12, 2211 nodes, 0.28 s -> 0.05 s. */
+#define THIN_HODLR_FROM ((size_t)1000)
+#define THIN_HODLR_TOL 1e-10
+#define MAX_REFINE 10
+
+/* d = [A 1; w 0]^{-1} r by the Schur complement: z = A^{-1} 1 and wz =
+ * w . z given (A by its HODLR factors h, w the last row of a) */
+static int bordered_solve(const ehl_hodlr *h, const double *a, size_t m,
+                          const double *z, double wz, double *d)
+{
+  double wy = 0.0, dc;
+  if (ehl_hodlr_solve(h, d) != 0)
+    return -1;
+  for (size_t q = 0; q < m; q++)
+    wy += a[m * (m + 1) + q] * d[q];
+  dc = (wy - d[m]) / wz;
+  for (size_t q = 0; q < m; q++)
+    d[q] -= dc * z[q];
+  d[m] = dc;
+  return 0;
+}
+
+/* r = b - [A 1; w 0] x; returns max |r| */
+static double bordered_residual(const double *a, size_t m, const double *b,
+                                const double *x, double *r)
+{
+  size_t M = m + 1;
+  double big = 0.0;
+  memcpy(r, b, M * sizeof *r);
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)M, (int)M, -1.0, a, (int)M,
+              x, 1, 1.0, r, 1);
+  for (size_t q = 0; q < M; q++)
+    big = fmax(big, fabs(r[q]));
+  return big;
+}
+
+/* b <- the solution, by HODLR and iterative refinement until the
+ * residual stops falling (a factor 2 a step) or is at round-off (eps of
+ * b); 0 on success */
+static int thin_solve_hodlr(const double *a, size_t m, double *b)
+{
+  size_t M = m + 1;
+  ehl_hodlr *h = ehl_hodlr_factor(m, a, M, THIN_HODLR_TOL);
+  double *z = malloc(3 * M * sizeof *z), *x = z + M, *r = x + M;
+  double wz = 0.0, last = INFINITY, bmax = 0.0, res;
+  int rc = -1;
+  if (!h || !z)
+    goto done;
+  for (size_t q = 0; q < m; q++)
+    z[q] = 1.0;
+  if (ehl_hodlr_solve(h, z) != 0)
+    goto done;
+  for (size_t q = 0; q < m; q++)
+    wz += a[m * M + q] * z[q];
+  if (!(wz != 0) || !isfinite(wz))
+    goto done;
+  for (size_t q = 0; q < M; q++)
+    bmax = fmax(bmax, fabs(b[q]));
+  memset(x, 0, M * sizeof *x);
+  memcpy(r, b, M * sizeof *r);
+  for (int it = 0; it < MAX_REFINE; it++) {
+    if (bordered_solve(h, a, m, z, wz, r) != 0)
+      goto done;
+    for (size_t q = 0; q < M; q++)
+      x[q] += r[q];
+    res = bordered_residual(a, m, b, x, r);
+    if (!isfinite(res))
+      goto done;
+    if (res <= 4 * DBL_EPSILON * bmax || res > 0.5 * last)
+      break;
+    last = res;
+  }
+  memcpy(b, x, M * sizeof *b);
+  rc = 0;
+done:
+  ehl_hodlr_free(h);
+  free(z);
+  return rc;
+}
+
+/* The system on the thin-film nodes T alone (the rows of the others were
+ * identities): [K_TT 1; w_T 0] [p_T; c - c_ref] = [b_T - K_TN p_N;
+ * load' - w_N p_N], row major in a (m + 1)^2 (by LU: solved as its
+ * transpose, dense.c).  T is 69% of the nodes at Lambda = 1e-12, so the
+ * LU costs a third of the whole bordered one. */
+static int thin_system(ehl_solver *s, const size_t *T, size_t m,
+                       const double *film, const double *u, double *a,
+                       double *b)
+{
+  size_t n = s->n, M = m + 1;
+  double XL = -s->x_min, XR = s->x_max, tail = 0.0, g;
+  if (s->opt.problem.farfield)
+    tail = s->Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
+  g = s->load - tail;
+  for (size_t j = 0; j < n; j++)
+    g -= s->wload[j] * u[j]; /* T's share added back below */
+  for (size_t r = 0; r < m; r++) {
+    size_t i = T[r];
+    const double *K = s->kmat + i * n;
+    double sum = 0.0;
+    for (size_t j = 0; j < n; j++)
+      sum += K[j] * u[j];
+    for (size_t q = 0; q < m; q++) {
+      a[r * M + q] = K[T[q]];
+      sum -= K[T[q]] * u[T[q]]; /* K_TN u_N: the kept pressures */
+    }
+    a[r * M + m] = 1.0;
+    a[m * M + r] = s->wload[i];
+    g += s->wload[i] * u[i];
+    b[r] = s->x2[i] - s->c_ref - film[i] - sum -
+           (s->opt.problem.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
+  }
+  a[m * M + m] = 0.0;
+  b[m] = g;
+  if (m >= THIN_HODLR_FROM && thin_solve_hodlr(a, m, b) == 0)
+    return 0;
+  return LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)M, (lapack_int)M,
+                             a, (lapack_int)M, s->pc.ipiv) != 0 ||
+         LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)M, 1, a,
+                             (lapack_int)M, s->pc.ipiv, b,
+                             (lapack_int)M) != 0;
+}
+
+static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
+{
+  size_t n = s->n, m = 0, *T;
+  double *a, *b, *h = s->h, *film = s->dh;
+  double worst = INFINITY;
+  ehl_film(s, u, u[n], s->delta, s->h);
+  for (size_t i = 0; i < n; i++)
+    worst = fmin(worst, h[i]);
+  if (worst > 0 || src->n < 2 || !target_film(s, src, film))
+    return; /* else no positive film to aim at: keep the interpolant */
   if (!s->kernel) {
     /* (W) is local: the pressure that gives the aimed film, node by node
      * (c stays; the load row is Newton's to correct) */
@@ -86,46 +222,29 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
         u[i] = film[i] - s->x2[i] + ehl_state_c(s, u);
     return;
   }
-  /* row-major bordered matrix, solved as its transpose (dense.c), in the
-   * dense preconditioner's storage (allocated here if no LU has been) */
-  if (!s->pc.a && !(s->pc.a = ehl_big_alloc(N * N * sizeof(double))))
-    return;
-  a = s->pc.a;
-  for (size_t i = 0; i < n; i++) {
-    memcpy(a + i * N, s->kmat + i * n, n * sizeof(double));
-    a[i * N + n] = 1.0;
-    rhs[i] = s->x2[i] - s->c_ref - rhs[i] - /* unknowns p and c - c_ref */
-             (s->opt.problem.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
-  }
-  for (size_t j = 0; j < n; j++)
-    a[n * N + j] = s->wload[j];
-  a[n * N + n] = 0.0;
   /* Only the thin film is aimed at: elsewhere (and at the ends) p keeps
    * the interpolant.  The deflection of the wide hats away from the
    * contact is nearly a constant over it, which c would absorb: aimed at
    * everywhere, the system is nearly singular. */
-  for (size_t i = 0; i < n; i++)
-    if (i == 0 || i == n - 1 || !(film[i] < THIN_FILM)) {
-      memset(a + i * N, 0, N * sizeof(double));
-      a[i * N + i] = 1.0;
-      rhs[i] = u[i];
-    }
-  {
-    double XL = -s->x_min, XR = s->x_max, tail = 0.0;
-    if (s->opt.problem.farfield)
-      tail = s->Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
-    u[n] = s->load - tail; /* rhs[n]: dtmp has n entries, u has n + 1 */
-  }
-  N_VScale(1.0, s->u, s->usave); /* u is s->u: keep the interpolant */
-  memcpy(u, rhs, n * sizeof(double));
-  s->pc.factored = 0;
-  if (LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)N, (lapack_int)N, a,
-                          (lapack_int)N, ipiv) != 0 ||
-      LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)N, 1, a,
-                          (lapack_int)N, ipiv, u, (lapack_int)N) != 0) {
-    /* singular: back to the interpolant (Newton copes or refuses) */
-    N_VScale(1.0, s->usave, s->u);
-  }
+  if (!(T = malloc(n * sizeof *T)))
+    return;
+  for (size_t i = 1; i + 1 < n; i++)
+    if (film[i] < THIN_FILM)
+      T[m++] = i;
+  /* the dense preconditioner's storage if it has some (its next setup
+   * overwrites it), else a buffer of this solve's */
+  a = s->pc.a ? s->pc.a : ehl_big_alloc((m + 1) * (m + 1) * sizeof *a);
+  b = malloc((m + 1) * sizeof *b);
+  s->pc.factored = s->pc.a ? 0 : s->pc.factored;
+  if (a && b && thin_system(s, T, m, film, u, a, b) == 0) {
+    for (size_t r = 0; r < m; r++)
+      u[T[r]] = b[r];
+    u[n] = b[m];
+  } /* singular: the interpolant stays (Newton copes or refuses) */
+  if (a != s->pc.a)
+    free(a);
+  free(b);
+  free(T);
 }
 
 int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src)
