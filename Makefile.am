@@ -23,6 +23,12 @@ LDADD = lib/libehl.la $(EHL_DEPS_LIBS)
 
 CLEANFILES =
 EXTRA_DIST = README.md bootstrap .ci/run .ci/deps lib/README
+# the saved references of tests/cli-golden.sh
+EXTRA_DIST += tests/golden/sliding-0.01.args tests/golden/sliding-0.01.json \
+	tests/golden/thick-100.args tests/golden/thick-100.json \
+	tests/golden/thick-1e-2.args tests/golden/thick-1e-2.json \
+	tests/golden/thin-1.args tests/golden/thin-1.json \
+	tests/golden/uniform-1e-3.args tests/golden/uniform-1e-3.json
 
 # ---------------------------------------------------------------- library
 
@@ -257,6 +263,7 @@ dist_check_SCRIPTS = \
 	tests/cli-output.sh \
 	tests/cli-coupling.sh \
 	tests/cli-repro.sh \
+	tests/cli-golden.sh \
 	tests/readme-example.sh \
 	tests/pkgconfig.test
 
