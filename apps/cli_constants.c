@@ -112,7 +112,7 @@ static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
     }
     if (rc != EHL_SUCCESS || !r->converged) {
       cli_error("--constants: the solve at Lambda = %g (%s) failed: %s", L,
-                o->problem.substrate == EHL_THIN ? "thin" : "thick",
+                ehl_substrate_name(o->problem.substrate),
                 r->message);
       return -1;
     }
@@ -121,7 +121,7 @@ static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
               "constants: %s Lambda=%.6g c=%.10g h0=%.10g "
               "h_min=%.10g off=%.8g A=%.10g B=%.10g Omega=%.10g+-%.2g "
               "(%.2fs)\n",
-              o->problem.substrate == EHL_THIN ? "thin" : "thick", L,
+              ehl_substrate_name(o->problem.substrate), L,
               r->c.value, r->h0.value, r->h_min.value, r->outlet_offset.value,
               r->A.value, r->B.value, r->Omega.value, r->Omega.error,
               r->wall_s);

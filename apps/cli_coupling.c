@@ -21,11 +21,6 @@
 
 #define PLUS_MINUS "\xc2\xb1"
 
-static const char *substrate_name(ehl_substrate s)
-{
-  return s == EHL_THIN ? "thin" : "thick";
-}
-
 static const char *volatile interrupted_part;
 
 static void on_interrupt(int sig)
@@ -159,6 +154,7 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   int failed = 0, code = CLI_EXIT_OK;
   sweep_job job;
   struct stat st;
+  char tag[128];
 
   memset(&sf, 0, sizeof sf);
   if (!part) {
@@ -167,9 +163,9 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   }
   strcpy(part, target);
   strcat(part, ".part");
-  sweep_params_line(params, sizeof params, substrate_name(o->problem.substrate),
-                    a->sweep_lo, a->sweep_hi, a->sweep_points, o->tuning.n,
-                    o->driver.tol, method);
+  sweep_substrate_tag(tag, sizeof tag, &o->problem);
+  sweep_params_line(params, sizeof params, tag, a->sweep_lo, a->sweep_hi,
+                    a->sweep_points, o->tuning.n, o->driver.tol, method);
   if (stat(target, &st) == 0 && !S_ISREG(st.st_mode)) {
     cli_error("--output: '%s' exists and is not a regular file", target);
     free(part);
@@ -283,7 +279,7 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
     printf("# sweep of %zu Lambda from %g to %g (%s substrate) written to "
            "%s%s; %d failed\n",
            a->sweep_points, a->sweep_lo, a->sweep_hi,
-           substrate_name(o->problem.substrate), target,
+           ehl_substrate_name(o->problem.substrate), target,
            start ? " (resumed)" : "", failed);
   free(sf.row);
   free(part);
@@ -463,9 +459,9 @@ static int sliding_range(const cli_args *a, ehl_sliding_options *so,
   if (a->table) {
     if (read_sweep(a->table, "--table", sf) != 0)
       return CLI_EXIT_USAGE;
-    if (strcmp(sf->substrate, substrate_name(a->substrate)) != 0) {
+    if (strcmp(sf->substrate, ehl_substrate_name(a->substrate)) != 0) {
       cli_error("--table: '%s' is a %s-substrate sweep, not %s", a->table,
-                sf->substrate, substrate_name(a->substrate));
+                sf->substrate, ehl_substrate_name(a->substrate));
       free(sf->row);
       return CLI_EXIT_USAGE;
     }
@@ -493,7 +489,7 @@ static void sliding_print_json(const cli_args *a, const sliding_run *r)
   cli_json_num(stdout, "lambda_s", lambda_s, 1);
   cli_json_num(stdout, "T", T, 1);
   cli_json_text(stdout, "version", ehl_version(), 1);
-  cli_json_text(stdout, "substrate", substrate_name(a->substrate), 1);
+  cli_json_text(stdout, "substrate", ehl_substrate_name(a->substrate), 1);
   printf("\"Lambda_range\": [");
   cli_json_double(stdout, so->Lambda_min);
   printf(", ");
@@ -545,7 +541,7 @@ static void sliding_print_text(const cli_args *a, const sliding_run *r)
   const ehl_scales *sc = &r->sc, *scp = r->scp;
   double lambda_s = r->lambda_s, T = r->T;
   printf(CLI_PROGRAM " %s: %s substrate, sliding speed lambda = %.10g, "
-         "T = %.10g\n", ehl_version(), substrate_name(a->substrate),
+         "T = %.10g\n", ehl_version(), ehl_substrate_name(a->substrate),
          lambda_s, T);
   if (scp)
     printf("  from SI: a = %.6g m, p_Hertz = %.6g Pa, film scale "

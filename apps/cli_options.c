@@ -19,7 +19,8 @@ typedef enum {
   OPT_LEVELS, OPT_OUTPUT, OPT_SLIDING, OPT_RADIUS, OPT_LOAD,
   OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
   OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_THREADS, OPT_TABLE,
-  OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
+  OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_BASE, OPT_VERBOSE, OPT_HELP, OPT_VERSION,
+  OPT_COUNT
 } cli_option_id;
 
 /* The one table.  A default, if any, is applied through the same code as
@@ -37,8 +38,9 @@ static const cli_option options[OPT_COUNT] = {
                   "entrainment speed Lambda > 0 (required)", NULL},
   [OPT_TORQUE] = {"torque", 'T', "T",
                   "applied torque T = torque / (L a)", "0"},
-  [OPT_SUBSTRATE] = {"substrate", 's', "thick|thin",
-                     "thick: half-space; thin: coating", "thick"},
+  [OPT_SUBSTRATE] = {"substrate", 's', "thick|thin|layer",
+                     "thick: half-space; thin: coating; layer: an elastic "
+                     "layer of --thickness D on a rigid base", "thick"},
   [OPT_METHOD] = {"method", 0, "nk|dense",
                   "nk: Newton-Krylov; dense: dense-Jacobian baseline", "nk"},
   [OPT_GRID] = {"grid", 0, "auto|graded|uniform|clustered",
@@ -76,14 +78,17 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_YOUNGS_MODULUS] = {"youngs-modulus", 0, "E",
                           "or Young's modulus [Pa] (G = E / (2 (1 + nu)))",
                           NULL},
-  [OPT_POISSON] = {"poisson", 0, "NU", "Poisson ratio, in (-1, 1/2]", NULL},
+  [OPT_POISSON] = {"poisson", 0, "NU",
+                   "Poisson ratio, in (-1, 1/2] (--substrate layer: in "
+                   "[0, 1/2], default 1/2)", NULL},
   [OPT_VISCOSITY] = {"viscosity", 0, "MU", "liquid viscosity [Pa s]", NULL},
   [OPT_SPEED] = {"speed", 0, "V",
                  "sliding speed v_w of the substrate [m/s]", NULL},
   [OPT_TORQUE_SI] = {"torque-si", 0, "TAU",
                      "applied torque per unit length [N m/m]", "0"},
   [OPT_THICKNESS] = {"thickness", 0, "D",
-                     "thin coating thickness [m] (--substrate thin)", NULL},
+                     "--substrate layer: its thickness D = d / a, in (0, "
+                     "1e4]; physical units (thin, layer): d [m]", NULL},
   [OPT_SWEEP] = {"sweep", 0, "LO:HI:N",
                  "N log-spaced Lambda, with error bars, into --output",
                  NULL},
@@ -105,6 +110,9 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_VERBOSE] = {"verbose", 'v', NULL,
                    "progress on stderr; twice: each Newton step", NULL},
   [OPT_HELP] = {"help", 'h', NULL, "print this help and exit", NULL},
+  [OPT_BASE] = {"base", 0, "bonded|slip",
+                "--substrate layer: bonded to its rigid base, or slipping "
+                "on it", NULL},
   [OPT_VERSION] = {"version", 'V', NULL, "print the version and exit", NULL},
 };
 
@@ -231,8 +239,21 @@ static int set_substrate(const char *arg, cli_args *a)
     a->substrate = EHL_THICK;
   else if (strcmp(arg, "thin") == 0)
     a->substrate = EHL_THIN;
+  else if (strcmp(arg, "layer") == 0)
+    a->substrate = EHL_LAYER;
   else
-    return bad_value(OPT_SUBSTRATE, arg, "is not one of thick, thin");
+    return bad_value(OPT_SUBSTRATE, arg, "is not one of thick, thin, layer");
+  return 0;
+}
+
+static int set_base(const char *arg, cli_args *a)
+{
+  if (strcmp(arg, "bonded") == 0)
+    a->base = EHL_BASE_BONDED;
+  else if (strcmp(arg, "slip") == 0)
+    a->base = EHL_BASE_SLIP;
+  else
+    return bad_value(OPT_BASE, arg, "is not one of bonded, slip");
   return 0;
 }
 
@@ -463,6 +484,7 @@ static int set_option(int id, const char *arg, cli_args *a)
     a->torque_si += 0.0;
     return 0;
   case OPT_THICKNESS: return set_positive(OPT_THICKNESS, arg, &a->thickness);
+  case OPT_BASE: return set_base(arg, a);
   case OPT_SWEEP: return set_sweep(arg, a);
   case OPT_RESUME: a->resume = 1; return 0;
   case OPT_THREADS: return set_threads(arg, a);
@@ -582,6 +604,8 @@ static void report_getopt_error(int c, char **argv)
   (B(OPT_RADIUS) | B(OPT_LOAD) | B(OPT_SHEAR_MODULUS) |                      \
    B(OPT_YOUNGS_MODULUS) | B(OPT_POISSON) | B(OPT_VISCOSITY) |               \
    B(OPT_SPEED) | B(OPT_TORQUE_SI) | B(OPT_THICKNESS))
+/* the layer's parameters (check_layer: with --substrate layer alone) */
+#define LAYER_OPTIONS (B(OPT_THICKNESS) | B(OPT_POISSON) | B(OPT_BASE))
 
 typedef struct {
   cli_mode mode;
@@ -593,11 +617,11 @@ typedef struct {
 
 static const mode_rule modes[] = {
     {CLI_MODE_SOLVE, "a single solve",
-     COMMON | B(OPT_LAMBDA) | B(OPT_TORQUE) | B(OPT_PROFILE), {OPT_LAMBDA, -1},
-     NULL},
+     COMMON | LAYER_OPTIONS | B(OPT_LAMBDA) | B(OPT_TORQUE) | B(OPT_PROFILE),
+     {OPT_LAMBDA, -1}, NULL},
     {CLI_MODE_CONVERGENCE, "--convergence",
-     COMMON | B(OPT_CONVERGENCE) | B(OPT_LAMBDA) | B(OPT_TORQUE) |
-         B(OPT_LEVELS) | B(OPT_OUTPUT),
+     COMMON | LAYER_OPTIONS | B(OPT_CONVERGENCE) | B(OPT_LAMBDA) |
+         B(OPT_TORQUE) | B(OPT_LEVELS) | B(OPT_OUTPUT),
      {OPT_LAMBDA, -1}, NULL},
     {CLI_MODE_BOUNDARY_LAYER, "--boundary-layer",
      COMMON | B(OPT_BOUNDARY_LAYER) | B(OPT_LAMBDA_RANGE) | B(OPT_TORQUE) |
@@ -611,8 +635,8 @@ static const mode_rule modes[] = {
      COMMON | SI_OPTIONS | B(OPT_LAMBDA_RANGE) | B(OPT_TABLE),
      {OPT_RADIUS, OPT_LOAD, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED, -1}, NULL},
     {CLI_MODE_SWEEP, "--sweep",
-     COMMON | B(OPT_SWEEP) | B(OPT_OUTPUT) | B(OPT_RESUME) | B(OPT_THREADS) |
-         B(OPT_TORQUE_CURVES),
+     COMMON | LAYER_OPTIONS | B(OPT_SWEEP) | B(OPT_OUTPUT) | B(OPT_RESUME) |
+         B(OPT_THREADS) | B(OPT_TORQUE_CURVES),
      {OPT_OUTPUT, -1}, "the table is written row by row"},
     {CLI_MODE_CURVES, "--torque-curves",
      COMMON | B(OPT_TORQUE_CURVES) | B(OPT_TABLE), {OPT_TABLE, -1},
@@ -670,8 +694,12 @@ static int select_mode(cli_args *a, const int *count)
       {OPT_SWEEP, CLI_MODE_SWEEP},
   };
   int chosen = -1, si = -1;
+  /* the layer's --thickness D and --poisson are its parameters, not
+   * physical units (which the other SI options select) */
+  unsigned long long si_options =
+      a->substrate == EHL_LAYER ? SI_OPTIONS & ~LAYER_OPTIONS : SI_OPTIONS;
   for (int id = 0; id < OPT_COUNT && si < 0; id++)
-    if (count[id] && (SI_OPTIONS & B(id)))
+    if (count[id] && (si_options & B(id)))
       si = id;
   a->mode = CLI_MODE_SOLVE;
   for (size_t k = 0; k < sizeof chooser / sizeof chooser[0]; k++) {
@@ -794,9 +822,59 @@ static int check_si(cli_args *a, const int *count)
                 "--substrate thin needs nu < 1/2");
       return -1;
     }
+  } else if (a->substrate == EHL_LAYER) {
+    cli_error("physical units: --substrate layer is not supported yet (its "
+              "sliding states need the uniform grid's continuation, which "
+              "the layer does not have): give D = d / a to a single solve");
+    return -1;
   } else if (count[OPT_THICKNESS]) {
     cli_error("--thickness goes with --substrate thin (the thick "
               "substrate is a half-space)");
+    return -1;
+  }
+  return 0;
+}
+
+/* The layer: its thickness given, its Poisson ratio in [0, 1/2], the
+ * graded grid; its parameters with --substrate layer alone. */
+static int check_layer(cli_args *a, const int *count)
+{
+  if (a->mode == CLI_MODE_SI)
+    return 0; /* check_si */
+  if (a->substrate != EHL_LAYER) {
+    for (int id = 0; id < OPT_COUNT; id++)
+      if ((LAYER_OPTIONS & B(id)) && count[id]) {
+        cli_error("--%s goes with --substrate layer", options[id].name);
+        return -1;
+      }
+    return 0;
+  }
+  if (a->mode != CLI_MODE_SOLVE && a->mode != CLI_MODE_CONVERGENCE &&
+      a->mode != CLI_MODE_SWEEP) {
+    for (size_t m = 0; m < N_MODES; m++)
+      if (modes[m].mode == a->mode)
+        cli_error("--substrate layer: not with %s yet (a single solve, "
+                  "--convergence and --sweep take it)", modes[m].name);
+    return -1;
+  }
+  if (!count[OPT_THICKNESS]) {
+    cli_error("--substrate layer needs --thickness D (d / a, the layer's "
+              "thickness over the half-space contact's half-width)");
+    return -1;
+  }
+  if (!(a->thickness <= 1e4)) {
+    cli_error("--thickness: %g must be at most 1e4 (a thicker layer is the "
+              "half-space: --substrate thick)", a->thickness);
+    return -1;
+  }
+  if (!count[OPT_POISSON])
+    a->poisson = 0.5;
+  else if (!(a->poisson >= 0)) {
+    cli_error("--poisson: %g must be in [0, 1/2] for the layer", a->poisson);
+    return -1;
+  }
+  if (a->grid != CLI_GRID_AUTO && a->grid != EHL_GRID_GRADED) {
+    cli_error("--grid: the layer is solved on the graded grid alone");
     return -1;
   }
   return 0;
@@ -824,7 +902,7 @@ static int check_combination(cli_args *a, const int *count)
 {
   if (select_mode(a, count) != 0 || check_mode_options(a, count) != 0 ||
       (a->mode == CLI_MODE_SI && check_si(a, count) != 0) ||
-      check_grid(a, count) != 0)
+      check_layer(a, count) != 0 || check_grid(a, count) != 0)
     return -1;
   if (a->mode == CLI_MODE_CONSTANTS)
     a->substrate_given = count[OPT_SUBSTRATE] > 0;

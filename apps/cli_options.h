@@ -86,6 +86,7 @@ typedef struct {
   int verbose;             /**< number of --verbose flags                 */
   int help, version;       /**< --help / --version seen                   */
   int substrate_given;     /**< --substrate was on the command line       */
+  ehl_layer_base base;     /**< --base (--substrate layer)                */
 } cli_args;
 
 /** Outcome of cli_parse(). */

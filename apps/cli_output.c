@@ -93,11 +93,6 @@ static void format_exact(char *buf, size_t len, double v)
   }
 }
 
-static const char *substrate_name(ehl_substrate s)
-{
-  return s == EHL_THIN ? "thin" : "thick";
-}
-
 /* ---------------------------------------------------------------- text */
 
 /* The value to the digit its error bar reaches, plus one guard digit. */
@@ -207,7 +202,13 @@ void cli_print_text(FILE *out, const ehl_result *res, int status,
   format_exact(L, sizeof L, r->Lambda);
   format_exact(T, sizeof T, r->T);
   fprintf(out, CLI_PROGRAM " %s: %s substrate, Lambda = %s, T = %s\n",
-          ehl_version(), substrate_name(r->substrate), L, T);
+          ehl_version(), ehl_substrate_name(r->substrate), L, T);
+  if (r->substrate == EHL_LAYER)
+    fprintf(out, "  layer   D = %.10g, nu = %.10g, %s base; dry contact "
+                 "half-width b = %.8g (the edges are at -+b)\n",
+            r->thickness, r->poisson,
+            r->base == EHL_BASE_SLIP ? "slipping" : "bonded",
+            r->contact_halfwidth);
   text_line(out, "c", &r->c, "indentation");
   text_line(out, "A", &r->A, "Poiseuille part of the torque");
   text_line(out, "B", &r->B, "shear part of the torque");
@@ -426,7 +427,13 @@ void cli_print_json(FILE *out, const ehl_result *res, int status)
   json_object o = {out, "  ", 0};
   fputs("{", out);
   json_text(&o, "version", ehl_version());
-  json_text(&o, "substrate", substrate_name(r->substrate));
+  json_text(&o, "substrate", ehl_substrate_name(r->substrate));
+  if (r->substrate == EHL_LAYER) { /* the layer's own parameters */
+    json_number(&o, "thickness", r->thickness);
+    json_number(&o, "poisson", r->poisson);
+    json_text(&o, "base", r->base == EHL_BASE_SLIP ? "slip" : "bonded");
+    json_number(&o, "contact_halfwidth", r->contact_halfwidth);
+  }
   json_number(&o, "Lambda", r->Lambda);
   json_number(&o, "T", r->T);
   for (size_t i = 0; i < N_ESTIMATES; i++)

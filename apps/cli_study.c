@@ -88,7 +88,7 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     fputs("{", out);
     cli_json_text(out, "study", "convergence", 1);
     cli_json_text(out, "substrate",
-                  o->problem.substrate == EHL_THICK ? "thick" : "thin", 1);
+                  ehl_substrate_name(o->problem.substrate), 1);
     cli_json_num(out, "Lambda", a->Lambda, 1);
     cli_json_num(out, "T", a->T, 1);
     fprintf(out, "\"rows\": [");
@@ -120,7 +120,7 @@ int cli_run_convergence(const cli_args *a, const ehl_options *o,
     fprintf(out,
             "# grid refinement at Lambda = %.6g (%s substrate), domain "
             "[%.6g, %.6g]\n",
-            a->Lambda, o->problem.substrate == EHL_THICK ? "thick" : "thin",
+            a->Lambda, ehl_substrate_name(o->problem.substrate),
             rows[0].x_min, rows[0].x_max);
     fprintf(out, "%9s %10s %18s %18s %18s %14s %10s %10s %10s %7s %7s %7s %7s "
                  "%8s\n", "n", "dx", "c", "A", "B", "h_min", "d_c", "d_A",
@@ -315,7 +315,7 @@ static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
   fputs("{", out);
   cli_json_text(out, "study", "boundary-layer", 1);
   cli_json_text(out, "substrate",
-                o->problem.substrate == EHL_THICK ? "thick" : "thin", 1);
+                ehl_substrate_name(o->problem.substrate), 1);
   cli_json_num(out, "T", a->T, 1);
   fprintf(out, "\"rows\": [");
   for (size_t j = 0; j < m; j++) {
@@ -377,7 +377,7 @@ static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
   const ehl_fit *fits = b->fits;
   const ehl_limit_fit *lim = b->lim;
   fprintf(out, "# boundary layers, %s substrate: %zu Lambda from %g to %g\n",
-          o->problem.substrate == EHL_THICK ? "thick" : "thin", m, a->lambda_lo,
+          ehl_substrate_name(o->problem.substrate), m, a->lambda_lo,
           a->lambda_hi);
   fprintf(out, "# outlet_offset = x_hmin - 1; inlet_width = -1 - x where "
                "p(x) = p(-1)/2 on the inlet side\n");

@@ -34,6 +34,17 @@ double sweep_Lambda(double lo, double hi, size_t points, size_t i)
   return lo * pow(hi / lo, (double)i / (double)(points - 1));
 }
 
+/* The substrate as a sweep file names it: thick, thin, or the layer with
+ * its parameters (one word: a resumed sweep must be of the same layer). */
+void sweep_substrate_tag(char *buf, size_t len, const ehl_problem *p)
+{
+  if (p->substrate == EHL_LAYER)
+    snprintf(buf, len, "layer:D=%.17g:nu=%.17g:base=%s", p->thickness,
+             p->poisson, p->base == EHL_BASE_SLIP ? "slip" : "bonded");
+  else
+    snprintf(buf, len, "%s", ehl_substrate_name(p->substrate));
+}
+
 void sweep_params_line(char *buf, size_t len, const char *substrate,
                               double lo, double hi, size_t points, size_t n,
                               double tol, const char *method)
@@ -155,7 +166,7 @@ int read_sweep(const char *path, const char *option, sweep_file *sf)
       }
     } else if (lineno == 2) {
       char check[512];
-      if (sscanf(line, "# substrate=%15s lo=%lf hi=%lf points=%zu n=%zu "
+      if (sscanf(line, "# substrate=%127s lo=%lf hi=%lf points=%zu n=%zu "
                  "tol=%lf method=%15s", sf->substrate, &sf->lo, &sf->hi,
                  &sf->points, &sf->n, &sf->tol, sf->method) != 7 ||
           !(sf->lo > 0) || !(sf->hi > sf->lo) || sf->points < 2 ||

@@ -47,6 +47,11 @@ static void fill_options(const cli_args *a, ehl_options *o)
 {
   ehl_options_default(o);
   o->problem.substrate = a->substrate;
+  if (a->substrate == EHL_LAYER) { /* D = d / a: check_layer */
+    o->problem.thickness = a->thickness;
+    o->problem.poisson = a->poisson;
+    o->problem.base = a->base;
+  }
   o->tuning.method = a->method;
   /* a graded grid is built for one Lambda: where each Lambda has its own
    * ehl_compute (a solve, a sweep's points, the studies, the constants)
@@ -58,6 +63,8 @@ static void fill_options(const cli_args *a, ehl_options *o)
    * the time.) */
   if (a->grid != CLI_GRID_AUTO)
     o->tuning.grid = (ehl_grid)a->grid;
+  else if (a->substrate == EHL_LAYER) /* its one grid (check_layer) */
+    o->tuning.grid = EHL_GRID_GRADED;
   else
     o->tuning.grid =
         a->mode == CLI_MODE_SOLVE || a->mode == CLI_MODE_CONVERGENCE ||

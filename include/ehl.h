@@ -67,8 +67,21 @@ const char *ehl_version(void);
 /** Substrate model. */
 typedef enum {
   EHL_THICK = 0,   /**< elastic half-space, log kernel (E), load pi/2 */
-  EHL_THIN = 1     /**< thin compressible coating, Winkler (W), load 4/3 */
+  EHL_THIN = 1,    /**< thin compressible coating, Winkler (W), load 4/3 */
+  EHL_LAYER = 2    /**< an elastic layer of thickness D on a rigid base
+                        (doc/model.md sec. 7), in the half-space's units
+                        and load pi/2; the graded grid only            */
 } ehl_substrate;
+
+/** @brief "thick", "thin" or "layer" (NULL for no substrate). */
+const char *ehl_substrate_name(ehl_substrate s);
+
+/** The layer's base: bonded to the rigid base, or sliding on it without
+ * friction. */
+typedef enum {
+  EHL_BASE_BONDED = 0, /**< bonded (default)                            */
+  EHL_BASE_SLIP = 1    /**< frictionless                                */
+} ehl_layer_base;
 
 /** Discretization of the Couette flux Lambda h at cell faces (eq. R). */
 typedef enum {
@@ -148,6 +161,13 @@ typedef struct {
                                 boundary values, the deflection and the
                                 integrals A, B, E; 0: plain p = 0 at the
                                 ends and no tail terms                    */
+  double thickness;        /**< EHL_LAYER: D = d / a, the layer's
+                                thickness over the half-space contact's
+                                half-width (in (0, 1e4]); 0 (default):
+                                unset, which EHL_LAYER refuses            */
+  double poisson;          /**< EHL_LAYER: Poisson's ratio, in [0, 1/2]
+                                (default 1/2, incompressible)             */
+  ehl_layer_base base;     /**< EHL_LAYER: the base (default bonded)      */
 } ehl_problem;
 
 /** The discretization and the solver's tuning: how one grid is solved
@@ -304,6 +324,12 @@ typedef struct {
                                 to 4; 0: a single solve, no estimate)    */
   double wall_s;           /**< wall time of the whole call, seconds      */
   char message[256];       /**< why it failed, or "" on success          */
+  double thickness;        /**< EHL_LAYER: its D and nu and base, as
+                                solved (0, 0, bonded for the others)     */
+  double poisson;
+  ehl_layer_base base;
+  double contact_halfwidth; /**< the dry contact's half-width: 1 (thick,
+                                thin), a layer's b(D, nu) < 1            */
 } ehl_result;
 
 typedef struct ehl_solver ehl_solver;   /**< opaque */

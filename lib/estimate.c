@@ -583,8 +583,8 @@ static int family_run(family *f, double Lambda, double T, ehl_result *res)
   f->Lambda = Lambda;
   f->T = T;
   f->budget = limit = ehl_work_limit(&f->o); /* one budget for every grid */
-  if (f->o.tuning.grid == EHL_GRID_GRADED &&
-      f->o.problem.substrate == EHL_THICK &&
+  if (f->o.tuning.grid == EHL_GRID_GRADED && ehl_model_of(f->o.problem.substrate) &&
+      ehl_model_of(f->o.problem.substrate)->nonlocal &&
       f->o.driver.max_n > EHL_GRADED_MAX_N)
     f->o.driver.max_n = EHL_GRADED_MAX_N; /* a dense n x n kernel per grid */
   automatic = f->o.tuning.n == 0;

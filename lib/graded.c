@@ -213,7 +213,7 @@ double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
 /* ---- nodes ---------------------------------------------------------- */
 
 typedef struct {
-  double L, d, alpha, target;
+  double L, d, alpha, b, target;
 } map_params;
 
 static double map_F(double x, void *data)
@@ -221,17 +221,20 @@ static double map_F(double x, void *data)
   const map_params *m = data;
   double F = asinh(x / m->L);
   if (m->alpha > 0)
-    F += m->alpha * (asinh((x - 1) / m->d) + asinh((x + 1) / m->d));
+    F += m->alpha * (asinh((x - m->b) / m->d) + asinh((x + m->b) / m->d));
   return F - m->target;
 }
 
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
-                       double *alpha)
+                       double *alpha, double *b)
 {
-  double delta = pow(g->Lambda, g->model->layer_exponent);
+  /* the clusters sit at the dry contact's edges +-b (1 but for a layer,
+   * whose contact is narrower), the tails graded from its scale */
+  double delta = g->model->edge_width(g->model, g->Lambda);
+  *b = g->model->contact_halfwidth;
   if (g->Lambda < 0.5) {
-    *L = 1.0;
-    *d = 0.25 * fmin(delta, 1.0);
+    *L = *b;
+    *d = 0.25 * fmin(delta, *b);
     *alpha = 1.0;
   } else {
     *L = 0.5 * g->Lh;
@@ -243,7 +246,7 @@ void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
 double ehl_graded_range(const ehl_grid_spec *g)
 {
   map_params mp;
-  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha);
+  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
   mp.target = 0.0;
   return map_F(g->x_max, &mp) - map_F(g->x_min, &mp);
 }
@@ -272,7 +275,7 @@ int ehl_graded_extend(const ehl_grid_spec *g, double factor, int refine,
   map_params mp;
   double step, ends[2] = {g->x_min, g->x_max};
   size_t add[2] = {0, 0};
-  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha);
+  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
   mp.target = 0.0;
   step = (map_F(g->x_max, &mp) - map_F(g->x_min, &mp)) / (double)g->N;
   /* each end moves out by whole steps of F, at least to factor times its
@@ -309,7 +312,7 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
     return EHL_ENOMEM;
   if (r < 1)
     r = 1;
-  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha);
+  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
   mp.target = 0.0;
   F0 = map_F(g->x_min, &mp);
   F1 = map_F(g->x_max, &mp);

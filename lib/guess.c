@@ -27,11 +27,11 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
   if (Lambda <= GUESS_SWITCH) {
     /* dry contact + flat film: h = film inside |x| < 1 (sec. 4) */
     for (size_t i = 0; i < n; i++)
-      u[i] = m->dry_pressure(s->x[i]);
-    u[n] = m->c_dry - m->dry_film(Lambda) - s->c_ref; /* c - c_ref */
+      u[i] = m->dry_pressure(m, s->x[i]);
+    u[n] = m->c_dry - m->dry_film(m, Lambda) - s->c_ref; /* c - c_ref */
   } else {
     /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c */
-    double h0 = m->rigid_h0(Lambda);
+    double h0 = m->rigid_h0(m, Lambda);
     for (size_t i = 0; i < n; i++) {
       double x = s->x[i], d = h0 + x * x;
       u[i] = -(Lambda / 3) * x / (d * d);

@@ -34,7 +34,9 @@
 
 #include <stddef.h>
 
-typedef enum { EHL_BASE_BONDED = 0, EHL_BASE_SLIP = 1 } ehl_layer_base;
+#include "ehl.h"
+
+/* ehl_layer_base: ehl.h */
 
 /* beyond xi = |x| / D this far, K_D is zero to double precision */
 #define EHL_LAYER_XI_MAX 60.0

@@ -8,39 +8,51 @@
 #include "model.h"
 #include "solver_impl.h"
 
-static double hertz_pressure(double x)
+static double hertz_pressure(const ehl_model *m, double x)
 {
+  (void)m;
   double q = 1 - x * x;
   return q > 0 ? sqrt(q) : 0.0;
 }
 
-static double parabolic_pressure(double x)
+static double parabolic_pressure(const ehl_model *m, double x)
 {
+  (void)m;
   double q = 1 - x * x;
   return q > 0 ? q : 0.0;
 }
 
 /* the near-dry film, h ~ Lambda^(3/5) (thick) or Lambda^(1/2) (thin), with
  * the prefactor of the continuation's first guess */
-static double thick_dry_film(double Lambda)
+static double thick_dry_film(const ehl_model *m, double Lambda)
 {
+  (void)m;
   return 0.7 * pow(Lambda, 0.6);
 }
 
-static double thin_dry_film(double Lambda)
+static double thin_dry_film(const ehl_model *m, double Lambda)
 {
+  (void)m;
   return 0.7 * sqrt(Lambda);
+}
+
+/* the edge layers' width Lambda^layer_exponent (doc/model.md sec. 4) */
+static double power_width(const ehl_model *m, double Lambda)
+{
+  return pow(Lambda, m->layer_exponent);
 }
 
 /* h0 of the rigid cylinder over the deformable substrate at large Lambda
  * (README, The model: the limits) */
-static double thick_rigid_h0(double Lambda)
+static double thick_rigid_h0(const ehl_model *m, double Lambda)
 {
+  (void)m;
   return pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3);
 }
 
-static double thin_rigid_h0(double Lambda)
+static double thin_rigid_h0(const ehl_model *m, double Lambda)
 {
+  (void)m;
   return pow(M_PI / 128, 2.0 / 7) * pow(Lambda, 4.0 / 7);
 }
 
@@ -89,9 +101,11 @@ static const ehl_model half_space = {
     .k_T = 6 * M_PI,
     .k_E = 2 / M_PI,
     .c_dry = 0.5 + M_LN2,
+    .contact_halfwidth = 1.0,
     .dry_pressure = hertz_pressure,
     .dry_film = thick_dry_film,
     .layer_exponent = 0.4,
+    .edge_width = power_width,
     .contact_exponent = 0.8,
     .rigid_h0 = thick_rigid_h0,
     .far_log = 1.0,
@@ -110,9 +124,11 @@ static const ehl_model winkler_coating = {
     .k_T = 16.0,
     .k_E = 0.75,
     .c_dry = 1.0,
+    .contact_halfwidth = 1.0,
     .dry_pressure = parabolic_pressure,
     .dry_film = thin_dry_film,
     .layer_exponent = 0.5,
+    .edge_width = power_width,
     .contact_exponent = 0.5,
     .rigid_h0 = thin_rigid_h0,
     .far_log = 0.0,
@@ -124,9 +140,10 @@ static const ehl_model winkler_coating = {
 
 const ehl_model *ehl_model_of(ehl_substrate sub)
 {
-  return sub == EHL_THICK ? &half_space
-         : sub == EHL_THIN ? &winkler_coating
-                           : NULL;
+  return sub == EHL_THICK   ? &half_space
+         : sub == EHL_THIN  ? &winkler_coating
+         : sub == EHL_LAYER ? ehl_model_layer()
+                            : NULL;
 }
 
 /* The torque balance (the model's k_T and k_E): Omega, lambda and D from A,

@@ -20,18 +20,22 @@ typedef struct ehl_model {
   /* the torque balance: Omega = (Lambda/2) (1 - (3 A - k_T T) / B), and
    * the horizontal force D = k_E E + T */
   double k_T, k_E;
-  /* the dry contact: c_dry, and the pressure profile's shape in |x| < 1 */
+  /* the dry contact: c_dry, its half-width (1 but for the layer), and the
+   * pressure profile inside it */
   double c_dry;
-  double (*dry_pressure)(double x);
+  double contact_halfwidth;
+  double (*dry_pressure)(const struct ehl_model *m, double x);
   /* near dry: the film inside the contact (a first guess), and the edge
-   * layers' width Lambda^layer_exponent */
-  double (*dry_film)(double Lambda);
+   * layers' width: Lambda^layer_exponent (the layer's own between the
+   * half-space's and the coating's: edge_width) */
+  double (*dry_film)(const struct ehl_model *m, double Lambda);
   double layer_exponent;
+  double (*edge_width)(const struct ehl_model *m, double Lambda);
   /* the clustered grid's spacing cap in the contact, 2 h^3 / Lambda ~
    * Lambda^contact_exponent (h ~ Lambda^(3/5) thick, Lambda^(1/2) thin) */
   double contact_exponent;
   /* the rigid (large-Lambda) law of the film h0 = -c */
-  double (*rigid_h0)(double Lambda);
+  double (*rigid_h0)(const struct ehl_model *m, double Lambda);
   /* the far field: h = x^2 - c - far_log ln|x| beyond the domain */
   double far_log;
   /* 1: the film has its constriction at the outlet edge (outlet_offset =
@@ -49,6 +53,11 @@ typedef struct ehl_model {
    * data; NULL for the half-space and the coating, which have none */
   int (*create)(const ehl_options *o, void **data);
   void (*destroy)(void *data);
+  /* a substrate with parameters: the table of its instance (constants of
+   * its own D and nu: the dry contact, the layers' widths, the laws),
+   * owned by data; NULL: the table itself serves */
+  const struct ehl_model *(*instance)(const void *data);
+  const void *data; /* an instance's own data (NULL in the static tables) */
   /* a kernel's exact coefficients for piecewise-linear p (nonlocal only):
    * the Toeplitz K[0..n-1] of a uniform grid of spacing dx (convolution.c),
    * the n x n matrix of hats on nodes x (a graded grid), and the
@@ -65,5 +74,8 @@ typedef struct ehl_model {
 
 /** The table of substrate sub, or NULL if there is none. */
 const ehl_model *ehl_model_of(ehl_substrate sub);
+
+/** model_layer.c: the layer's table (its instances: create, instance). */
+const ehl_model *ehl_model_layer(void);
 
 #endif /* EHL_MODEL_H */

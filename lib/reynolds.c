@@ -233,7 +233,7 @@ int ehl_film_reference(ehl_solver *s)
   }
   s->c_ref = s->model->c_dry;
   for (size_t i = 0; i < n; i++)
-    s->p_ref[i] = s->model->dry_pressure(s->x[i]);
+    s->p_ref[i] = s->model->dry_pressure(s->model, s->x[i]);
   reference_deflection(s);
   for (size_t i = 0; i < n; i++)
     s->gap_ref[i] = (double)((long double)s->x[i] * s->x[i] -
@@ -634,15 +634,15 @@ static double local_extremum(const ehl_solver *s, const double *f, size_t i,
 static double inlet_width(const ehl_solver *s, const double *p)
 {
   local_poly q;
-  double half;
+  double half, edge = -s->model->contact_halfwidth; /* -1 but a layer's */
   size_t i;
-  if (s->x_min >= -1.0 || s->x_max <= -1.0 || s->n < 6)
+  if (s->x_min >= edge || s->x_max <= edge || s->n < 6)
     return NAN;
-  i = nearest_node(s, -1.0);
-  if (s->x[i] > -1.0)
-    i--; /* x[i] <= -1 < x[i + 1] */
+  i = nearest_node(s, edge);
+  if (s->x[i] > edge)
+    i--; /* x[i] <= edge < x[i + 1] */
   local_cubic(&q, s, p, i);
-  half = 0.5 * local_poly_at(&q, -1.0);
+  half = 0.5 * local_poly_at(&q, edge);
   if (!(half > 0))
     return NAN;
   for (; i > 0; i--)
@@ -654,7 +654,7 @@ static double inlet_width(const ehl_solver *s, const double *p)
         double w = (p[i] - half) / (p[i] - p[i - 1]);
         x = s->x[i] - w * s->dxf[i - 1];
       }
-      return -1.0 - x;
+      return edge - x;
     }
   return NAN;
 }
@@ -781,6 +781,17 @@ static double h0_at(ehl_solver *s, const double *p, double dc)
   return local_poly_at(&q, 0.0);
 }
 
+void ehl_result_problem(const ehl_solver *s, ehl_result *res)
+{
+  res->substrate = s->opt.problem.substrate;
+  res->contact_halfwidth = s->model->contact_halfwidth;
+  if (res->substrate == EHL_LAYER) {
+    res->thickness = s->opt.problem.thickness;
+    res->poisson = s->opt.problem.poisson;
+    res->base = s->opt.problem.base;
+  }
+}
+
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
 {
   size_t n = s->n, imin = 1, imax = 1;
@@ -817,7 +828,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
       imax = i;
   }
   memset(res, 0, sizeof *res);
-  res->substrate = s->opt.problem.substrate;
+  ehl_result_problem(s, res);
   res->Lambda = Lam;
   res->c.value = c;
   res->A.value = A;
@@ -833,7 +844,9 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   /* the thin film falls monotonically across the contact: no outlet
    * constriction, and its minimum does not converge with n */
   res->outlet_offset.value =
-      s->model->outlet_constriction ? res->x_h_min.value - 1.0 : NAN;
+      s->model->outlet_constriction
+          ? res->x_h_min.value - s->model->contact_halfwidth
+          : NAN;
   res->inlet_width.value = inlet_width(s, p);
   res->load_error =
       fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;

@@ -112,7 +112,7 @@ static void kin_errhandler(int error_code, const char *module,
 double ehl_horizontal_length(ehl_substrate sub, double Lambda)
 {
   const ehl_model *m = ehl_model_of(sub);
-  return m ? fmax(1.0, sqrt(m->rigid_h0(Lambda))) : 1.0;
+  return m ? fmax(1.0, sqrt(m->rigid_h0(m, Lambda))) : 1.0;
 }
 
 double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
@@ -132,9 +132,13 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
    * 128 L; at 10, c moves by 9.6e-7 from 32 L to 128 L and by 5.8e-9
    * beyond; the thin coating's E at 3.16e-6 by 4.8e-5 relative from 2 L to
    * 8 L, and by 1e-11 beyond. */
+  /* A layer's far film is x^2 - c only beyond a few D (its kernel's
+   * reach, layer.h): its domain reaches 8 D at least. */
   if (o->tuning.grid == EHL_GRID_GRADED && o->problem.domain_factor == 0)
-    return (Lambda < 0.5 ? 16 : 128) *
-           ehl_horizontal_length(o->problem.substrate, Lambda);
+    return fmax((Lambda < 0.5 ? 16 : 128) *
+                    ehl_horizontal_length(o->problem.substrate, Lambda),
+                o->problem.substrate == EHL_LAYER ? 8 * o->problem.thickness
+                                                  : 0.0);
   double f = o->problem.domain_factor > 0 ? o->problem.domain_factor
              : thin && Lambda < 1e-5      ? 2
              : thin && Lambda < 0.01      ? 4
@@ -150,10 +154,22 @@ long ehl_work_limit(const ehl_options *o)
                                         : EHL_DEFAULT_MAX_CONVOLUTIONS;
 }
 
+/* The layer: its thickness and Poisson ratio in range, on the graded grid
+ * (its contact and edge layers are placed by the map; a uniform grid
+ * would hold them only at the clustered grid's cost, not built yet). */
+static int layer_valid(const ehl_options *o)
+{
+  const ehl_problem *p = &o->problem;
+  return o->tuning.grid == EHL_GRID_GRADED && p->thickness > 0 &&
+         p->thickness <= 1e4 && p->poisson >= 0 && p->poisson <= 0.5 &&
+         (p->base == EHL_BASE_BONDED || p->base == EHL_BASE_SLIP);
+}
+
 static int options_valid(const ehl_options *o)
 {
   return (o->problem.substrate == EHL_THICK ||
-          o->problem.substrate == EHL_THIN) &&
+          o->problem.substrate == EHL_THIN ||
+          (o->problem.substrate == EHL_LAYER && layer_valid(o))) &&
          o->tuning.n >= 16 && o->tuning.n <= ((size_t)1 << 26) &&
          isfinite(o->problem.x_min) && isfinite(o->problem.x_max) &&
          (o->problem.domain_factor == 0 || o->problem.domain_factor >= 2) &&
@@ -520,7 +536,8 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
         isfinite(o.problem.x_max - o.problem.x_min) &&
         o.problem.x_max - o.problem.x_min < 1e6))
     return EHL_EINVAL; /* contain the contact, with a representable width */
-  if (o.tuning.grid == EHL_GRID_GRADED && o.problem.substrate == EHL_THICK &&
+  if (o.tuning.grid == EHL_GRID_GRADED &&
+      ehl_model_of(o.problem.substrate)->nonlocal &&
       o.tuning.n > EHL_GRADED_MAX_N)
     return EHL_EINVAL; /* a dense n x n kernel */
 
@@ -538,6 +555,8 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
     free(s);
     return rc;
   }
+  if (s->model->instance) /* the constants of its own parameters */
+    s->model = s->model->instance(s->model_data);
   s->kernel = s->model->nonlocal;
   s->load = s->model->load;
   if (o.problem.x_min == 0 && o.problem.x_max == 0) {
@@ -777,7 +796,7 @@ static int report_no_convergence(ehl_solver *s, double Lambda, double T,
            ? EHL_ELINSOLVE
            : EHL_ENOCONV;
   memset(res, 0, sizeof *res);
-  res->substrate = s->opt.problem.substrate;
+  ehl_result_problem(s, res);
   res->Lambda = Lambda;
   res->T = T;
   res->residual = isfinite(g->resid) ? g->resid : 1.0; /* 1: undefined */

@@ -186,6 +186,9 @@ int ehl_fail(ehl_solver *s, int status, const char *fmt, ...)
 #endif
     ;
 
+/* reynolds.c: the problem's own fields of a result (substrate, a layer's
+ * D, nu and base, the dry contact's half-width) */
+void ehl_result_problem(const ehl_solver *s, ehl_result *res);
 /* reynolds.c: eq. (R), (E)/(W), (L) on the grid. */
 int ehl_residual(ehl_solver *s, const double *u, double *F);
 void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv);
@@ -264,11 +267,11 @@ size_t ehl_grid_cluster(const ehl_grid_spec *g, size_t *iu);
 /* graded.c: the N + 1 graded nodes x[0..N] of g (EHL_SUCCESS, EHL_ENOMEM,
  * or EHL_EINVAL where double precision cannot separate them); the map's
  * parameters (node density 1/sqrt(L^2 + x^2) + alpha edge clusters of
- * width d); the exact hat integrals G0 and G0 - G1 at xi; and the n x n
+ * width d at +-b); the exact hat integrals G0 and G0 - G1 at xi; and the n x n
  * row-major matrix K(m, j) of the hats on arbitrary nodes x. */
 int ehl_grid_graded(const ehl_grid_spec *g, double *x);
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
-                       double *alpha);
+                       double *alpha, double *b);
 void ehl_hat_integrals(double xi, double *g0, double *g01);
 /* graded.c: the range of the map F(x_max) - F(x_min): node i of N sits at
  * the fraction i/N of it, so a boundary layer holds about 1.76 N / range

@@ -51,6 +51,14 @@ int ehl_fail(ehl_solver *s, int status, const char *fmt, ...)
   return status;
 }
 
+const char *ehl_substrate_name(ehl_substrate s)
+{
+  return s == EHL_THICK   ? "thick"
+         : s == EHL_THIN  ? "thin"
+         : s == EHL_LAYER ? "layer"
+                          : NULL;
+}
+
 void ehl_options_default(ehl_options *opts)
 {
   opts->problem.substrate = EHL_THICK;
@@ -63,6 +71,9 @@ void ehl_options_default(ehl_options *opts)
   opts->tuning.scheme = EHL_SCHEME_AUTO;
   opts->tuning.grid = EHL_GRID_UNIFORM;
   opts->problem.farfield = 1;
+  opts->problem.thickness = 0.0;
+  opts->problem.poisson = 0.5;
+  opts->problem.base = EHL_BASE_BONDED;
   opts->tuning.rtol = 1e-10;
   opts->tuning.max_newton = 30;
   opts->tuning.krylov_dim = 40;

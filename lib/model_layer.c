@@ -1,0 +1,236 @@
+/* model_layer.c -- the elastic layer of thickness D on a rigid base as a
+ * substrate of model.h (doc/model.md sec. 7): its kernel (layer.c), its dry
+ * contact (layer_dry.c), and the laws between the half-space's and the
+ * Winkler coating's that place its nodes and start its solves.
+ *
+ * An instance is made per (D, nu, base) and shared by every solver that
+ * asks for it (a family's levels, a sweep's threads): the kernel's tables
+ * and the dry contact cost tenths of a second, the same for each. */
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "layer.h"
+#include "layer_dry.h"
+#include "model.h"
+#include "solver_impl.h"
+
+typedef struct {
+  ehl_model m; /* the instance's table; m.data is this */
+  ehl_layer_kernel *k;
+  ehl_layer_dry dry;
+  double D, nu, s, alpha; /* s: the Winkler compliance, alpha^3 = 3 pi s/8 */
+  ehl_layer_base base;
+  int refs;
+} layer_instance;
+
+/* the weight of the Winkler law against the half-space's, from the ratio
+ * of the layer's thickness D to the length L it is compared with: 0 for D
+ * >= L (the half-space's), 1 for D <= L/10 (the coating's), log-linear
+ * between (the laws only start the solve and place the nodes) */
+static double thin_weight(const layer_instance *li, double L)
+{
+  double t = -log10(li->D / L);
+  return !(li->s > 0) ? 0.0 : t <= 0 ? 0.0 : t >= 1 ? 1.0 : t;
+}
+
+static double blend(double thin, double thick, double w)
+{
+  return exp(w * log(thin) + (1 - w) * log(thick));
+}
+
+static double layer_dry_pressure(const ehl_model *m, double x)
+{
+  const layer_instance *li = m->data;
+  if (!li) /* the static table: the half-space's */
+    return fabs(x) < 1 ? sqrt(1 - x * x) : 0.0;
+  return ehl_layer_dry_pressure(&li->dry, x);
+}
+
+/* near dry: 0.7 Lambda^(3/5) (thick), and the coating's 0.7 H^(1/2) in its
+ * own units, h = alpha^2 H, Lambda_thin = Lambda s / alpha^5 (doc/model.md
+ * sec. 7) */
+static double layer_dry_film(const ehl_model *m, double Lambda)
+{
+  const layer_instance *li = m->data;
+  double thick = 0.7 * pow(Lambda, 0.6), thin;
+  if (!li)
+    return thick;
+  thin = 0.7 * li->alpha * li->alpha *
+         sqrt(Lambda * li->s / pow(li->alpha, 5));
+  return blend(thin, thick, thin_weight(li, li->dry.b));
+}
+
+/* the edge layers: Lambda^(2/5) (thick), alpha Lambda_thin^(1/2) (thin) */
+static double layer_edge_width(const ehl_model *m, double Lambda)
+{
+  const layer_instance *li = m->data;
+  double thick = pow(Lambda, 0.4), thin;
+  if (!li)
+    return thick;
+  thin = li->alpha * sqrt(Lambda * li->s / pow(li->alpha, 5));
+  return blend(thin, thick, thin_weight(li, li->dry.b));
+}
+
+/* large Lambda: 48^(-1/3) Lambda^(2/3) (thick), alpha^2 (pi/128)^(2/7)
+ * Lambda_thin^(4/7) (thin), by the deformed zone's length sqrt(h0) */
+static double layer_rigid_h0(const ehl_model *m, double Lambda)
+{
+  const layer_instance *li = m->data;
+  double thick = pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3), thin;
+  if (!li)
+    return thick;
+  thin = li->alpha * li->alpha * pow(M_PI / 128, 2.0 / 7) *
+         pow(Lambda * li->s / pow(li->alpha, 5), 4.0 / 7);
+  return blend(thin, thick, thin_weight(li, sqrt(thick)));
+}
+
+static void layer_deflect(struct ehl_solver *s, const double *p,
+                          double *delta)
+{
+  ehl_deflection(s, p, delta);
+}
+
+static int layer_influence(const void *data, size_t n, double dx, double *K)
+{
+  return ehl_layer_influence(((const layer_instance *)data)->k, n, dx, K);
+}
+
+static int layer_hat_matrix(const void *data, size_t n, const double *x,
+                            double *kmat)
+{
+  return ehl_layer_hat_matrix(((const layer_instance *)data)->k, n, x, kmat);
+}
+
+static double layer_deflection_at(const void *data, size_t n, const double *x,
+                                  const double *p, double xq)
+{
+  return ehl_layer_deflection_at(((const layer_instance *)data)->k, n, x, p,
+                                 xq);
+}
+
+/* ---- the shared instances ------------------------------------------- */
+
+enum { CACHE = 8 };
+static layer_instance *cache[CACHE];
+static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static void instance_free(layer_instance *li)
+{
+  if (!li)
+    return;
+  ehl_layer_dry_free(&li->dry);
+  ehl_layer_kernel_free(li->k);
+  free(li);
+}
+
+static int instance_make(double D, double nu, ehl_layer_base base,
+                         layer_instance **out);
+
+static int layer_create(const ehl_options *o, void **data)
+{
+  double D = o->problem.thickness, nu = o->problem.poisson;
+  ehl_layer_base base = o->problem.base;
+  layer_instance *li = NULL;
+  int rc = EHL_SUCCESS, free_slot = -1;
+  pthread_mutex_lock(&cache_lock);
+  for (int i = 0; i < CACHE && !li; i++) {
+    if (cache[i] && cache[i]->D == D && cache[i]->nu == nu &&
+        cache[i]->base == base)
+      li = cache[i];
+    else if (free_slot < 0 && (!cache[i] || cache[i]->refs == 0))
+      free_slot = i;
+  }
+  if (!li && (rc = instance_make(D, nu, base, &li)) == EHL_SUCCESS &&
+      free_slot >= 0) { /* an unused instance makes room */
+    instance_free(cache[free_slot]);
+    cache[free_slot] = li;
+  }
+  if (li)
+    li->refs++;
+  pthread_mutex_unlock(&cache_lock);
+  *data = li;
+  return rc;
+}
+
+static void layer_destroy(void *data)
+{
+  layer_instance *li = data;
+  int cached = 0;
+  if (!li)
+    return;
+  pthread_mutex_lock(&cache_lock);
+  li->refs--;
+  for (int i = 0; i < CACHE; i++)
+    cached |= cache[i] == li;
+  if (!cached && li->refs == 0) /* made when the cache was full */
+    instance_free(li);
+  pthread_mutex_unlock(&cache_lock);
+}
+
+static const ehl_model *layer_instance_table(const void *data)
+{
+  return &((const layer_instance *)data)->m;
+}
+
+static const ehl_model layer_table = {
+    .substrate = EHL_LAYER,
+    .load = M_PI / 2,
+    .k_T = 6 * M_PI,
+    .k_E = 2 / M_PI,
+    .c_dry = 0.5 + M_LN2,
+    .contact_halfwidth = 1.0,
+    .dry_pressure = layer_dry_pressure,
+    .dry_film = layer_dry_film,
+    .layer_exponent = 0.4,
+    .edge_width = layer_edge_width,
+    .contact_exponent = 0.8,
+    .rigid_h0 = layer_rigid_h0,
+    /* the layer's kernel vanishes beyond a few D (layer.h), and its domain
+     * reaches 8 D: the film beyond it is x^2 - c */
+    .far_log = 0.0,
+    .outlet_constriction = 1,
+    .nonlocal = 1,
+    .deflect = layer_deflect,
+    .create = layer_create,
+    .destroy = layer_destroy,
+    .instance = layer_instance_table,
+    .influence = layer_influence,
+    .hat_matrix = layer_hat_matrix,
+    .deflection_at = layer_deflection_at,
+    .uniform_start = 512,
+};
+
+const ehl_model *ehl_model_layer(void) { return &layer_table; }
+
+static int instance_make(double D, double nu, ehl_layer_base base,
+                         layer_instance **out)
+{
+  layer_instance *li = calloc(1, sizeof *li);
+  int rc;
+  *out = NULL;
+  if (!li)
+    return EHL_ENOMEM;
+  li->D = D;
+  li->nu = nu;
+  li->base = base;
+  /* the local law's compliance, 2 D T'(0): (1 - 2 nu) D / (1 - nu)^2
+   * bonded, D on a slipping base (0 for the incompressible bonded layer,
+   * which is no Winkler coating) */
+  li->s = 2 * D * ehl_layer_transfer(1e-8, nu, base) / 1e-8;
+  li->alpha = cbrt(3 * M_PI * li->s / 8);
+  rc = ehl_layer_kernel_create(D, nu, base, &li->k);
+  if (rc == EHL_SUCCESS)
+    rc = ehl_layer_dry_contact(li->k, D, nu, M_PI / 2, &li->dry);
+  if (rc != EHL_SUCCESS) {
+    instance_free(li);
+    return rc;
+  }
+  li->m = layer_table;
+  li->m.data = li;
+  li->m.c_dry = li->dry.c;
+  li->m.contact_halfwidth = li->dry.b;
+  *out = li;
+  return EHL_SUCCESS;
+}

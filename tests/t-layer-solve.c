@@ -1,0 +1,133 @@
+/* t-layer-solve.c -- full solves on the elastic layer (EHL_LAYER, issue
+ * 18) against its two limits, each deviation shrinking into its limit:
+ *
+ *  (a) thick layers against the half-space: D = 100 and 10 (nu = 0.3) at
+ *      Lambda = 0.01, h_min, h0, A and B within 1e-3 relative at D = 100,
+ *      and closer at 100 than at 10 (c is no test: it grows like ln D);
+ *  (b) thin layers against the Winkler coating through the reduction of
+ *      doc/model.md sec. 7: x = alpha X, h = alpha^2 H, c = alpha^2 C,
+ *      p = (alpha^2 / s) P, alpha^3 = 3 pi s / 8, Lambda_thin = Lambda s /
+ *      alpha^5, so that A = (alpha^4 / s) A_thin and B = (alpha^4 / s)
+ *      B_thin: D = 1e-3 and 1e-2 (nu = 0.3) at Lambda_thin = 1, c and h_min
+ *      within 1e-3 at D = 1e-3 and closer there than at 1e-2;
+ *  (c) the options the layer refuses: no thickness, nu outside [0, 1/2],
+ *      a uniform grid. */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "ehl.h"
+#include "tap.h"
+
+static int solve(ehl_substrate sub, double D, double nu, double Lambda,
+                 ehl_result *r)
+{
+  ehl_options o;
+  ehl_options_default(&o);
+  o.problem.substrate = sub;
+  o.tuning.grid = EHL_GRID_GRADED;
+  o.tuning.n = 800;
+  if (sub == EHL_LAYER) {
+    o.problem.thickness = D;
+    o.problem.poisson = nu;
+  }
+  memset(r, 0, sizeof *r);
+  return ehl_compute(&o, Lambda, 0.0, r);
+}
+
+static double rel(double a, double b) { return fabs(a - b) / fabs(b); }
+
+/* the largest relative deviation of h_min, h0, A, B from the reference */
+static double deviation(const ehl_result *r, const ehl_result *ref)
+{
+  return fmax(fmax(rel(r->h_min.value, ref->h_min.value),
+                   rel(r->h0.value, ref->h0.value)),
+              fmax(rel(r->A.value, ref->A.value),
+                   rel(r->B.value, ref->B.value)));
+}
+
+static void thick_limit(void)
+{
+  const double L = 0.01, D[2] = {100, 10};
+  ehl_result ref, r[2];
+  double dev[2];
+  int rc = solve(EHL_THICK, 0, 0, L, &ref);
+  for (int k = 0; k < 2; k++) {
+    int rk = solve(EHL_LAYER, D[k], 0.3, L, &r[k]);
+    dev[k] = rc == EHL_SUCCESS && rk == EHL_SUCCESS ? deviation(&r[k], &ref)
+                                                     : NAN;
+    diag("D = %g: h_min %.10g (half-space %.10g), h0 %.10g (%.10g), A "
+         "%.10g (%.10g), B %.10g (%.10g), c %.8g (%.8g), b = %.8g, status "
+         "%d, %.2f s", D[k], r[k].h_min.value, ref.h_min.value,
+         r[k].h0.value, ref.h0.value, r[k].A.value, ref.A.value,
+         r[k].B.value, ref.B.value, r[k].c.value, ref.c.value,
+         r[k].contact_halfwidth, rk, r[k].wall_s);
+  }
+  ok(dev[0] <= 1e-3, "layer D = 100, nu = 0.3, Lambda = 0.01: h_min, h0, A, "
+     "B within %.1e <= 1e-3 of the half-space's", dev[0]);
+  ok(dev[0] < dev[1], "the deviation shrinks from D = 10 (%.1e) to 100 "
+     "(%.1e)", dev[1], dev[0]);
+}
+
+static void thin_limit(void)
+{
+  const double D[2] = {1e-3, 1e-2}, nu = 0.3, L_thin = 1.0;
+  ehl_result ref, r[2];
+  double dev[2] = {NAN, NAN}, devAB = NAN;
+  int rc = solve(EHL_THIN, 0, 0, L_thin, &ref);
+  for (int k = 0; k < 2; k++) {
+    double s = (1 - 2 * nu) * D[k] / ((1 - nu) * (1 - nu));
+    double alpha = cbrt(3 * M_PI * s / 8), a2 = alpha * alpha;
+    double Lambda = L_thin * pow(alpha, 5) / s, AB = a2 * a2 / s;
+    int rk = solve(EHL_LAYER, D[k], nu, Lambda, &r[k]);
+    if (rc == EHL_SUCCESS && rk == EHL_SUCCESS) {
+      dev[k] = fmax(rel(r[k].c.value, a2 * ref.c.value),
+                    rel(r[k].h_min.value, a2 * ref.h_min.value));
+      if (k == 0)
+        devAB = fmax(rel(r[k].A.value, AB * ref.A.value),
+                     rel(r[k].B.value, AB * ref.B.value));
+    }
+    diag("D = %g: alpha = %.8g, Lambda = %.8g: c %.10g (alpha^2 C %.10g), "
+         "h_min %.10g (%.10g), A %.10g (%.10g), B %.10g (%.10g), b = %.8g, "
+         "status %d, %.2f s", D[k], alpha, Lambda, r[k].c.value,
+         a2 * ref.c.value, r[k].h_min.value, a2 * ref.h_min.value,
+         r[k].A.value, AB * ref.A.value, r[k].B.value, AB * ref.B.value,
+         r[k].contact_halfwidth, rk, r[k].wall_s);
+  }
+  ok(dev[0] <= 1e-3, "layer D = 1e-3, nu = 0.3 at Lambda_thin = 1: c and "
+     "h_min within %.1e <= 1e-3 of the coating's, mapped", dev[0]);
+  ok(devAB <= 1e-3, "and A, B = (alpha^4 / s) A_thin, B_thin within %.1e",
+     devAB);
+  ok(dev[0] < dev[1], "the deviation shrinks from D = 1e-2 (%.1e) to 1e-3 "
+     "(%.1e)", dev[1], dev[0]);
+}
+
+static void refusals(void)
+{
+  ehl_options o;
+  ehl_solver *s = NULL;
+  ehl_options_default(&o);
+  o.problem.substrate = EHL_LAYER;
+  o.tuning.grid = EHL_GRID_GRADED;
+  o.tuning.n = 200;
+  ok(ehl_solver_create(&o, 0.1, &s) == EHL_EINVAL && !s,
+     "layer without a thickness: EHL_EINVAL");
+  o.problem.thickness = 1;
+  o.problem.poisson = 0.6;
+  ok(ehl_solver_create(&o, 0.1, &s) == EHL_EINVAL && !s,
+     "layer with nu = 0.6: EHL_EINVAL");
+  o.problem.poisson = 0.3;
+  o.tuning.grid = EHL_GRID_UNIFORM;
+  ok(ehl_solver_create(&o, 0.1, &s) == EHL_EINVAL && !s,
+     "layer on the uniform grid: EHL_EINVAL (the graded grid alone)");
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off();
+  refusals();
+  thick_limit();
+  thin_limit();
+  return tap_done();
+}
