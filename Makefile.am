@@ -45,7 +45,7 @@ lib_libehl_la_SOURCES = \
 	lib/dense.c \
 	lib/sweep.c \
 	lib/parallel.c \
-	lib/layer.c lib/layer_dry.c lib/model_layer.c \
+	lib/layer.c lib/layer_dry.c lib/model_layer.c lib/layer_family.c \
 	lib/guess.c \
 	lib/solver.c \
 	lib/continuation.c \

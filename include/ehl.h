@@ -428,6 +428,23 @@ int ehl_solver_cold_state(ehl_solver *s, double Lambda, double *u);
 int ehl_compute(const ehl_options *opts, double Lambda, double T,
                 ehl_result *res);
 
+/** @brief The layer's local compliance s = 2 D T'(0) ((1 - 2nu) D / (1 -
+ * nu)^2 bonded, D slipping) and the coating's contact scale alpha, alpha^3
+ * = 3 pi s / 8 (doc/model.md sec. 7); EHL_EINVAL outside D > 0, nu in [0,
+ * 1/2]. */
+int ehl_layer_compliance(double D, double nu, ehl_layer_base base,
+                         double *s, double *alpha);
+
+/** @brief The thin layer's Winkler limit in the layer's own units: the
+ * coating solved by ehl_compute() at Lambda_thin = Lambda s / alpha^5 (opts
+ * with the coating's substrate), its c, h_min, h0 times alpha^2, places
+ * times alpha, p_max times alpha^2 / s, A, B, E times alpha^4 / s, bars
+ * alike, and the torque balance of the layer at T (doc/model.md sec. 7).
+ * opts->problem holds the layer's thickness, poisson and base; EHL_EINVAL
+ * where s = 0 (the incompressible bonded layer has no Winkler limit). */
+int ehl_layer_winkler_limit(const ehl_options *opts, double Lambda, double T,
+                            ehl_result *res);
+
 /** A refinement family: the driver context of ehl_compute().  It owns the
  * solvers of its grids n, n/2, n/4, n/8 (their nodes, kernel matrices or
  * FFTW plans, KINSOL and preconditioner), the domain's truncation pair,

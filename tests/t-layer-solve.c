@@ -73,13 +73,13 @@ static void thick_limit(void)
 static void thin_limit(void)
 {
   const double D[2] = {1e-3, 1e-2}, nu = 0.3, L_thin = 1.0;
-  ehl_result ref, r[2];
+  ehl_result ref, map, r[2];
   double dev[2] = {NAN, NAN}, devAB = NAN;
   int rc = solve(EHL_THIN, 0, 0, L_thin, &ref);
   for (int k = 0; k < 2; k++) {
     double s = (1 - 2 * nu) * D[k] / ((1 - nu) * (1 - nu));
     double alpha = cbrt(3 * M_PI * s / 8), a2 = alpha * alpha;
-    double Lambda = L_thin * pow(alpha, 5) / s, AB = a2 * a2 / s;
+    double Lambda = L_thin * pow(alpha, 5) / s, AB = a2 * a2 / s, s_lib, a_lib;
     int rk = solve(EHL_LAYER, D[k], nu, Lambda, &r[k]);
     if (rc == EHL_SUCCESS && rk == EHL_SUCCESS) {
       dev[k] = fmax(rel(r[k].c.value, a2 * ref.c.value),
@@ -94,6 +94,38 @@ static void thin_limit(void)
          a2 * ref.c.value, r[k].h_min.value, a2 * ref.h_min.value,
          r[k].A.value, AB * ref.A.value, r[k].B.value, AB * ref.B.value,
          r[k].contact_halfwidth, rk, r[k].wall_s);
+    if (k > 0)
+      continue;
+    /* the library's reduction: the same map of the same coating solve */
+    {
+      ehl_options o;
+      ehl_options_default(&o);
+      o.tuning.grid = EHL_GRID_GRADED;
+      o.tuning.n = 800;
+      o.problem.thickness = D[k];
+      o.problem.poisson = nu;
+      rk = ehl_layer_compliance(D[k], nu, EHL_BASE_BONDED, &s_lib, &a_lib);
+      ok(rk == EHL_SUCCESS && rel(s_lib, s) < 1e-12 &&
+             rel(a_lib, alpha) < 1e-12,
+         "ehl_layer_compliance: s = %.12g, alpha = %.12g (closed forms "
+         "%.12g, %.12g)", s_lib, a_lib, s, alpha);
+      rk = ehl_layer_winkler_limit(&o, Lambda, 0.0, &map);
+      /* its coating solve is at Lambda_thin = 1 to rounding, a solve of
+       * its own: the two agree within their bars */
+      ok(rk == EHL_SUCCESS &&
+             fabs(map.c.value - a2 * ref.c.value) <=
+                 map.c.error + a2 * ref.c.error &&
+             fabs(map.h_min.value - a2 * ref.h_min.value) <=
+                 map.h_min.error + a2 * ref.h_min.error &&
+             fabs(map.A.value - AB * ref.A.value) <=
+                 map.A.error + AB * ref.A.error &&
+             fabs(map.Omega.value / Lambda - ref.Omega.value / L_thin) <=
+                 map.Omega.error / Lambda + ref.Omega.error / L_thin &&
+             map.contact_halfwidth == alpha,
+         "ehl_layer_winkler_limit: the coating's c, h_min, A mapped, Omega / "
+         "Lambda = %.12g kept (the coating's %.12g), within the bars",
+         map.Omega.value / Lambda, ref.Omega.value / L_thin);
+    }
   }
   ok(dev[0] <= 1e-3, "layer D = 1e-3, nu = 0.3 at Lambda_thin = 1: c and "
      "h_min within %.1e <= 1e-3 of the coating's, mapped", dev[0]);
