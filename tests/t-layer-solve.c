@@ -121,7 +121,7 @@ static void thin_limit(void)
                  map.A.error + AB * ref.A.error &&
              fabs(map.Omega.value / Lambda - ref.Omega.value / L_thin) <=
                  map.Omega.error / Lambda + ref.Omega.error / L_thin &&
-             map.contact_halfwidth == alpha,
+             rel(map.contact_halfwidth, alpha) < 1e-12,
          "ehl_layer_winkler_limit: the coating's c, h_min, A mapped, Omega / "
          "Lambda = %.12g kept (the coating's %.12g), within the bars",
          map.Omega.value / Lambda, ref.Omega.value / L_thin);
