@@ -94,6 +94,7 @@ apps_ehl_spectral_SOURCES = \
 	apps/cli_output.c apps/cli_output.h \
 	apps/cli_study.c apps/cli_study.h \
 	apps/cli_coupling.c apps/cli_coupling.h \
+	apps/cli_layer.c apps/cli_layer.h \
 	apps/cli_sweepfile.c apps/cli_sweepfile.h \
 	apps/cli_curves.c apps/cli_curves.h \
 	apps/cli_constants.c apps/cli_constants.h

@@ -19,8 +19,8 @@ typedef enum {
   OPT_LEVELS, OPT_OUTPUT, OPT_SLIDING, OPT_RADIUS, OPT_LOAD,
   OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
   OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_THREADS, OPT_TABLE,
-  OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_BASE, OPT_VERBOSE, OPT_HELP, OPT_VERSION,
-  OPT_COUNT
+  OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_BASE, OPT_LAYER_FAMILY, OPT_VERBOSE,
+  OPT_HELP, OPT_VERSION, OPT_COUNT
 } cli_option_id;
 
 /* The one table.  A default, if any, is applied through the same code as
@@ -113,6 +113,11 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_BASE] = {"base", 0, "bonded|slip",
                 "--substrate layer: bonded to its rigid base, or slipping "
                 "on it", NULL},
+  [OPT_LAYER_FAMILY] = {"layer-family", 0, "D1,D2,...",
+                        "the layer's torque-free Omega/lambda, h_min, h0 and "
+                        "c over --lambda-range at these D, with the "
+                        "half-space and the coating as its limits, into "
+                        "--output", NULL},
   [OPT_VERSION] = {"version", 'V', NULL, "print the version and exit", NULL},
 };
 
@@ -428,6 +433,29 @@ static int set_torque_curves(const char *arg, cli_args *a)
   return 0;
 }
 
+/* "0.01,0.1,1": thicknesses D in (0, 1e4], at most CLI_MAX_CURVES */
+static int set_layer_family(const char *arg, cli_args *a)
+{
+  char buf[1024], *tok, *save = NULL;
+  size_t len = strlen(arg);
+  a->family_count = 0;
+  if (len == 0 || len >= sizeof buf || arg[0] == ',' || arg[len - 1] == ',' ||
+      strstr(arg, ",,"))
+    return bad_value(OPT_LAYER_FAMILY, arg,
+                     "is not a comma-separated list of thicknesses");
+  memcpy(buf, arg, len + 1);
+  for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    double D;
+    if (cli_parse_double(tok, &D) || !(D > 0) || !(D <= 1e4))
+      return bad_value(OPT_LAYER_FAMILY, arg,
+                       "holds a thickness outside (0, 1e4]");
+    if (a->family_count >= CLI_MAX_CURVES)
+      return bad_value(OPT_LAYER_FAMILY, arg, "has more than 32 thicknesses");
+    a->family_D[a->family_count++] = D;
+  }
+  return 0;
+}
+
 static int set_file(int id, const char *arg, const char **out)
 {
   if (arg[0] == '\0')
@@ -485,6 +513,7 @@ static int set_option(int id, const char *arg, cli_args *a)
     return 0;
   case OPT_THICKNESS: return set_positive(OPT_THICKNESS, arg, &a->thickness);
   case OPT_BASE: return set_base(arg, a);
+  case OPT_LAYER_FAMILY: return set_layer_family(arg, a);
   case OPT_SWEEP: return set_sweep(arg, a);
   case OPT_RESUME: a->resume = 1; return 0;
   case OPT_THREADS: return set_threads(arg, a);
@@ -641,6 +670,12 @@ static const mode_rule modes[] = {
     {CLI_MODE_CURVES, "--torque-curves",
      COMMON | B(OPT_TORQUE_CURVES) | B(OPT_TABLE), {OPT_TABLE, -1},
      "a sweep file; or compute one with --sweep LO:HI:N --output FILE"},
+    {CLI_MODE_LAYER_FAMILY, "--layer-family",
+     B(OPT_LAYER_FAMILY) | B(OPT_LAMBDA_RANGE) | B(OPT_OUTPUT) |
+         B(OPT_POISSON) | B(OPT_BASE) | B(OPT_THREADS) | B(OPT_SUBSTRATE) |
+         B(OPT_TOL) | B(OPT_FORMAT) | B(OPT_VERBOSE) | B(OPT_HELP) |
+         B(OPT_VERSION),
+     {OPT_LAMBDA_RANGE, OPT_OUTPUT, -1}, "the table is written to a file"},
     {CLI_MODE_CONSTANTS, "--constants",
      B(OPT_CONSTANTS) | B(OPT_SUBSTRATE) | B(OPT_FORMAT) | B(OPT_TOL) |
          B(OPT_METHOD) | B(OPT_VERBOSE) | B(OPT_HELP) | B(OPT_VERSION),
@@ -692,12 +727,15 @@ static int select_mode(cli_args *a, const int *count)
       {OPT_BOUNDARY_LAYER, CLI_MODE_BOUNDARY_LAYER},
       {OPT_SLIDING, CLI_MODE_SLIDING},
       {OPT_SWEEP, CLI_MODE_SWEEP},
+      {OPT_LAYER_FAMILY, CLI_MODE_LAYER_FAMILY},
   };
   int chosen = -1, si = -1;
   /* the layer's --thickness D and --poisson are its parameters, not
    * physical units (which the other SI options select) */
   unsigned long long si_options =
-      a->substrate == EHL_LAYER ? SI_OPTIONS & ~LAYER_OPTIONS : SI_OPTIONS;
+      a->substrate == EHL_LAYER || count[OPT_LAYER_FAMILY]
+          ? SI_OPTIONS & ~LAYER_OPTIONS
+          : SI_OPTIONS;
   for (int id = 0; id < OPT_COUNT && si < 0; id++)
     if (count[id] && (si_options & B(id)))
       si = id;
@@ -841,6 +879,22 @@ static int check_layer(cli_args *a, const int *count)
 {
   if (a->mode == CLI_MODE_SI)
     return 0; /* check_si */
+  if (a->mode == CLI_MODE_LAYER_FAMILY) { /* the layer by definition */
+    if (count[OPT_SUBSTRATE] && a->substrate != EHL_LAYER) {
+      cli_error("--layer-family: the substrate is the layer (--substrate "
+                "%s conflicts)", ehl_substrate_name(a->substrate));
+      return -1;
+    }
+    a->substrate = EHL_LAYER;
+    if (!count[OPT_POISSON])
+      a->poisson = 0.5;
+    else if (!(a->poisson >= 0)) {
+      cli_error("--poisson: %g must be in [0, 1/2] for the layer",
+                a->poisson);
+      return -1;
+    }
+    return 0;
+  }
   if (a->substrate != EHL_LAYER) {
     for (int id = 0; id < OPT_COUNT; id++)
       if ((LAYER_OPTIONS & B(id)) && count[id]) {

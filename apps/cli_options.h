@@ -41,7 +41,8 @@ typedef enum {
   CLI_MODE_SI,             /**< --radius ... --speed: physical units      */
   CLI_MODE_SWEEP,          /**< --sweep: a table of log-spaced Lambda     */
   CLI_MODE_CURVES,         /**< --torque-curves --table: curves only      */
-  CLI_MODE_CONSTANTS       /**< --constants: the theory's constants       */
+  CLI_MODE_CONSTANTS,      /**< --constants: the theory's constants       */
+  CLI_MODE_LAYER_FAMILY    /**< --layer-family: the layer between limits  */
 } cli_mode;
 
 /** Most torques in --torque-curves. */
@@ -82,6 +83,8 @@ typedef struct {
   size_t threads;          /**< --threads (0: the cores online)           */
   const char *table;       /**< --table FILE (a --sweep file) or NULL     */
   double curve_T[CLI_MAX_CURVES]; /**< --torque-curves                    */
+  double family_D[CLI_MAX_CURVES]; /**< --layer-family D1,D2,...          */
+  size_t family_count;     /**< number of thicknesses in family_D         */
   size_t curves;           /**< number of torques in curve_T              */
   int verbose;             /**< number of --verbose flags                 */
   int help, version;       /**< --help / --version seen                   */

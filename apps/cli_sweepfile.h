@@ -23,9 +23,9 @@ typedef struct {
 
 /** Lambda of row i of points log-spaced from lo to hi (hi exactly last) */
 double sweep_Lambda(double lo, double hi, size_t points, size_t i);
-/** The "# substrate=... method=..." line of a sweep's parameters */
-/* The substrate's word in a sweep file (a layer with its D, nu, base). */
+/** The substrate's word in a sweep file (a layer with its D, nu, base) */
 void sweep_substrate_tag(char *buf, size_t len, const ehl_problem *p);
+/** The "# substrate=... method=..." line of a sweep's parameters */
 void sweep_params_line(char *buf, size_t len, const char *substrate,
                        double lo, double hi, size_t points, size_t n,
                        double tol, const char *method);

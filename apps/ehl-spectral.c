@@ -14,6 +14,7 @@
 #include "cli_output.h"
 #include "cli_study.h"
 #include "cli_coupling.h"
+#include "cli_layer.h"
 #include "cli_curves.h"
 #include "cli_constants.h"
 
@@ -47,7 +48,8 @@ static void fill_options(const cli_args *a, ehl_options *o)
 {
   ehl_options_default(o);
   o->problem.substrate = a->substrate;
-  if (a->substrate == EHL_LAYER) { /* D = d / a: check_layer */
+  if (a->substrate == EHL_LAYER || a->mode == CLI_MODE_LAYER_FAMILY) {
+    /* D = d / a: check_layer (a family's D per row) */
     o->problem.thickness = a->thickness;
     o->problem.poisson = a->poisson;
     o->problem.base = a->base;
@@ -212,6 +214,11 @@ int main(int argc, char **argv)
     ehl_options opts;
     fill_options(&args, &opts);
     return close_stdout(cli_run_constants(&args, &opts));
+  }
+  if (args.mode == CLI_MODE_LAYER_FAMILY) {
+    ehl_options opts;
+    fill_options(&args, &opts);
+    return close_stdout(cli_run_layer_family(&args, &opts));
   }
   if (args.mode != CLI_MODE_SOLVE)
     return close_stdout(study(&args));
