@@ -19,7 +19,8 @@ typedef enum {
   OPT_LEVELS, OPT_OUTPUT, OPT_SLIDING, OPT_RADIUS, OPT_LOAD,
   OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
   OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_THREADS, OPT_TABLE,
-  OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
+  OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_CAVITATION, OPT_CAVITY_PRESSURE,
+  OPT_VERBOSE, OPT_HELP, OPT_VERSION, OPT_COUNT
 } cli_option_id;
 
 /* The one table.  A default, if any, is applied through the same code as
@@ -102,6 +103,14 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_CONSTANTS] = {"constants", 0, NULL,
                      "the theory's constants with error bars (both "
                      "substrates unless --substrate)", NULL},
+  [OPT_CAVITATION] = {"cavitation", 0, "none|reynolds",
+                      "outlet condition: none: full Sommerfeld (p may be "
+                      "negative); reynolds: Swift-Stieber, p >= -P with a "
+                      "rupture where p' = 0 (graded grid)", "none"},
+  [OPT_CAVITY_PRESSURE] = {"cavity-pressure", 0, "P",
+                           "--cavitation reynolds: the bound p >= -P, P >= 0 "
+                           "in units of p_max (ambient minus cavity "
+                           "pressure)", "0"},
   [OPT_VERBOSE] = {"verbose", 'v', NULL,
                    "progress on stderr; twice: each Newton step", NULL},
   [OPT_HELP] = {"help", 'h', NULL, "print this help and exit", NULL},
@@ -415,6 +424,29 @@ static int set_file(int id, const char *arg, const char **out)
   return 0;
 }
 
+static int set_cavitation(const char *arg, cli_args *a)
+{
+  if (strcmp(arg, "none") == 0)
+    a->cavitation = EHL_CAVITATION_NONE;
+  else if (strcmp(arg, "reynolds") == 0)
+    a->cavitation = EHL_CAVITATION_REYNOLDS;
+  else
+    return bad_value(OPT_CAVITATION, arg, "is not one of none, reynolds");
+  return 0;
+}
+
+static int set_cavity_pressure(const char *arg, cli_args *a)
+{
+  if (set_real(OPT_CAVITY_PRESSURE, arg, &a->cavity_pressure))
+    return -1;
+  if (!(a->cavity_pressure >= 0))
+    return bad_value(OPT_CAVITY_PRESSURE, arg, "must be >= 0");
+  if (a->cavity_pressure > EHL_CAVITY_PRESSURE_MAX)
+    return bad_value(OPT_CAVITY_PRESSURE, arg, "must be <= 1e12");
+  a->cavity_pressure += 0.0; /* -0 prints as 0 */
+  return 0;
+}
+
 /* Apply one option with its argument (NULL for flags); 0 or -1. */
 static int set_option(int id, const char *arg, cli_args *a)
 {
@@ -469,6 +501,8 @@ static int set_option(int id, const char *arg, cli_args *a)
   case OPT_TABLE: return set_file(OPT_TABLE, arg, &a->table);
   case OPT_TORQUE_CURVES: return set_torque_curves(arg, a);
   case OPT_CONSTANTS: a->mode = CLI_MODE_CONSTANTS; return 0;
+  case OPT_CAVITATION: return set_cavitation(arg, a);
+  case OPT_CAVITY_PRESSURE: return set_cavity_pressure(arg, a);
   case OPT_VERBOSE: a->verbose++; return 0;
   case OPT_HELP: a->help = 1; return 0;
   case OPT_VERSION: a->version = 1; return 0;
@@ -583,6 +617,10 @@ static void report_getopt_error(int c, char **argv)
    B(OPT_YOUNGS_MODULUS) | B(OPT_POISSON) | B(OPT_VISCOSITY) |               \
    B(OPT_SPEED) | B(OPT_TORQUE_SI) | B(OPT_THICKNESS))
 
+/* cavitation: the modes of one graded grid per Lambda (its solve is
+ * correct there; the continuations' uniform grid is refused) */
+#define CAVITATION (B(OPT_CAVITATION) | B(OPT_CAVITY_PRESSURE))
+
 typedef struct {
   cli_mode mode;
   const char *name;         /* in messages                              */
@@ -593,11 +631,12 @@ typedef struct {
 
 static const mode_rule modes[] = {
     {CLI_MODE_SOLVE, "a single solve",
-     COMMON | B(OPT_LAMBDA) | B(OPT_TORQUE) | B(OPT_PROFILE), {OPT_LAMBDA, -1},
+     COMMON | B(OPT_LAMBDA) | B(OPT_TORQUE) | B(OPT_PROFILE) | CAVITATION,
+     {OPT_LAMBDA, -1},
      NULL},
     {CLI_MODE_CONVERGENCE, "--convergence",
      COMMON | B(OPT_CONVERGENCE) | B(OPT_LAMBDA) | B(OPT_TORQUE) |
-         B(OPT_LEVELS) | B(OPT_OUTPUT),
+         B(OPT_LEVELS) | B(OPT_OUTPUT) | CAVITATION,
      {OPT_LAMBDA, -1}, NULL},
     {CLI_MODE_BOUNDARY_LAYER, "--boundary-layer",
      COMMON | B(OPT_BOUNDARY_LAYER) | B(OPT_LAMBDA_RANGE) | B(OPT_TORQUE) |
@@ -612,7 +651,7 @@ static const mode_rule modes[] = {
      {OPT_RADIUS, OPT_LOAD, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED, -1}, NULL},
     {CLI_MODE_SWEEP, "--sweep",
      COMMON | B(OPT_SWEEP) | B(OPT_OUTPUT) | B(OPT_RESUME) | B(OPT_THREADS) |
-         B(OPT_TORQUE_CURVES),
+         B(OPT_TORQUE_CURVES) | CAVITATION,
      {OPT_OUTPUT, -1}, "the table is written row by row"},
     {CLI_MODE_CURVES, "--torque-curves",
      COMMON | B(OPT_TORQUE_CURVES) | B(OPT_TABLE), {OPT_TABLE, -1},
@@ -809,6 +848,16 @@ static int check_grid(const cli_args *a, const int *count)
   if (count[OPT_N] && a->n != 0 && a->mode == CLI_MODE_BOUNDARY_LAYER) {
     cli_error("--n conflicts with --boundary-layer: each Lambda chooses its "
               "grid from --tol");
+    return -1;
+  }
+  if (a->cavitation != EHL_CAVITATION_NONE && a->grid != CLI_GRID_AUTO &&
+      a->grid != EHL_GRID_GRADED) {
+    cli_error("--cavitation reynolds needs --grid graded (or auto): its "
+              "solve is made correct on the graded grid only");
+    return -1;
+  }
+  if (count[OPT_CAVITY_PRESSURE] && a->cavitation == EHL_CAVITATION_NONE) {
+    cli_error("--cavity-pressure needs --cavitation reynolds");
     return -1;
   }
   if (count[OPT_TOL] && a->n != 0) {

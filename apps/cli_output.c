@@ -34,6 +34,8 @@ static const struct {
   {"x_p_max", offsetof(ehl_result, x_p_max), 0},
   {"outlet_offset", offsetof(ehl_result, outlet_offset), 1},
   {"inlet_width", offsetof(ehl_result, inlet_width), 1},
+  {"x_rupture", offsetof(ehl_result, x_rupture), 1},
+  {"cavitated_length", offsetof(ehl_result, cavitated_length), 1},
   {"Omega", offsetof(ehl_result, Omega), 0},
   {"lambda", offsetof(ehl_result, lambda), 0},
   {"D", offsetof(ehl_result, D), 0},
@@ -217,6 +219,10 @@ void cli_print_text(FILE *out, const ehl_result *res, int status,
   text_located(out, "p_max", &r->p_max, &r->x_p_max);
   text_line(out, "outlet", &r->outlet_offset, "offset x_hmin - 1 of the constriction");
   text_line(out, "inlet", &r->inlet_width, "inlet width -1 - x where p(x) = p(-1)/2");
+  if (isfinite(res->cavitated_length.value)) { /* --cavitation reynolds */
+    text_line(out, "rupture", &r->x_rupture, "x where p first reaches -P (film rupture)");
+    text_line(out, "cavity", &r->cavitated_length, "cavitated length inside the domain");
+  }
   text_line(out, "Omega", &r->Omega, "rotation rate at torque T");
   text_line(out, "lambda", &r->lambda, "sliding speed Lambda - Omega");
   text_line(out, "D", &r->D, "horizontal force D R / (L a)");

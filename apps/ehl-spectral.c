@@ -47,6 +47,8 @@ static void fill_options(const cli_args *a, ehl_options *o)
 {
   ehl_options_default(o);
   o->problem.substrate = a->substrate;
+  o->problem.cavitation = a->cavitation;
+  o->problem.cavity_pressure = a->cavity_pressure;
   o->tuning.method = a->method;
   /* a graded grid is built for one Lambda: where each Lambda has its own
    * ehl_compute (a solve, a sweep's points, the studies, the constants)

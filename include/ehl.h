@@ -60,6 +60,9 @@ const char *ehl_version(void);
  * lose meaning; the calls refuse them with EHL_EINVAL. */
 #define EHL_LAMBDA_MAX 1e12
 #define EHL_TORQUE_MAX 1e6
+/** The largest ehl_problem.cavity_pressure (p + P must stay exact to a
+ * few eps of p at the pressures of a solve) */
+#define EHL_CAVITY_PRESSURE_MAX 1e12
 
 /** The default work budget of one call (ehl_options.max_convolutions). */
 #define EHL_DEFAULT_MAX_CONVOLUTIONS 200000L
@@ -131,6 +134,17 @@ typedef enum {
                               semantics as the default; thick and thin   */
 } ehl_method;
 
+/** The outlet condition of the film (doc/model.md sec. 8). */
+typedef enum {
+  EHL_CAVITATION_NONE = 0,    /**< full Sommerfeld (default): p may fall
+                                   as low as the flow asks             */
+  EHL_CAVITATION_REYNOLDS = 1 /**< Swift-Stieber (Reynolds) conditions:
+                                   p >= -cavity_pressure, (R) where p is
+                                   above it, p' = 0 at rupture; solved as
+                                   a complementarity problem (the
+                                   min-function) in the same Newton loop */
+} ehl_cavitation;
+
 /** The problem: the substrate and the domain it is solved on. */
 typedef struct {
   ehl_substrate substrate; /**< EHL_THICK (default) or EHL_THIN            */
@@ -148,6 +162,13 @@ typedef struct {
                                 boundary values, the deflection and the
                                 integrals A, B, E; 0: plain p = 0 at the
                                 ends and no tail terms                    */
+  ehl_cavitation cavitation; /**< default EHL_CAVITATION_NONE            */
+  double cavity_pressure;  /**< P >= 0: the bound p >= -P (units of
+                                p_max; ambient minus cavity pressure);
+                                default 0; must be 0 without cavitation.
+                                P > 0 needs the cavity to close inside
+                                the domain (else the solve fails with
+                                EHL_ENOCONV and says so)                 */
 } ehl_problem;
 
 /** The discretization and the solver's tuning: how one grid is solved
@@ -273,6 +294,14 @@ typedef struct {
                                    point with p(x_half) = p(-1) / 2: the
                                    width of the inlet pressure rise; NAN
                                    where p has no such point             */
+  ehl_estimate x_rupture;  /**< EHL_CAVITATION_REYNOLDS: the rupture
+                                point, downstream, where p first reaches
+                                -cavity_pressure (between nodes by the
+                                local cubic); NAN without cavitation or
+                                without a cavity                          */
+  ehl_estimate cavitated_length; /**< the cavity's length inside the
+                                domain (rupture to reformation, or to
+                                x_max); NAN without cavitation            */
   ehl_estimate Omega;      /**< rotation rate for torque T               */
   ehl_estimate lambda;     /**< sliding speed Lambda - Omega             */
   ehl_estimate D;          /**< drag D R / (L a) = k_E E + T             */

@@ -71,7 +71,7 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
   size_t N = s->n - 1;
   ehl_grid_spec g = {
       s->grid_Lambda,
-      ehl_horizontal_length(s->opt.problem.substrate, s->grid_Lambda),
+      ehl_problem_length(&s->opt.problem, s->grid_Lambda),
       s->model,
       s->x_min,
       s->x_max,
@@ -198,6 +198,7 @@ static ehl_estimate *budgeted(ehl_result *r, int k)
                        &r->E,       &r->h_min,   &r->x_h_min,
                        &r->h0,      &r->p_max,   &r->x_p_max,
                        &r->outlet_offset, &r->inlet_width,
+                       &r->x_rupture, &r->cavitated_length,
                        &r->Omega,   &r->lambda,  &r->D};
   return k < (int)(sizeof q / sizeof q[0]) ? q[k] : NULL;
 }
@@ -229,6 +230,11 @@ void ehl_budget_domain(ehl_result *res, const ehl_result *base,
     if (isnan(a) && isnan(d1 + d2))
       q->domain = 0; /* undefined on all (thin outlet_offset) */
   }
+  /* a cavity to the domain's end (P = 0): its length x_max - x_rupture
+   * is the domain's by definition, x_max exact; the longer domain moves
+   * only the rupture point */
+  if (base->cavitated_length.value == base->x_max - base->x_rupture.value)
+    res->cavitated_length.domain = res->x_rupture.domain;
 }
 
 void ehl_budget_total(ehl_result *res)

@@ -218,6 +218,7 @@ static const size_t moving[] = {
   offsetof(ehl_result, x_h_min), offsetof(ehl_result, h0),
   offsetof(ehl_result, p_max), offsetof(ehl_result, x_p_max),
   offsetof(ehl_result, outlet_offset), offsetof(ehl_result, inlet_width),
+  offsetof(ehl_result, x_rupture), offsetof(ehl_result, cavitated_length),
 };
 
 static ehl_estimate *field(ehl_result *r, size_t off)
@@ -684,6 +685,7 @@ int ehl_table_interp_eval(const ehl_table_interp *t, double Lambda, double T,
   r->converged = 1;
   r->x_h_min.value = r->x_p_max.value = NAN;
   r->outlet_offset.value = r->inlet_width.value = NAN;
+  r->x_rupture.value = r->cavitated_length.value = NAN;
   ehl_apply_torque(r, T);
   return EHL_SUCCESS;
 }

@@ -161,6 +161,8 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
   COMBINE(x_p_max, 4.0, 1);
   COMBINE(outlet_offset, 4.0, 1);
   COMBINE(inlet_width, 4.0, 1);
+  COMBINE(x_rupture, 4.0, 1);
+  COMBINE(cavitated_length, 4.0, 1);
 #undef COMBINE
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
@@ -208,7 +210,7 @@ static size_t graded_start(const ehl_options *o, double Lambda)
   ehl_grid_spec g = {0}, ref;
   double X = ehl_domain_halfwidth(o, Lambda), ratio;
   g.Lambda = Lambda;
-  g.Lh = ehl_horizontal_length(o->problem.substrate, Lambda);
+  g.Lh = ehl_problem_length(&o->problem, Lambda);
   g.model = ehl_model_of(o->problem.substrate);
   g.x_min =
       o->problem.x_min != 0 || o->problem.x_max != 0 ? o->problem.x_min : -X;

@@ -26,11 +26,19 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
       u[i] = m->dry_pressure(s->x[i]);
     u[n] = m->c_dry - m->dry_film(Lambda) - s->c_ref; /* c - c_ref */
   } else {
-    /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c */
+    /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c; with
+     * cavitation the film that carries the load rigidly (h0 = K Lambda /
+     * load, doc/model.md sec. 8) and p0 kept above -P: a start, which
+     * Newton's complementarity rows then correct */
     double h0 = m->rigid_h0(Lambda);
+    int cav = s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS;
+    if (cav)
+      h0 = fmax(h0, EHL_REYNOLDS_K * Lambda / m->load);
     for (size_t i = 0; i < n; i++) {
       double x = s->x[i], d = h0 + x * x;
       u[i] = -(Lambda / 3) * x / (d * d);
+      if (cav)
+        u[i] = fmax(u[i], -s->opt.problem.cavity_pressure);
     }
     u[n] = -h0 - s->c_ref;
   }
@@ -110,12 +118,8 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
       a[i * N + i] = 1.0;
       rhs[i] = u[i];
     }
-  {
-    double XL = -s->x_min, XR = s->x_max, tail = 0.0;
-    if (s->opt.problem.farfield)
-      tail = s->Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
-    u[n] = s->load - tail; /* rhs[n]: dtmp has n entries, u has n + 1 */
-  }
+  /* rhs[n]: dtmp has n entries, u has n + 1 */
+  u[n] = s->load - ehl_tail_load(s, s->Lambda);
   N_VScale(1.0, s->u, s->usave); /* u is s->u: keep the interpolant */
   memcpy(u, rhs, n * sizeof(double));
   s->pc.factored = 0;

@@ -66,4 +66,10 @@ typedef struct ehl_model {
 /** The table of substrate sub, or NULL if there is none. */
 const ehl_model *ehl_model_of(ehl_substrate sub);
 
+/* The rigid cylinder's load with the Reynolds (Swift-Stieber) outlet,
+ * K Lambda / h0 for h = h0 + x^2 (doc/model.md sec. 8: K and the rupture
+ * X_r = x_r / sqrt(h0) from two quadratures; the tests compute them anew) */
+#define EHL_REYNOLDS_K 0.2039570205797237
+#define EHL_REYNOLDS_XR 0.4751299200930563
+
 #endif /* EHL_MODEL_H */

@@ -99,13 +99,21 @@ static double tail_log_integral(double x, double X)
 }
 
 void ehl_tail_shape(size_t n, const double *x, double x_min, double x_max,
-                    double *shape)
+                    int right, double *shape)
 {
-  /* (2/pi) Int ln|x - t| p_tail(t) dt for Lambda = 1, p_tail = -+1/(3 t^3) */
+  /* (2/pi) Int ln|x - t| p_tail(t) dt for Lambda = 1, p_tail = -+1/(3 t^3);
+   * right = 0: the outlet tail is a cavity at p = 0 (ehl_right_cavity) */
   double XL = -x_min, XR = x_max;
   for (size_t i = 0; i < n; i++)
     shape[i] = 2.0 / (3.0 * M_PI) *
-               (tail_log_integral(-x[i], XL) - tail_log_integral(x[i], XR));
+               (tail_log_integral(-x[i], XL) -
+                (right ? tail_log_integral(x[i], XR) : 0.0));
+}
+
+int ehl_right_cavity(const ehl_solver *s)
+{
+  return s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS &&
+         s->opt.problem.cavity_pressure == 0;
 }
 
 /* Far-field pressure at distance X: p = -+Lambda Int_X^inf dx / h^2 with
@@ -137,20 +145,26 @@ void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
     dl *= Lambda;
     dr *= -Lambda;
   }
+  if (ehl_right_cavity(s)) /* the outlet tail is cavitated: p = -P = 0 */
+    *p_right = dr = 0.0;
   if (dleft_dc)
     *dleft_dc = s->opt.problem.farfield ? dl : 0.0;
   if (dright_dc)
     *dright_dc = s->opt.problem.farfield ? dr : 0.0;
 }
 
-/* Load carried by the two tails (they nearly cancel). */
-static double tail_load(const ehl_solver *s, double Lambda)
+/* Load carried by the two tails (they nearly cancel; a cavitated outlet
+ * tail carries none). */
+double ehl_tail_load(const ehl_solver *s, double Lambda)
 {
   double XL = -s->x_min, XR = s->x_max;
   if (!s->opt.problem.farfield)
     return 0.0;
+  if (ehl_right_cavity(s))
+    return Lambda / 6 / (XL * XL);
   return Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
 }
+#define tail_load ehl_tail_load
 
 /* The load integral (L): the trapezoid rule, i.e. the exact integral of the
  * piecewise-linear pressure (thick: the one the kernel deflects), or
@@ -235,11 +249,10 @@ static double face_flux(const ehl_solver *s, const double *p, const double *h,
   return pois - cou;
 }
 
-/* The derivatives of flux row i (jacobian.h): the Jacobian's rows, for
- * precond.c's band, dense.c's whole matrix and hodlr_jacobian.c's blocks. */
-void ehl_row_derivatives(const ehl_solver *s, const double *p,
-                         const double *h, size_t i, double Fp[3],
-                         double Fh[4])
+/* The derivatives of the flux balance of row i. */
+static void flux_row_derivatives(const ehl_solver *s, const double *p,
+                                 const double *h, size_t i, double Fp[3],
+                                 double Fh[4])
 {
   double dxR = s->dxf[i], dxL = s->dxf[i - 1], Lam = s->Lambda;
   double scale = 1.0 / (Lam * s->wcell[i]);
@@ -268,6 +281,92 @@ void ehl_row_derivatives(const ehl_solver *s, const double *p,
     Fh[0] = 0.0; /* node i-2 does not exist (its weight is zero) */
 }
 
+/* Cavitation (doc/model.md sec. 8): row i is the complementarity
+ *
+ *     Phi_i = max(F_i, -D_i (p_i + P)),
+ *
+ * the min-function of p_i + P >= 0 and -F_i >= 0 with the sign turned, so
+ * that where the film is full Phi_i is F_i bit for bit.  In the cavity p
+ * is constant, the Poiseuille flux vanishes and F_i = -(hc_i -
+ * hc_{i-1})/w_i, minus the Couette flux's growth over the cell: negative
+ * where the gap diverges, as the complementarity asks.  D_i = -dF_i/dp_i,
+ * the row's Poiseuille diagonal (H3_i/dx_i + H3_{i-1}/dx_{i-1})/(Lambda
+ * w_i), scales p_i + P to the row's own units, so that both arguments
+ * change alike with p_i.  It depends on the film, so the cavity branch's
+ * derivatives carry (p_i + P) dD_i/dh, which vanishes at the solution. */
+static double cavity_scale(const ehl_solver *s, const double *h, size_t i,
+                           double dD[3])
+{
+  double H3R, H3L, wR[2], wL[2], dxR = s->dxf[i], dxL = s->dxf[i - 1];
+  double scale = 1.0 / (s->Lambda * s->wcell[i]);
+  ehl_face_h3(s, h, i, &H3R, wR);
+  ehl_face_h3(s, h, i - 1, &H3L, wL);
+  dD[0] = wL[0] / dxL * scale; /* by h_{i-1}, h_i, h_{i+1} */
+  dD[1] = (wR[0] / dxR + wL[1] / dxL) * scale;
+  dD[2] = wR[1] / dxR * scale;
+  return (H3R / dxR + H3L / dxL) * scale;
+}
+
+static double flux_row(const ehl_solver *s, const double *p, const double *h,
+                       size_t i)
+{
+  return (face_flux(s, p, h, i) - face_flux(s, p, h, i - 1)) /
+             (s->Lambda * s->wcell[i]) -
+         (s->source ? s->source[i] : 0.0);
+}
+
+/* 1 if row i of (p, h) is in the cavity branch (-D (p + P) > F_i); D and
+ * its derivatives by h_{i-1..i+1} into *D, dD. */
+static int cavity_row(const ehl_solver *s, const double *p, const double *h,
+                      size_t i, double *D, double dD[3])
+{
+  if (s->opt.problem.cavitation != EHL_CAVITATION_REYNOLDS)
+    return 0;
+  *D = cavity_scale(s, h, i, dD);
+  return -*D * (p[i] + s->opt.problem.cavity_pressure) > flux_row(s, p, h, i);
+}
+
+int ehl_cavity_node(const ehl_solver *s, const double *p, const double *h,
+                    size_t i)
+{
+  double D, dD[3];
+  if (i == 0)
+    return 0;
+  if (i + 1 == s->n) /* the outlet boundary: cavitated at p = -P = 0 */
+    return ehl_right_cavity(s);
+  return cavity_row(s, p, h, i, &D, dD);
+}
+
+/* The derivatives of row i (jacobian.h): the Jacobian's rows, for
+ * precond.c's band, dense.c's whole matrix and hodlr_jacobian.c's blocks,
+ * so that every preconditioner sees the complementarity's active branch. */
+void ehl_row_derivatives(const ehl_solver *s, const double *p,
+                         const double *h, size_t i, double Fp[3],
+                         double Fh[4])
+{
+  double D, dD[3], a;
+  if (!cavity_row(s, p, h, i, &D, dD)) {
+    flux_row_derivatives(s, p, h, i, Fp, Fh);
+    return;
+  }
+  a = p[i] + s->opt.problem.cavity_pressure;
+  Fp[0] = Fp[2] = 0.0;
+  Fp[1] = -D;
+  Fh[0] = 0.0;
+  for (int k = 0; k < 3; k++)
+    Fh[1 + k] = -a * dD[k];
+}
+
+/* The complementarity's cavity branch where it is active, over F's flux
+ * rows (F holds the flux balances of (p, h)). */
+static void cavity_rows(const ehl_solver *s, const double *p, const double *h,
+                        double *F)
+{
+  double dD[3], P = s->opt.problem.cavity_pressure;
+  for (size_t i = 1; i + 1 < s->n; i++)
+    F[i] = fmax(F[i], -cavity_scale(s, h, i, dD) * (p[i] + P));
+}
+
 int ehl_residual(ehl_solver *s, const double *u, double *F)
 {
   size_t n = s->n;
@@ -287,6 +386,8 @@ int ehl_residual(ehl_solver *s, const double *u, double *F)
            (s->source ? s->source[i] : 0.0);
     Qprev = Q;
   }
+  if (s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS)
+    cavity_rows(s, p, s->h, F);
   F[n] = (load_integral(s, p) + tail_load(s, s->Lambda) - s->load) / s->load;
   s->residual_evals++;
   return 0;
@@ -323,6 +424,14 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
       Jv[i] = (dQ - dQprev) / (s->Lambda * s->wcell[i]);
     dQprev = dQ;
   }
+  if (s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS)
+    for (size_t i = 1; i + 1 < n; i++) {
+      double D, dD[3];
+      if (cavity_row(s, p, h, i, &D, dD))
+        Jv[i] = -D * v[i] - (p[i] + s->opt.problem.cavity_pressure) *
+                                (dD[0] * dh[i - 1] + dD[1] * dh[i] +
+                                 dD[2] * dh[i + 1]);
+    }
   Jv[n] = load_integral(s, v) / s->load;
   s->jv_evals++;
 }
@@ -350,7 +459,11 @@ static double residual_rows(const ehl_solver *s, const double *u,
     mag = fabs(pois) + fabs(cou);
     if (i >= 1) {
       double src = s->source ? s->source[i] * s->Lambda * s->wcell[i] : 0.0;
-      worst = fmax(worst, fabs(Q - prev_Q - src) / (mag + prev_mag) -
+      double imbalance = Q - prev_Q - src, D, dD[3];
+      if (cavity_row(s, p, h, i, &D, dD)) /* the row is Phi_i */
+        imbalance = -D * (p[i] + s->opt.problem.cavity_pressure) *
+                    (s->Lambda * s->wcell[i]);
+      worst = fmax(worst, fabs(imbalance) / (mag + prev_mag) -
                               (floor ? fmin(floor[i], cap) : 0.0));
     }
     prev_Q = Q;
@@ -502,16 +615,20 @@ static double tail_integrand(double x, void *data)
   return 0.5 * x * x * (h - t->hs) / (h * h * h);
 }
 
+/* A cavitated tail (cavity: p = 0 beyond X, a full film of the gap)
+ * adds only B, Int Lambda / h; A and E have no pressure there. */
 static void far_tails(const ehl_solver *s, double c, double hs, double X,
-                      double p_X, int right, double *A, double *B, double *E,
-                      gsl_integration_workspace *w)
+                      double p_X, int right, int cavity, double *A, double *B,
+                      double *E, gsl_integration_workspace *w)
 {
   tail_params t = {c, s->model->far_log, hs, 0};
   gsl_function f = {tail_integrand, &t};
   double val[3], err, Lam = s->Lambda;
   for (t.what = 0; t.what < 3; t.what++)
-    if (gsl_integration_qagiu(&f, X, 0.0, 1e-12, w->limit, w, &val[t.what],
-                              &err) != GSL_SUCCESS)
+    if (cavity && t.what != 1)
+      val[t.what] = 0.0;
+    else if (gsl_integration_qagiu(&f, X, 0.0, 1e-12, w->limit, w,
+                                   &val[t.what], &err) != GSL_SUCCESS)
       val[t.what] = NAN; /* reported as a failure upstream */
   *A += Lam * val[0];
   *B += Lam * val[1];
@@ -654,7 +771,7 @@ static double film_at(double xq, void *data)
   ehl_solver *s = f->s;
   double tail = 0.0, d;
   if (s->opt.problem.farfield)
-    ehl_tail_shape(1, &xq, s->x_min, s->x_max, &tail);
+    ehl_tail_shape(1, &xq, s->x_min, s->x_max, !ehl_right_cavity(s), &tail);
   d = s->model->deflection_at(s->model_data, s->n, s->x, f->p, xq) +
       s->Lambda * tail;
   /* near dry x^2, c and d are ~1e8 times the film: the sum in long double,
@@ -757,6 +874,77 @@ static double h0_at(ehl_solver *s, const double *p, double dc)
   return local_poly_at(&q, 0.0);
 }
 
+/* The film h crosses level upwards in [x_i, x_{i+1}] (local cubic). */
+static double film_crossing(const ehl_solver *s, const double *h, size_t i,
+                            double level)
+{
+  local_poly q;
+  double x;
+  local_cubic(&q, s, h, i);
+  x = local_poly_zero(&q, 0, level, 1.0, s->x[i], s->x[i + 1]);
+  if (!isfinite(x)) /* the cubic does not cross in this cell */
+    x = s->x[i] + (level - h[i]) / (h[i + 1] - h[i]) * s->dxf[i];
+  return x;
+}
+
+/* The first node at or after `from` where the film rises through level
+ * (h[i] <= level < h[i+1]), up to `to`; n if none. */
+static size_t film_rise(const ehl_solver *s, const double *h, size_t from,
+                        size_t to, double level)
+{
+  for (size_t i = from; i < to && i + 1 < s->n; i++)
+    if (h[i] <= level && h[i + 1] > level)
+      return i;
+  return s->n;
+}
+
+/* The rupture point and the cavity's length (doc/model.md sec. 8).  Where
+ * the film is full its flux is h^3 p' - Lambda h = -Lambda h_s, and the
+ * Swift-Stieber rupture (p = -P, p' = 0) sits where h = h_s on the
+ * diverging side: read there from the film's local cubic, as the smooth
+ * film converges with n where the pressure's contact with -P (a double
+ * root) is found only to O(sqrt) of the nodal error.  The reformation, if
+ * the cavity closes inside the domain, is where h reaches the outlet
+ * film's h_f = -Q_out / Lambda. */
+static void cavity_extent(ehl_solver *s, const double *p, const double *h,
+                          size_t imin, ehl_result *res)
+{
+  size_t n = s->n, first = n, last = n, i;
+  double Lam = s->Lambda, xr, xf = s->x_max;
+  res->x_rupture.value = NAN;
+  res->cavitated_length.value = 0.0;
+  for (i = imin; i < n; i++)
+    if (ehl_cavity_node(s, p, h, i)) {
+      first = i;
+      break;
+    }
+  if (first == n)
+    return;
+  for (last = first; last + 1 < n && ehl_cavity_node(s, p, h, last + 1);)
+    last++;
+  i = film_rise(s, h, imin, first + 1, -face_flux(s, p, h, 0) / Lam);
+  xr = i < n ? film_crossing(s, h, i, -face_flux(s, p, h, 0) / Lam)
+             : s->x[first];
+  if (last + 1 < n) { /* reformation inside the domain */
+    double hf = -face_flux(s, p, h, n - 2) / Lam;
+    i = film_rise(s, h, last > 1 ? last - 1 : 0, n - 1, hf);
+    xf = i < n ? film_crossing(s, h, i, hf) : s->x[last];
+  }
+  res->x_rupture.value = xr;
+  res->cavitated_length.value = xf - xr;
+}
+
+int ehl_cavity_in_domain(ehl_solver *s, const double *u)
+{
+  size_t n = s->n;
+  if (s->opt.problem.cavitation != EHL_CAVITATION_REYNOLDS ||
+      ehl_right_cavity(s))
+    return 1;
+  ehl_film(s, u, u[n], s->delta, s->h);
+  return u[n - 1] + s->opt.problem.cavity_pressure >= 0 &&
+         !ehl_cavity_node(s, u, s->h, n - 2);
+}
+
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
 {
   size_t n = s->n, imin = 1, imax = 1;
@@ -764,6 +952,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   double *h = s->h, A = 0, B = 0, E = 0, Lam = s->Lambda;
   double XL = -s->x_min, XR = s->x_max, Qmin = INFINITY, Qmax = -INFINITY;
   double c = ehl_state_c(s, u);
+  int cavitating = s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS;
   ehl_film(s, p, u[n], s->delta, h);
   for (size_t i = 0; i + 1 < n; i++) {
     double Q = face_flux(s, p, h, i), dx = s->dxf[i];
@@ -771,6 +960,11 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
     B += 0.5 * dx * Lam * (1 / h[i] + 1 / h[i + 1]);
     E += dx * (x[i] * (2 * p[i] + p[i + 1]) + x[i + 1] * (p[i] + 2 * p[i + 1])) /
          6;
+    /* the flux is constant where the film is full; in a cavity the
+     * separating gap's Couette flux grows */
+    if (cavitating &&
+        (ehl_cavity_node(s, p, h, i) || ehl_cavity_node(s, p, h, i + 1)))
+      continue;
     Qmin = fmin(Qmin, Q);
     Qmax = fmax(Qmax, Q);
   }
@@ -779,8 +973,11 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
     ehl_boundary_pressure(s, Lam, c, &pL, &pR, NULL, NULL);
     if (w) {
-      far_tails(s, c, hs, XL, pL, 0, &A, &B, &E, w);
-      far_tails(s, c, hs, XR, pR, 1, &A, &B, &E, w);
+      /* the inlet's film: with a cavity the outlet's last face carries
+       * the Couette flux of the separating gap, not the film's flux */
+      double hsL = cavitating ? -face_flux(s, p, h, 0) / Lam : hs;
+      far_tails(s, c, hsL, XL, pL, 0, 0, &A, &B, &E, w);
+      far_tails(s, c, hs, XR, pR, 1, ehl_right_cavity(s), &A, &B, &E, w);
       gsl_integration_workspace_free(w);
     } else {
       A = B = E = NAN;
@@ -811,6 +1008,9 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   res->outlet_offset.value =
       s->model->outlet_constriction ? res->x_h_min.value - 1.0 : NAN;
   res->inlet_width.value = inlet_width(s, p);
+  res->x_rupture.value = res->cavitated_length.value = NAN;
+  if (cavitating)
+    cavity_extent(s, p, h, imin, res);
   res->load_error =
       fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;
   res->flux_error = (Qmax - Qmin) / fmax(fabs(Qmax), fabs(Qmin));

@@ -115,6 +115,18 @@ double ehl_horizontal_length(ehl_substrate sub, double Lambda)
   return m ? fmax(1.0, sqrt(m->rigid_h0(Lambda))) : 1.0;
 }
 
+/* With a cavity the rigid film carries the load: h0 = K Lambda / load
+ * (thick 0.130 Lambda, thin 0.153 Lambda), 10x the Sommerfeld film's
+ * 0.275 Lambda^(2/3) at Lambda = 1e4 */
+double ehl_problem_length(const ehl_problem *pb, double Lambda)
+{
+  const ehl_model *m = ehl_model_of(pb->substrate);
+  double L = ehl_horizontal_length(pb->substrate, Lambda);
+  if (m && pb->cavitation == EHL_CAVITATION_REYNOLDS)
+    L = fmax(L, sqrt(EHL_REYNOLDS_K * Lambda / m->load));
+  return L;
+}
+
 double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
 {
   /* The far-field tails carry O(Lambda) corrections, so a small Lambda
@@ -134,14 +146,14 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
    * 8 L, and by 1e-11 beyond. */
   if (o->tuning.grid == EHL_GRID_GRADED && o->problem.domain_factor == 0)
     return (Lambda < 0.5 ? 16 : 128) *
-           ehl_horizontal_length(o->problem.substrate, Lambda);
+           ehl_problem_length(&o->problem, Lambda);
   double f = o->problem.domain_factor > 0 ? o->problem.domain_factor
              : thin && Lambda < 1e-5      ? 2
              : thin && Lambda < 0.01      ? 4
              : Lambda < 0.05              ? 8
              : Lambda < 0.5               ? 16
                                           : 32;
-  return f * ehl_horizontal_length(o->problem.substrate, Lambda);
+  return f * ehl_problem_length(&o->problem, Lambda);
 }
 
 long ehl_work_limit(const ehl_options *o)
@@ -154,6 +166,15 @@ static int options_valid(const ehl_options *o)
 {
   return (o->problem.substrate == EHL_THICK ||
           o->problem.substrate == EHL_THIN) &&
+         (o->problem.cavitation == EHL_CAVITATION_NONE ||
+          o->problem.cavitation == EHL_CAVITATION_REYNOLDS) &&
+         o->problem.cavity_pressure >= 0 &&
+         o->problem.cavity_pressure <= EHL_CAVITY_PRESSURE_MAX &&
+         (o->problem.cavitation == EHL_CAVITATION_REYNOLDS ||
+          o->problem.cavity_pressure == 0) &&
+         /* the grid whose cavitating solve is verified (doc/model.md 8) */
+         (o->problem.cavitation == EHL_CAVITATION_NONE ||
+          o->tuning.grid == EHL_GRID_GRADED) &&
          o->tuning.n >= 16 && o->tuning.n <= ((size_t)1 << 26) &&
          isfinite(o->problem.x_min) && isfinite(o->problem.x_max) &&
          (o->problem.domain_factor == 0 || o->problem.domain_factor >= 2) &&
@@ -259,7 +280,7 @@ static int choose_grid(ehl_solver *s, double Lambda_hint, int *dense_pc_out)
     s->nu = o.tuning.n + 1;
     s->dx = (s->x_max - s->x_min) / (double)o.tuning.n;
     ehl_grid_spec g = {Lambda_hint,
-                       ehl_horizontal_length(o.problem.substrate, Lambda_hint),
+                       ehl_problem_length(&o.problem, Lambda_hint),
                        s->model,
                        s->x_min,
                        s->x_max,
@@ -327,7 +348,7 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
         EHL_ENOMEM, "cannot allocate %zu-point grid", n);
   if (s->graded) {
     ehl_grid_spec g = {Lambda_hint,
-                       ehl_horizontal_length(o.problem.substrate, Lambda_hint),
+                       ehl_problem_length(&o.problem, Lambda_hint),
                        s->model,
                        s->x_min,
                        s->x_max,
@@ -386,7 +407,8 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
   if (!s->iu && !s->graded)
     for (size_t i = 1; i + 1 < n; i++)
       s->wcell[i] = s->dx;
-  ehl_tail_shape(n, s->x, s->x_min, s->x_max, s->tail_shape);
+  ehl_tail_shape(n, s->x, s->x_min, s->x_max, !ehl_right_cavity(s),
+                 s->tail_shape);
 
   return EHL_SUCCESS;
 fail:
@@ -430,7 +452,7 @@ static int plan_deflection(ehl_solver *s, double Lambda_hint, int dense_pc)
   if (kernel && !dense_pc && o.tuning.precond_band >= 0 &&
       o.tuning.precond_coarse != 0 && !(o.tuning.precond_coarse < 0 && s->iu)) {
     /* the hats span the contact and a quarter beyond (coarse.c) */
-    double X = 1.25 * ehl_horizontal_length(o.problem.substrate, Lambda_hint);
+    double X = 1.25 * ehl_problem_length(&o.problem, Lambda_hint);
     rc = ehl_coarse_plan(s, -X, X,
                          o.tuning.precond_coarse < 0 ? COARSE_HATS
                                                      : o.tuning.precond_coarse);
@@ -806,6 +828,23 @@ static int report_no_convergence(ehl_solver *s, double Lambda, double T,
   return rc;
 }
 
+/* A cavity at P > 0 that reaches x_max would reform beyond it, where the
+ * far field (a Sommerfeld tail) does not model it: refused, the state
+ * restored (doc/model.md sec. 8). */
+static int cavity_beyond_domain(ehl_solver *s, double Lambda, double T,
+                                attempt_log *g, double t0, ehl_result *res)
+{
+  g->dense_rc = EHL_ENOCONV;
+  report_no_convergence(s, Lambda, T, g, t0, res);
+  ehl_fail(s, EHL_ENOCONV,
+           "the cavity at cavity_pressure = %g reaches x_max = %g at Lambda "
+           "= %g: its reformation beyond the domain is not modelled (a "
+           "larger cavity_pressure, a longer domain, or 0)",
+           s->opt.problem.cavity_pressure, s->x_max, Lambda);
+  snprintf(res->message, sizeof res->message, "%s", s->errmsg);
+  return EHL_ENOCONV;
+}
+
 static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
 {
   double t0 = now_s();
@@ -829,6 +868,8 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
     ok = dense_fallback(s, Lambda, &g);
   if (!ok)
     return report_no_convergence(s, Lambda, T, &g, t0, res);
+  if (!ehl_cavity_in_domain(s, N_VGetArrayPointer(s->u)))
+    return cavity_beyond_domain(s, Lambda, T, &g, t0, res);
   ehl_quantities(s, N_VGetArrayPointer(s->u), res);
   ehl_apply_torque(res, T);
   res->converged = 1;

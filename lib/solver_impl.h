@@ -193,7 +193,22 @@ void ehl_boundary_pressure(const ehl_solver *s, double Lambda, double c,
                            double *p_left, double *p_right, double *dleft_dc,
                            double *dright_dc);
 void ehl_tail_shape(size_t n, const double *x, double x_min, double x_max,
-                    double *shape);
+                    int right, double *shape);
+/* Cavitation with P = 0: the outlet tail beyond x_max is a cavity at
+ * p = 0 (the boundary value, no tail load, deflection, A or E there) */
+int ehl_right_cavity(const ehl_solver *s);
+/* 1 if node i of (p, h) is cavitated: its row in the complementarity's
+ * cavity branch (the outlet boundary node: ehl_right_cavity) */
+int ehl_cavity_node(const ehl_solver *s, const double *p, const double *h,
+                    size_t i);
+/* The load of the far-field tails beyond the domain */
+double ehl_tail_load(const ehl_solver *s, double Lambda);
+/* 1 if the state u's cavity closes inside the domain or reaches it at
+ * p = 0 (P = 0); 0 if a cavity at P > 0 would continue beyond x_max */
+int ehl_cavity_in_domain(ehl_solver *s, const double *u);
+/* The horizontal length of the problem: ehl_horizontal_length, or with
+ * cavitation sqrt of the rigid cavitating film (doc/model.md sec. 8) */
+double ehl_problem_length(const ehl_problem *pb, double Lambda);
 /* Film h = x^2 - c - delta(p) (eq. E or W) of the state (p, dc = u[n] =
  * c - c_ref), evaluated as (gap_ref - dc) - delta(p - p_ref); fills h and
  * delta = delta(p - p_ref) plus the far tails. */

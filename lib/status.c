@@ -63,6 +63,8 @@ void ehl_options_default(ehl_options *opts)
   opts->tuning.scheme = EHL_SCHEME_AUTO;
   opts->tuning.grid = EHL_GRID_UNIFORM;
   opts->problem.farfield = 1;
+  opts->problem.cavitation = EHL_CAVITATION_NONE;
+  opts->problem.cavity_pressure = 0.0;
   opts->tuning.rtol = 1e-10;
   opts->tuning.max_newton = 30;
   opts->tuning.krylov_dim = 40;
