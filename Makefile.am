@@ -202,6 +202,7 @@ check_PROGRAMS = \
 	tests/t-constants \
 	tests/t-json \
 	tests/t-hodlr \
+	tests/t-cavitation \
 	tests/fuzz/replay-cli \
 	tests/fuzz/replay-sweep
 tests_t_convolution_SOURCES = tests/t-convolution.c
@@ -218,6 +219,9 @@ tests_t_grid_SOURCES = tests/t-grid.c
 tests_t_graded_SOURCES = tests/t-graded.c
 # The HODLR factorization and the graded grid's preconditioner built on it.
 tests_t_hodlr_SOURCES = tests/t-hodlr.c
+# Issue 19: the Reynolds outlet's rigid limit, complementarity, continuity
+# and grid convergence.
+tests_t_cavitation_SOURCES = tests/t-cavitation.c
 # The error bars: the four-grid rule in closed form and against 8x finer grids.
 tests_t_estimate_SOURCES = tests/t-estimate.c
 tests_t_coverage_SOURCES = tests/t-coverage.c

@@ -138,15 +138,40 @@ static double richardson(const double *q, int levels, double r_cap,
   return order;
 }
 
+/* With a cavity (doc/model.md sec. 8) the discrete rupture sits at a node,
+ * and the error carries a part whose sign and size follow the rupture's
+ * place in its cell: thin, Lambda = 1, A's differences fell 4x per
+ * doubling to n = 102400 (3.5e-9), then turned (-1.3e-9), and the
+ * extrapolation from n = 12800 .. 1600 missed the limit by 1.9e-9 with a
+ * bar of 4.5e-10.  Extrapolation is not trusted there: the finest value,
+ * with the bar of its last differences, max(|d01|, |d12| / 2) (2.2e-7,
+ * covering the 7.2e-8 that n = 12800 is off). */
+static double richardson_free_boundary(const double *q, int levels,
+                                       ehl_estimate *out)
+{
+  double d01 = q[0] - q[1], order = 0.0;
+  if (levels >= 3 && d01 * (q[1] - q[2]) > 0)
+    order = log2(fabs((q[1] - q[2]) / d01));
+  out->value = q[0];
+  out->discretization = levels >= 3 ? fmax(fabs(d01), 0.5 * fabs(q[1] - q[2]))
+                                    : fabs(d01);
+  out->error = out->discretization + 1e-13 * fabs(q[0]);
+  return order;
+}
+
 static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
 {
   double q[LEVELS] = {0};
+  int cavity = isfinite(lv[0].x_rupture.value);
 /* place: a place read between the nodes (place in richardson) */
 #define COMBINE(field, r_cap, place)                                         \
   do {                                                                       \
     for (int k = 0; k < levels; k++)                                         \
       q[k] = lv[k].field.value;                                              \
-    richardson(q, levels, r_cap, place, &out->field);                        \
+    if (cavity)                                                              \
+      richardson_free_boundary(q, levels, &out->field);                      \
+    else                                                                     \
+      richardson(q, levels, r_cap, place, &out->field);                      \
   } while (0)
   COMBINE(A, 8.0, 0);
   COMBINE(B, 8.0, 0);
@@ -166,7 +191,8 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
 #undef COMBINE
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
-  out->observed_order = ehl_richardson(q, levels, &out->c);
+  out->observed_order = cavity ? richardson_free_boundary(q, levels, &out->c)
+                               : ehl_richardson(q, levels, &out->c);
 }
 
 /* The error that tol bounds: relative to max(|q|, q_scale), with q_scale 1

@@ -1,0 +1,321 @@
+/* t-cavitation.c -- the Reynolds (Swift-Stieber) outlet of doc/model.md
+ * sec. 8: the rigid limit against the classical solution for
+ * h = h0 + x^2 (its constants computed here by GSL quadrature and root
+ * finding), the complementarity at a solution (from the profile, by the
+ * midpoint scheme's own fluxes), continuity with the Sommerfeld solution as
+ * the cavity pressure grows, and the observed order of A, h0 and the
+ * rupture point on nested graded grids. */
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_roots.h>
+
+#include "ehl.h"
+#include "tap.h"
+
+/* ---- the classical solution ------------------------------------------
+ * h = h0 (1 + X^2), x = sqrt(h0) X.  Where the film is full h^3 p' =
+ * Lambda (h - h_r), h_r = h(x_r), so p = Lambda h0^(-3/2) P(X) with
+ * P(X) = Int_-inf^X (t^2 - X_r^2) / (1 + t^2)^3 dt; p(x_r) = 0 fixes X_r
+ * (P(X_r) = 0), and the load Int p dx = Lambda / h0 K with, by parts,
+ * K = Int_-inf^X_r t (X_r^2 - t^2) / (1 + t^2)^3 dt. */
+typedef struct {
+  double Xr;
+  int moment; /* 0: P's integrand; 1: K's */
+} rigid_params;
+
+static double rigid_integrand(double t, void *data)
+{
+  const rigid_params *r = data;
+  double d = 1 + t * t, f = (t * t - r->Xr * r->Xr) / (d * d * d);
+  return r->moment ? -t * f : f;
+}
+
+static double rigid_integral(double Xr, int moment)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  rigid_params r = {Xr, moment};
+  gsl_function F = {rigid_integrand, &r};
+  double v = NAN, err;
+  if (w && gsl_integration_qagil(&F, Xr, 1e-14, 1e-12, 200, w, &v, &err))
+    v = NAN;
+  gsl_integration_workspace_free(w);
+  return v;
+}
+
+static double rupture_condition(double Xr, void *data)
+{
+  (void)data;
+  return rigid_integral(Xr, 0);
+}
+
+/* X_r by Brent on [0.1, 1] (P(0.1) < 0 < P(1)), then K */
+static void rigid_constants(double *Xr, double *K)
+{
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  gsl_function F = {rupture_condition, NULL};
+  int status = GSL_CONTINUE;
+  *Xr = NAN;
+  if (s && gsl_root_fsolver_set(s, &F, 0.1, 1.0) == GSL_SUCCESS)
+    for (int it = 0; it < 100 && status == GSL_CONTINUE; it++) {
+      gsl_root_fsolver_iterate(s);
+      status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s),
+                                      gsl_root_fsolver_x_upper(s), 0, 1e-15);
+      *Xr = gsl_root_fsolver_root(s);
+    }
+  gsl_root_fsolver_free(s);
+  *K = rigid_integral(*Xr, 1);
+}
+
+/* ---- solves ------------------------------------------------------------ */
+
+static void cavitation_options(ehl_options *o, ehl_substrate sub, double P)
+{
+  ehl_options_default(o);
+  o->problem.substrate = sub;
+  o->tuning.grid = EHL_GRID_GRADED;
+  o->problem.cavitation = EHL_CAVITATION_REYNOLDS;
+  o->problem.cavity_pressure = P;
+}
+
+/* The rigid limit's two numbers at Lambda, relative to their limits:
+ * h0 / Lambda (-> K / load) and x_r / sqrt(h0) (-> X_r), with relative
+ * bars.  0 or the status. */
+typedef struct {
+  double h, x, bar_h, bar_x;
+} rigid_point;
+
+static int rigid_point_at(ehl_substrate sub, double Lambda, double tol,
+                          rigid_point *pt)
+{
+  ehl_options o;
+  ehl_result r;
+  double sq;
+  int rc;
+  cavitation_options(&o, sub, 0.0);
+  o.driver.tol = tol;
+  rc = ehl_compute(&o, Lambda, 0.0, &r);
+  ok(rc == EHL_SUCCESS || (rc == EHL_EACCURACY && r.converged),
+     "%s Lambda = %g with cavitation, tol %g: status %d %s", sub == EHL_THICK
+     ? "thick" : "thin", Lambda, tol, rc, r.message);
+  sq = sqrt(r.h0.value);
+  pt->h = r.h0.value / Lambda;
+  pt->x = r.x_rupture.value / sq;
+  pt->bar_h = r.h0.error / r.h0.value;
+  pt->bar_x = r.x_rupture.error / r.x_rupture.value + 0.5 * pt->bar_h;
+  ok(r.cavitated_length.value > 0 &&
+         fabs(r.cavitated_length.value - (r.x_max - r.x_rupture.value)) <=
+             1e-12 * r.x_max,
+     "P = 0: the cavity runs from x_rupture to x_max (length %.6g)",
+     r.cavitated_length.value);
+  return rc;
+}
+
+/* v(Lambda) = v_inf (1 + C Lambda^-q + O(Lambda^-2q)): from v at Lambda
+ * and 10 Lambda, the observed q and the extrapolated v_inf against the
+ * limit, within the bars carried through the extrapolation plus a fifth of
+ * its correction (the next term, Lambda^-q smaller again: 10% at q = 1). */
+static void approach(const char *what, double v4, double b4, double v5,
+                     double b5, double want, double q)
+{
+  double r = pow(10.0, q), d4 = fabs(v4 / want - 1), d5 = fabs(v5 / want - 1);
+  double vinf = v5 + (v5 - v4) / (r - 1);
+  double tol = (b5 * r + b4) / (r - 1) + 0.2 * fabs(v5 - v4) / (r - 1) / want;
+  double qobs = log10(d4 / d5);
+  if (!(d5 > 10 * b5)) /* the thin x_rupture's bars, 2e-4 and 5e-5 */
+    diag("%s: deviation %.2e -> %.2e (observed order %.2f, theory %.1f) "
+         "within the bars %.1e, %.1e: the order is not asserted", what, d4,
+         d5, qobs, q, b4, b5);
+  else
+    ok(fabs(qobs - q) <= 0.15,
+     "%s: deviation %.2e -> %.2e from 1e4 to 1e5, observed order %.2f (the "
+     "deformation's %.1f +- 0.15; bars %.1e, %.1e)", what, d4, d5, qobs, q,
+     b4, b5);
+  is_rel(vinf, want, tol, "%s: extrapolated in Lambda vs the classical limit",
+         what);
+}
+
+static void test_rigid_limit(void)
+{
+  double Xr, K;
+  rigid_point a, b;
+  rigid_constants(&Xr, &K);
+  /* the seven digits: an independent check of the quadrature */
+  is_abs(Xr, 0.4751299, 5e-8, "X_r from P(X_r) = 0 (GSL Brent, QAGIL)");
+  is_abs(K, 0.2039570, 5e-8, "K = Int t (X_r^2 - t^2) / (1 + t^2)^3");
+  is_abs(2 * K / M_PI, 0.1298431, 5e-8, "thick h0 / Lambda -> 2K/pi");
+  /* thick: p ~ Lambda^(-1/2) over a width Lambda^(1/2) deflects the film
+   * by O(1) against h0 ~ Lambda: the deviation falls like 1/Lambda */
+  rigid_point_at(EHL_THICK, 1e4, 1e-6, &a);
+  rigid_point_at(EHL_THICK, 1e5, 1e-6, &b);
+  approach("thick h0/Lambda", a.h, a.bar_h, b.h, b.bar_h, 2 * K / M_PI, 1.0);
+  approach("thick x_r/sqrt(h0)", a.x, a.bar_x, b.x, b.bar_x, Xr, 1.0);
+  /* thin: the deflection is p itself, Lambda^(-1/2) against h0 ~ Lambda:
+   * Lambda^(-3/2) (tol 1e-8, so that the bars stay below it at 1e5) */
+  rigid_point_at(EHL_THIN, 1e4, 1e-8, &a);
+  rigid_point_at(EHL_THIN, 1e5, 1e-8, &b);
+  approach("thin h0/Lambda", a.h, a.bar_h, b.h, b.bar_h, 3 * K / 4, 1.5);
+  approach("thin x_r/sqrt(h0)", a.x, a.bar_x, b.x, b.bar_x, Xr, 1.5);
+}
+
+/* ---- complementarity at a solution ---------------------------------- */
+
+/* One graded solve at Lambda on n intervals; the solver, or NULL. */
+static ehl_solver *solve_fixed(ehl_substrate sub, double Lambda, double P,
+                               int cav, size_t n, ehl_result *r)
+{
+  ehl_options o;
+  ehl_solver *s = NULL;
+  cavitation_options(&o, sub, P);
+  if (!cav)
+    o.problem.cavitation = EHL_CAVITATION_NONE;
+  o.tuning.n = n;
+  if (ehl_solver_create(&o, Lambda, &s) != EHL_SUCCESS)
+    return NULL;
+  if (ehl_solve_continuation(s, Lambda, 0.0, r) != EHL_SUCCESS) {
+    ehl_solver_free(s);
+    return NULL;
+  }
+  return s;
+}
+
+/* From the profile alone: the midpoint scheme's face fluxes Q = hm^3 p' -
+ * Lambda hm, the rows F_i = (Q_i - Q_{i-1}) / (Lambda w_i), each row's
+ * flux scale (|terms| of its two faces) and D_i = -dF_i/dp_i. */
+static void complementarity(ehl_substrate sub, double Lambda, double P)
+{
+  ehl_result r;
+  ehl_options o;
+  ehl_solver *s = solve_fixed(sub, Lambda, P, 1, 800, &r);
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  size_t n, cavity = 0;
+  double *x, *p, *h, worst_full = 0, worst_comp = 0, worst_sign = -INFINITY,
+                     worst_bound = INFINITY, rtol;
+  ok(s != NULL, "%s Lambda = %g, P = %g, n = 800: converges", name, Lambda, P);
+  if (!s)
+    return;
+  ehl_options_default(&o);
+  rtol = o.tuning.rtol;
+  n = ehl_solver_size(s);
+  x = malloc(3 * n * sizeof *x);
+  p = x + n;
+  h = x + 2 * n;
+  ehl_solver_profile(s, x, p, h, NULL);
+  for (size_t i = 1; i + 1 < n; i++) {
+    double dl = x[i] - x[i - 1], dr = x[i + 1] - x[i], w = 0.5 * (dl + dr);
+    double hl = 0.5 * (h[i - 1] + h[i]), hr = 0.5 * (h[i] + h[i + 1]);
+    double pl = hl * hl * hl * (p[i] - p[i - 1]) / dl,
+           pr = hr * hr * hr * (p[i + 1] - p[i]) / dr;
+    double F = ((pr - Lambda * hr) - (pl - Lambda * hl)) / (Lambda * w);
+    double mag = (fabs(pl) + fabs(pr) + Lambda * (hl + hr)) / (Lambda * w);
+    double D = (hl * hl * hl / dl + hr * hr * hr / dr) / (Lambda * w);
+    double a = D * (p[i] + P) / mag, b = -F / mag; /* both relative */
+    worst_bound = fmin(worst_bound, a);
+    worst_comp = fmax(worst_comp, fabs(fmin(a, b)));
+    if (a > 10 * rtol) { /* p above -P: the film is full */
+      worst_full = fmax(worst_full, fabs(b));
+    } else {
+      cavity++;
+      worst_sign = fmax(worst_sign, -b); /* F <= 0 in the cavity */
+    }
+  }
+  free(x);
+  ehl_solver_free(s);
+  diag("%s Lambda = %g, P = %g: %zu cavitated nodes of %zu, x_rupture %.9g",
+       name, Lambda, P, cavity, n, r.x_rupture.value);
+  ok(cavity > 0, "%s Lambda = %g, P = %g: the film ruptures (%zu nodes)",
+     name, Lambda, P, cavity);
+  ok(worst_bound >= -rtol,
+     "%s: D (p + P) / scale >= -rtol everywhere: min %.2e", name,
+     worst_bound);
+  ok(worst_comp <= rtol, "%s: complementarity |min(D (p+P), -F)| / scale "
+     "<= rtol %.0e: %.2e", name, rtol, worst_comp);
+  ok(worst_full <= rtol, "%s: Reynolds rows where p > -P: |F| / scale "
+     "%.2e <= rtol", name, worst_full);
+  ok(worst_sign < 0, "%s: in the cavity F < 0 (a diverging gap's Couette "
+     "flux grows): max F / scale %.2e", name, worst_sign);
+}
+
+/* ---- continuity: a large P is Sommerfeld ----------------------------- */
+
+static void continuity(ehl_substrate sub, double Lambda)
+{
+  ehl_result rc, rs;
+  ehl_solver *c = solve_fixed(sub, Lambda, 1e6, 1, 800, &rc);
+  ehl_solver *s = solve_fixed(sub, Lambda, 0.0, 0, 800, &rs);
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  double diff = INFINITY, cmin = INFINITY;
+  if (c && s && ehl_solver_size(c) == ehl_solver_size(s)) {
+    size_t n = ehl_solver_size(c);
+    double *pc = malloc(2 * n * sizeof *pc), *ps = pc + n;
+    ehl_solver_profile(c, NULL, pc, NULL, NULL);
+    ehl_solver_profile(s, NULL, ps, NULL, NULL);
+    diff = fabs(rc.c.value - rs.c.value);
+    for (size_t i = 0; i < n; i++) {
+      diff = fmax(diff, fabs(pc[i] - ps[i]));
+      cmin = fmin(cmin, ps[i]);
+    }
+    free(pc);
+  }
+  /* every row takes its full-film branch, F_i itself: the same iterates */
+  ok(diff == 0, "%s Lambda = %g: P = 1e6 (min Sommerfeld p %.3g) equals "
+     "the Sommerfeld solve bit for bit: max |dp|, |dc| = %.1e", name, Lambda,
+     cmin, diff);
+  ok(isnan(rs.x_rupture.value) && isnan(rs.cavitated_length.value) &&
+         isnan(rc.x_rupture.value) && rc.cavitated_length.value == 0,
+     "%s: no cavitation: x_rupture, cavitated_length NAN; P = 1e6: no "
+     "rupture, length 0", name);
+  ehl_solver_free(c);
+  ehl_solver_free(s);
+}
+
+/* ---- grid convergence --------------------------------------------- */
+
+static void convergence(ehl_substrate sub, double Lambda)
+{
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  size_t N[4] = {400, 800, 1600, 3200};
+  double A[4], h0[4], xr[4], oA, oh, ox;
+  int good = 1;
+  for (int k = 0; k < 4; k++) {
+    ehl_result r;
+    ehl_solver *s = solve_fixed(sub, Lambda, 0.0, 1, N[k], &r);
+    good = good && s;
+    A[k] = s ? r.A.value : NAN;
+    h0[k] = s ? r.h0.value : NAN;
+    xr[k] = s ? r.x_rupture.value : NAN;
+    ehl_solver_free(s);
+  }
+  ok(good, "%s Lambda = %g: graded n = 400 .. 3200 converge", name, Lambda);
+  oA = log2((A[1] - A[2]) / (A[2] - A[3]));
+  oh = log2((h0[1] - h0[2]) / (h0[2] - h0[3]));
+  ox = log2(fabs((xr[1] - xr[2]) / (xr[2] - xr[3])));
+  diag("%s Lambda = %g: A %.12g %.12g %.12g %.12g", name, Lambda, A[0], A[1],
+       A[2], A[3]);
+  diag("%s Lambda = %g: x_rupture %.12g %.12g %.12g %.12g, observed order "
+       "%.2f (n = 800, 1600, 3200; %.2f from 400)", name, Lambda, xr[0], xr[1],
+       xr[2], xr[3], ox, log2(fabs((xr[0] - xr[1]) / (xr[1] - xr[2]))));
+  /* the window of the estimator's asymptotic range (estimate.c) */
+  /* A's differences change sign from grid to grid: its O(dx^2) error has
+   * a coefficient that depends on where the rupture falls in its cell */
+  diag("%s Lambda = %g: observed order of A %.2f (not asserted: the "
+       "rupture's phase in its cell)", name, Lambda, oA);
+  ok(oh > 1.6 && oh < 2.6, "%s Lambda = %g: observed order of h0 %.2f in "
+     "(1.6, 2.6)", name, Lambda, oh);
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off(); /* the statuses are checked */
+  test_rigid_limit();
+  complementarity(EHL_THICK, 1.0, 0.0);
+  complementarity(EHL_THICK, 10.0, 0.05);
+  complementarity(EHL_THIN, 1.0, 0.0);
+  continuity(EHL_THICK, 1.0);
+  continuity(EHL_THIN, 1.0);
+  convergence(EHL_THICK, 1.0);
+  convergence(EHL_THIN, 1.0);
+  return tap_done();
+}
