@@ -1,7 +1,9 @@
 /* bench-graded.c -- the graded grid (EHL_GRID_GRADED) against its targets
  * and against the clustered grid, in one run:
  *
- *   bench-graded [--quick] [--markdown FILE]
+ *   bench-graded [--quick] [--cavitation] [--markdown FILE]
+ *
+ * (--cavitation: table 6 alone)
  *
  *  1. thick, ehl_compute with the defaults (graded, tol 1e-6), cold, at
  *     Lambda = 1e-2 .. 1e-12; the clustered grid (the default before) beside
@@ -14,7 +16,9 @@
  *     factorization, at fixed n from 1600 (1e-4) to 6400 (1e-12);
  *  5. the deflection: dense product with the exact hat coefficients on the
  *     graded nodes against the FFT convolution on the uniform grid that
- *     would resolve the same finest spacing.
+ *     would resolve the same finest spacing;
+ *  6. cavitation (the Reynolds outlet) against the Sommerfeld film at the
+ *     same Lambda and fixed grid.
  * Wall times are single cold calls (each one a whole continuation and
  * refinement) on a shared machine: read ratios, not digits. */
 #include <math.h>
@@ -31,7 +35,7 @@
 #include "ehl_kernel.h"
 
 static FILE *md;
-static int quick;
+static int quick, cavitation_only;
 
 /* What the graded grid's design rests on, measured while it was built
  * (not re-run here: the numbers are the commits' and the code's). */
@@ -405,6 +409,58 @@ static void precond_table(void)
   table_close(&t);
 }
 
+/* ehl_compute on a fixed graded n with and without the Reynolds outlet:
+ * the minimum wall time of 3 cold calls, and the ratio (target 1.5). */
+static void cavitation_table(void)
+{
+  static const char *cols[] = {"substrate", "Lambda", "n", "outlet",
+                               "status", "wall_s", "newton", "krylov",
+                               "x_rupture", "ratio"};
+  const struct {
+    ehl_substrate sub;
+    double Lambda;
+    size_t n;
+  } cases[] = {{EHL_THICK, 1, 1600}, {EHL_THICK, 100, 1600},
+               {EHL_THICK, 1e4, 1600}, {EHL_THIN, 1, 6400},
+               {EHL_THIN, 1e4, 6400}};
+  bench_table t;
+  table_begin(&t, NULL, NULL, md, 10, cols);
+  for (int i = 0; i < (quick ? 2 : 5); i++) {
+    double wall[2];
+    for (int cav = 0; cav < 2; cav++) {
+      ehl_options o;
+      ehl_result r;
+      int rc = 0;
+      wall[cav] = INFINITY;
+      ehl_options_default(&o);
+      o.problem.substrate = cases[i].sub;
+      o.tuning.grid = EHL_GRID_GRADED;
+      o.tuning.n = cases[i].n;
+      o.problem.cavitation =
+          cav ? EHL_CAVITATION_REYNOLDS : EHL_CAVITATION_NONE;
+      for (int k = 0; k < 3; k++) {
+        rc = ehl_compute(&o, cases[i].Lambda, 0.0, &r);
+        wall[cav] = fmin(wall[cav], r.wall_s);
+      }
+      table_cell(&t, "%s", cases[i].sub == EHL_THIN ? "thin" : "thick");
+      table_cell(&t, "%g", cases[i].Lambda);
+      table_cell(&t, "%zu", cases[i].n);
+      table_cell(&t, "%s", cav ? "reynolds" : "sommerfeld");
+      table_cell(&t, "%d", rc);
+      table_cell(&t, "%.3f", wall[cav]);
+      table_cell(&t, "%d", r.newton_iterations);
+      table_cell(&t, "%d", r.krylov_iterations);
+      table_cell(&t, "%.6g", r.x_rupture.value);
+      if (cav)
+        table_cell(&t, "%.2f", wall[1] / wall[0]);
+      else
+        table_cell(&t, "%s", "-");
+      table_end_row(&t);
+    }
+  }
+  table_close(&t);
+}
+
 static void section(const char *title, const char *text)
 {
   printf("# %s\n", title);
@@ -420,13 +476,16 @@ int main(int argc, char **argv)
   for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--quick") == 0)
       quick = 1;
+    else if (strcmp(argv[i], "--cavitation") == 0)
+      cavitation_only = 1;
     else if (strcmp(argv[i], "--markdown") == 0 && i + 1 < argc) {
       if (!(md = fopen(argv[++i], "w"))) {
         fprintf(stderr, "bench-graded: cannot write %s\n", argv[i]);
         return 4;
       }
     } else {
-      fprintf(stderr, "usage: bench-graded [--quick] [--markdown FILE]\n");
+      fprintf(stderr, "usage: bench-graded [--quick] [--cavitation] "
+                      "[--markdown FILE]\n");
       return 2;
     }
   }
@@ -440,6 +499,8 @@ int main(int argc, char **argv)
             "%ld cores, %s, load %s. Wall times are single cold calls on "
             "a shared machine; read the ratios.\n\n",
             m.cpu, m.nproc, m.date, m.loadavg);
+  if (cavitation_only)
+    goto cavitation;
   section("Thick substrate, default settings",
           "`ehl_compute` with the defaults (graded grid, tol 1e-6 on c, A "
           "and B), cold. target: exit 0, wall <= 0.5 s, <= 4000 nodes. "
@@ -475,6 +536,14 @@ int main(int argc, char **argv)
           "next power of two up to 2^22 points, scaled by n log n to "
           "uniform_n).");
   deflection_table();
+cavitation:
+  section("Cavitation: the Reynolds outlet against Sommerfeld",
+          "`ehl_compute` on a fixed graded n (levels n/8 .. n and the "
+          "truncation pair), cold, minimum of 3, with `cavitation` "
+          "EHL_CAVITATION_NONE and EHL_CAVITATION_REYNOLDS at the same "
+          "Lambda and grid; ratio: the cavitating wall time over the "
+          "Sommerfeld one (target 1.5).");
+  cavitation_table();
   if (md) {
     fputs(DESIGN_NOTES, md);
     fclose(md);

@@ -945,6 +945,17 @@ int ehl_cavity_in_domain(ehl_solver *s, const double *u)
          !ehl_cavity_node(s, u, s->h, n - 2);
 }
 
+int ehl_cavity_past_end(const ehl_solver *s, const double *u)
+{
+  double pL, pR;
+  if (s->opt.problem.cavitation != EHL_CAVITATION_REYNOLDS ||
+      ehl_right_cavity(s))
+    return 0;
+  ehl_boundary_pressure(s, s->Lambda, ehl_state_c(s, u), &pL, &pR, NULL,
+                        NULL);
+  return pR + s->opt.problem.cavity_pressure < 0;
+}
+
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
 {
   size_t n = s->n, imin = 1, imax = 1;

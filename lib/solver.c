@@ -866,6 +866,10 @@ static int solve_at(ehl_solver *s, double Lambda, double T, ehl_result *res)
   if (!ok && s->opt.tuning.method != EHL_DENSE && s->graded && s->kernel &&
       s->n <= DENSE_FALLBACK_NODES && !s->budget_hit && g.flag != 0)
     ok = dense_fallback(s, Lambda, &g);
+  /* a far-field value below -P: the cavity would run past x_max, where
+   * the bound and the boundary value contradict each other */
+  if (!ok && ehl_cavity_past_end(s, N_VGetArrayPointer(s->u)))
+    return cavity_beyond_domain(s, Lambda, T, &g, t0, res);
   if (!ok)
     return report_no_convergence(s, Lambda, T, &g, t0, res);
   if (!ehl_cavity_in_domain(s, N_VGetArrayPointer(s->u)))

@@ -206,6 +206,9 @@ double ehl_tail_load(const ehl_solver *s, double Lambda);
 /* 1 if the state u's cavity closes inside the domain or reaches it at
  * p = 0 (P = 0); 0 if a cavity at P > 0 would continue beyond x_max */
 int ehl_cavity_in_domain(ehl_solver *s, const double *u);
+/* 1 if u's far-field outlet value lies below -P (P > 0): no cavity of
+ * this domain can close before x_max */
+int ehl_cavity_past_end(const ehl_solver *s, const double *u);
 /* The horizontal length of the problem: ehl_horizontal_length, or with
  * cavitation sqrt of the rigid cavitating film (doc/model.md sec. 8) */
 double ehl_problem_length(const ehl_problem *pb, double Lambda);

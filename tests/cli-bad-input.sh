@@ -58,6 +58,21 @@ bad "--lambda given twice" --lambda --lambda 1 --lambda 2
 bad "missing --lambda" --lambda --torque 0.1
 bad "no arguments at all" --lambda
 
+# --cavitation and --cavity-pressure (issue 19)
+for v in -1 -0.5 nan inf 1e13 abc ""; do
+  bad "--cavity-pressure '$v'" --cavity-pressure --lambda 1 \
+    --cavitation reynolds --cavity-pressure "$v"
+done
+bad "--cavity-pressure without --cavitation reynolds" --cavity-pressure \
+  --lambda 1 --cavity-pressure 0.1
+bad "--cavity-pressure with --cavitation none" --cavity-pressure \
+  --lambda 1 --cavitation none --cavity-pressure 0.1
+bad "--cavitation 'jfo'" --cavitation --lambda 1 --cavitation jfo
+bad "--cavitation on the uniform grid" --cavitation --lambda 1 \
+  --cavitation reynolds --grid uniform
+bad "--cavitation with --sliding" --cavitation --sliding 1 \
+  --cavitation reynolds
+
 # --n: a whole number, 0 or 16..2^24; absurd sizes refused by name.
 for v in 1 2 15 16777217 1099511627776 -5 3.5 "" 0x10 1e3 \
          99999999999999999999999; do
