@@ -618,7 +618,8 @@ static void report_getopt_error(int c, char **argv)
    B(OPT_SPEED) | B(OPT_TORQUE_SI) | B(OPT_THICKNESS))
 
 /* cavitation: the modes of one graded grid per Lambda (its solve is
- * correct there; the continuations' uniform grid is refused) */
+ * correct there; the continuations' uniform grid is refused), without
+ * --sweep, whose file records neither the outlet nor the rupture */
 #define CAVITATION (B(OPT_CAVITATION) | B(OPT_CAVITY_PRESSURE))
 
 typedef struct {
@@ -651,7 +652,7 @@ static const mode_rule modes[] = {
      {OPT_RADIUS, OPT_LOAD, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED, -1}, NULL},
     {CLI_MODE_SWEEP, "--sweep",
      COMMON | B(OPT_SWEEP) | B(OPT_OUTPUT) | B(OPT_RESUME) | B(OPT_THREADS) |
-         B(OPT_TORQUE_CURVES) | CAVITATION,
+         B(OPT_TORQUE_CURVES),
      {OPT_OUTPUT, -1}, "the table is written row by row"},
     {CLI_MODE_CURVES, "--torque-curves",
      COMMON | B(OPT_TORQUE_CURVES) | B(OPT_TABLE), {OPT_TABLE, -1},

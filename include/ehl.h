@@ -142,7 +142,9 @@ typedef enum {
                                    p >= -cavity_pressure, (R) where p is
                                    above it, p' = 0 at rupture; solved as
                                    a complementarity problem (the
-                                   min-function) in the same Newton loop */
+                                   min-function) in the same Newton loop;
+                                   EHL_GRID_GRADED only (ehl_solver_create
+                                   and ehl_compute: EHL_EINVAL otherwise) */
 } ehl_cavitation;
 
 /** The problem: the substrate and the domain it is solved on. */
@@ -296,9 +298,12 @@ typedef struct {
                                    where p has no such point             */
   ehl_estimate x_rupture;  /**< EHL_CAVITATION_REYNOLDS: the rupture
                                 point, downstream, where p first reaches
-                                -cavity_pressure (between nodes by the
-                                local cubic); NAN without cavitation or
-                                without a cavity                          */
+                                -cavity_pressure: where the film equals
+                                the full region's h_s (p' = 0), on the
+                                film's local cubic between nodes; NAN
+                                without cavitation or without a cavity.
+                                Its bar, like every bar of a cavitating
+                                result, is not extrapolated (estimate.c) */
   ehl_estimate cavitated_length; /**< the cavity's length inside the
                                 domain (rupture to reformation, or to
                                 x_max); NAN without cavitation            */

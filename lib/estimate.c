@@ -697,12 +697,37 @@ int ehl_family_create(const ehl_options *opts, ehl_family **out)
   return EHL_SUCCESS;
 }
 
+/* What is wrong with the cavitation options, or NULL (ehl_solver_create
+ * refuses the same, without a message) */
+static const char *cavitation_refusal(const ehl_options *o)
+{
+  const ehl_problem *pb = &o->problem;
+  if (pb->cavitation != EHL_CAVITATION_NONE &&
+      pb->cavitation != EHL_CAVITATION_REYNOLDS)
+    return "cavitation: not an ehl_cavitation";
+  if (!(pb->cavity_pressure >= 0 &&
+        pb->cavity_pressure <= EHL_CAVITY_PRESSURE_MAX))
+    return "cavity_pressure: must be in [0, EHL_CAVITY_PRESSURE_MAX]";
+  if (pb->cavitation == EHL_CAVITATION_NONE && pb->cavity_pressure != 0)
+    return "cavity_pressure: needs cavitation = EHL_CAVITATION_REYNOLDS";
+  if (pb->cavitation == EHL_CAVITATION_REYNOLDS &&
+      o->tuning.grid != EHL_GRID_GRADED)
+    return "cavitation: EHL_CAVITATION_REYNOLDS needs EHL_GRID_GRADED";
+  return NULL;
+}
+
 int ehl_family_compute(ehl_family *F, double Lambda, double T,
                        ehl_result *res)
 {
   int rc;
+  const char *why;
   if (!F || !res)
     return EHL_EINVAL;
+  if ((why = cavitation_refusal(&F->o)) != NULL) {
+    memset(res, 0, sizeof *res);
+    snprintf(res->message, sizeof res->message, "%s", why);
+    return EHL_EINVAL;
+  }
   if (F->kept && Lambda == F->f.Lambda && ehl_inputs_valid(Lambda, T)) {
     /* the same Lambda: the kept solves at the new torque */
     double t0 = now_s();

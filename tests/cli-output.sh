@@ -77,9 +77,15 @@ if [ $have_python = yes ]; then
   ok $? "error_estimate: a finite error >= 0 for $(printf "%s " $estimated)"
   pycheck "$tmp/json.out" 'd["converged"] is True'
   ok $? "converged is true"
-  pycheck "$tmp/json.out" 'None not in [v for v in d.values()] and
-    None not in d["error_estimate"].values()'
+  # x_rupture and cavitated_length are null by design without cavitation
+  pycheck "$tmp/json.out" 'None not in [v for k, v in d.items()
+    if k not in ("x_rupture", "cavitated_length")] and
+    None not in [v for k, v in d["error_estimate"].items()
+    if k not in ("x_rupture", "cavitated_length")]'
   ok $? "no null (non-finite) number in a converged result"
+  pycheck "$tmp/json.out" 'd["x_rupture"] is None and
+    d["cavitated_length"] is None'
+  ok $? "without --cavitation: x_rupture and cavitated_length are null"
   pycheck "$tmp/json.out" 'd["n"] == 512 and d["substrate"] == "thick" and
     d["Lambda"] == 1 and d["T"] == 0'
   ok $? "inputs echoed: n = 512, substrate thick, Lambda = 1, T = 0"

@@ -7,6 +7,7 @@
  * rupture point on nested graded grids. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -306,9 +307,43 @@ static void convergence(ehl_substrate sub, double Lambda)
      "(1.6, 2.6)", name, Lambda, oh);
 }
 
+/* ---- refusals ------------------------------------------------------- */
+
+static void refusals(void)
+{
+  const struct {
+    ehl_grid grid;
+    ehl_cavitation cav;
+    double P;
+    const char *want;
+  } bad[] = {
+      {EHL_GRID_UNIFORM, EHL_CAVITATION_REYNOLDS, 0.0, "EHL_GRID_GRADED"},
+      {EHL_GRID_CLUSTERED, EHL_CAVITATION_REYNOLDS, 0.0, "EHL_GRID_GRADED"},
+      {EHL_GRID_GRADED, EHL_CAVITATION_REYNOLDS, -1.0, "cavity_pressure"},
+      {EHL_GRID_GRADED, EHL_CAVITATION_REYNOLDS, NAN, "cavity_pressure"},
+      {EHL_GRID_GRADED, EHL_CAVITATION_NONE, 0.5, "needs cavitation"},
+      {EHL_GRID_GRADED, (ehl_cavitation)7, 0.0, "ehl_cavitation"},
+  };
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+    ehl_options o;
+    ehl_result r;
+    ehl_solver *s = NULL;
+    int rc;
+    cavitation_options(&o, EHL_THICK, bad[k].P);
+    o.tuning.grid = bad[k].grid;
+    o.problem.cavitation = bad[k].cav;
+    o.tuning.n = 256;
+    rc = ehl_compute(&o, 1.0, 0.0, &r);
+    ok(rc == EHL_EINVAL && strstr(r.message, bad[k].want) &&
+           ehl_solver_create(&o, 1.0, &s) == EHL_EINVAL && !s,
+       "refused (ehl_compute and ehl_solver_create: EHL_EINVAL): %s", r.message);
+  }
+}
+
 int main(void)
 {
   gsl_set_error_handler_off(); /* the statuses are checked */
+  refusals();
   test_rigid_limit();
   complementarity(EHL_THICK, 1.0, 0.0);
   complementarity(EHL_THICK, 10.0, 0.05);
