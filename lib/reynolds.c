@@ -164,7 +164,6 @@ double ehl_tail_load(const ehl_solver *s, double Lambda)
     return Lambda / 6 / (XL * XL);
   return Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
 }
-#define tail_load ehl_tail_load
 
 /* The load integral (L): the trapezoid rule, i.e. the exact integral of the
  * piecewise-linear pressure (thick: the one the kernel deflects), or
@@ -388,7 +387,8 @@ int ehl_residual(ehl_solver *s, const double *u, double *F)
   }
   if (s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS)
     cavity_rows(s, p, s->h, F);
-  F[n] = (load_integral(s, p) + tail_load(s, s->Lambda) - s->load) / s->load;
+  F[n] = (load_integral(s, p) + ehl_tail_load(s, s->Lambda) - s->load) /
+         s->load;
   s->residual_evals++;
   return 0;
 }
@@ -469,8 +469,9 @@ static double residual_rows(const ehl_solver *s, const double *u,
     prev_Q = Q;
     prev_mag = mag;
   }
-  worst = fmax(worst, fabs(load_integral(s, p) + tail_load(s, s->Lambda) -
-                           s->load) / s->load);
+  worst = fmax(worst, fabs(load_integral(s, p) +
+                           ehl_tail_load(s, s->Lambda) - s->load) /
+                          s->load);
   return isfinite(worst) ? worst : INFINITY;
 }
 
@@ -1023,7 +1024,7 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res)
   if (cavitating)
     cavity_extent(s, p, h, imin, res);
   res->load_error =
-      fabs(load_integral(s, p) + tail_load(s, Lam) - s->load) / s->load;
+      fabs(load_integral(s, p) + ehl_tail_load(s, Lam) - s->load) / s->load;
   res->flux_error = (Qmax - Qmin) / fmax(fabs(Qmax), fabs(Qmin));
   res->x_min = s->x_min;
   res->x_max = s->x_max;

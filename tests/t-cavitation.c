@@ -336,7 +336,8 @@ static void refusals(void)
     rc = ehl_compute(&o, 1.0, 0.0, &r);
     ok(rc == EHL_EINVAL && strstr(r.message, bad[k].want) &&
            ehl_solver_create(&o, 1.0, &s) == EHL_EINVAL && !s,
-       "refused (ehl_compute and ehl_solver_create: EHL_EINVAL): %s", r.message);
+       "refused (ehl_compute and ehl_solver_create: EHL_EINVAL): %s",
+       r.message);
   }
 }
 
