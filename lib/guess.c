@@ -30,11 +30,19 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
       u[i] = m->dry_pressure(s->x[i]);
     u[n] = m->c_dry - m->dry_film(Lambda) - s->c_ref; /* c - c_ref */
   } else {
-    /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c */
+    /* rigid pressure p0 = -(Lambda/3) x / (h0 + x^2)^2, h0 = -c; with
+     * cavitation the film that carries the load rigidly (h0 = K Lambda /
+     * load, doc/model.md sec. 8) and p0 kept above -P: a start, which
+     * Newton's complementarity rows then correct */
     double h0 = m->rigid_h0(Lambda);
+    int cav = s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS;
+    if (cav)
+      h0 = fmax(h0, EHL_REYNOLDS_K * Lambda / m->load);
     for (size_t i = 0; i < n; i++) {
       double x = s->x[i], d = h0 + x * x;
       u[i] = -(Lambda / 3) * x / (d * d);
+      if (cav)
+        u[i] = fmax(u[i], -s->opt.problem.cavity_pressure);
     }
     u[n] = -h0 - s->c_ref;
   }
@@ -171,10 +179,7 @@ static int thin_system(ehl_solver *s, const size_t *T, size_t m,
                        double *b)
 {
   size_t n = s->n, M = m + 1;
-  double XL = -s->x_min, XR = s->x_max, tail = 0.0, g;
-  if (s->opt.problem.farfield)
-    tail = s->Lambda / 6 * (1 / (XL * XL) - 1 / (XR * XR));
-  g = s->load - tail;
+  double g = s->load - ehl_tail_load(s, s->Lambda);
   for (size_t j = 0; j < n; j++)
     g -= s->wload[j] * u[j]; /* T's share added back below */
   for (size_t r = 0; r < m; r++) {
