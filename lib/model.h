@@ -77,5 +77,10 @@ const ehl_model *ehl_model_of(ehl_substrate sub);
 
 /** model_layer.c: the layer's table (its instances: create, instance). */
 const ehl_model *ehl_model_layer(void);
+/* The rigid cylinder's load with the Reynolds (Swift-Stieber) outlet,
+ * K Lambda / h0 for h = h0 + x^2 (doc/model.md sec. 8: K and the rupture
+ * X_r = x_r / sqrt(h0) from two quadratures; the tests compute them anew) */
+#define EHL_REYNOLDS_K 0.2039570205797237
+#define EHL_REYNOLDS_XR 0.4751299200930563
 
 #endif /* EHL_MODEL_H */

@@ -74,6 +74,8 @@ void ehl_options_default(ehl_options *opts)
   opts->problem.thickness = 0.0;
   opts->problem.poisson = 0.5;
   opts->problem.base = EHL_BASE_BONDED;
+  opts->problem.cavitation = EHL_CAVITATION_NONE;
+  opts->problem.cavity_pressure = 0.0;
   opts->tuning.rtol = 1e-10;
   opts->tuning.max_newton = 30;
   opts->tuning.krylov_dim = 40;
