@@ -922,7 +922,7 @@ static int check_layer(cli_args *a, const int *count)
   if (a->mode == CLI_MODE_LAYER_FAMILY) { /* the layer by definition */
     if (count[OPT_SUBSTRATE] && a->substrate != EHL_LAYER) {
       cli_error("--layer-family: the substrate is the layer (--substrate "
-                "%s conflicts)", ehl_substrate_name(a->substrate));
+                "%s conflicts)", a->substrate == EHL_THIN ? "thin" : "thick");
       return -1;
     }
     a->substrate = EHL_LAYER;
