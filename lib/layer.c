@@ -1,21 +1,30 @@
 /* layer.c -- the elastic layer's transfer function T, its kernel K_D and
  * the exact coefficients of piecewise-linear hats under it (layer.h).
  *
- * K_D = (2/pi) ln|x| - (1/pi) ln(x^2 + D^2) - (2/pi) S(|x| / D): the first
- * two parts have closed-form hat integrals (the second is the first at the
- * complex point x + iD: Int ln|z - s| over a linear piece is Re of the
- * same primitive, and z - s never crosses the branch cut), the third is
- * smooth on the scale D and is integrated by Gauss-Legendre (GSL's
- * glfixed: 3 or 5 points on an interval narrow against D, else panels of
- * width D/2 with 16; far below 1e-15 for an analytic S with singularities
- * about 1 from the real axis).  One rule (interval_pair) gives the uniform
- * grid's Toeplitz row, the graded grid's matrix and the deflection at a
- * point.
- * S itself comes from GSL's QAWF (the Fourier integral over [0, inf)) at
- * the nodes of Chebyshev series of GSL on pieces of width 1 of [0,
- * EHL_LAYER_XI_MAX]. */
+ * K_D = (2/pi) ln|x| - (1/pi) ln(x^2 + D^2) - (2/pi) S(|x| / D).  S comes
+ * from GSL's QAWF (the Fourier integral over [0, inf)) at the nodes of
+ * Chebyshev series of GSL on pieces of width 1 of [0, EHL_LAYER_XI_MAX],
+ * made once per (nu, base) in the process: S does not depend on D.
+ *
+ * The hat coefficients (one rule, interval_share, for the uniform grid's
+ * Toeplitz row, the graded grid's matrix and the deflection at a point):
+ * only the part of an interval within XI_MAX D of x_m counts (K_D is 0
+ * beyond).  Within NEAR D of x_m, K_D = (2/pi) ln(|x| / D) + rho(|x| / D)
+ * with rho = -(1/pi) ln(1 + xi^2) - (2/pi) S: the log in closed form (the
+ * hat primitives of graded.c), rho by Gauss-Legendre; farther out K_D =
+ * kappa(|x| / D) is smooth and goes to Gauss-Legendre whole.  rho and kappa
+ * are read from short local series (degree 10 on pieces of width 1/8 in xi)
+ * fitted to the Chebyshev table of S.  rho is analytic in |Im xi| < 2 (the
+ * log(1 + xi^2) of S cancels the off-axis log; T - 1 ~ u^2 e^(-2u) leaves
+ * singular points at xi = +-2i), kappa also at xi = 0 (the log), so on a
+ * panel of width w <= 1.14 D the error of q points is below (w/(4D))^(2q),
+ * held under 2e-18 by choosing q from w/D (2 points up to w = 1.5e-4 D, 16
+ * up to 1.14 D); wider pieces are split.  The reference path keeps the
+ * first method: the off-axis log by complex-log primitives and S by
+ * Gauss-Legendre on the whole interval. */
 #include <complex.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_chebyshev.h>
@@ -27,6 +36,19 @@
 #include "solver_impl.h" /* ehl_hat_integrals */
 
 enum { PIECES = 60, CHEB_ORDER = 24, QUAD_LIMIT = 400, GL_POINTS = 16 };
+
+/* the fitted series: pieces of width 1/FIT_PER_UNIT on [0, FIT_END]
+ * (beyond XI_MAX too, for rounding at the window's edge), FIT_TERMS
+ * monomial coefficients in u in [-1, 1]: for a function analytic within
+ * 2 of the piece the first term left out is ~ 32^-11 = 3e-17; degree 8
+ * left 4 ulp at nu = 1/2 (the table's own 1e-15 ripple), degree 10 follows
+ * the table to rounding (t-layer) */
+enum { FIT_PER_UNIT = 8, FIT_END = 64, FIT_PIECES = FIT_PER_UNIT * FIT_END,
+       FIT_TERMS = 11 };
+
+/* kappa replaces ln + rho from NEAR D on: beyond the log's singularity at
+ * 0, at the distance of rho's own (+-2i) */
+#define NEAR 2.0
 
 static const double ONE_OVER_PI = 0.31830988618379067153776752674503;
 static const double TWO_OVER_PI = 0.63661977236758134307553505349006;
@@ -122,19 +144,29 @@ double ehl_layer_S_direct(double xi, double nu, ehl_layer_base base)
   return status == GSL_SUCCESS || status == GSL_EROUND ? result : NAN;
 }
 
-/* the Gauss-Legendre tables of the S part: few points where the piece is
- * narrow against D (S analytic within about D of the axis: the error of m
- * points ~ (H / 2D)^(2m), below 1e-18 for m = 3 at H < D/100 and m = 5 at
- * H < D/10), else panels of width D/2 with 16 */
+/* the Gauss-Legendre tables of the reference path's S part: few points
+ * where the piece is narrow against D (S analytic within about D of the
+ * axis: the error of m points ~ (H / 2D)^(2m), below 1e-18 for m = 3 at H
+ * < D/100 and m = 5 at H < D/10), else panels of width D/2 with 16 */
 typedef struct {
   gsl_integration_glfixed_table *g3, *g5, *g16;
 } gl_tables;
 
-struct ehl_layer_kernel {
-  double D, nu;
+/* everything that depends on (nu, base) alone: made once, then read-only */
+typedef struct {
+  double nu;
   ehl_layer_base base;
   gsl_cheb_series *piece[PIECES];
-  gl_tables gl; /* made once: the hat integrals run per matrix entry */
+  gl_tables gl;
+  double rho[FIT_PIECES][FIT_TERMS];   /* rho(xi), pieces from 0        */
+  double kappa[FIT_PIECES][FIT_TERMS]; /* K_D(D xi), pieces from NEAR  */
+} layer_tables;
+
+struct ehl_layer_kernel {
+  double D, inv_D, nu;
+  ehl_layer_base base;
+  const layer_tables *t;
+  layer_tables *owned; /* made for this kernel alone (the cache was full) */
 };
 
 typedef struct {
@@ -154,19 +186,177 @@ static double s_of(double xi, void *data)
   return v;
 }
 
+static double table_S(const layer_tables *t, double xi)
+{
+  int i;
+  xi = fabs(xi);
+  if (xi >= EHL_LAYER_XI_MAX)
+    return -0.5 * log1p(1 / (xi * xi)); /* K_D = 0 out there */
+  i = (int)(xi / (EHL_LAYER_XI_MAX / PIECES));
+  if (i >= PIECES)
+    i = PIECES - 1;
+  return gsl_cheb_eval(t->piece[i], xi);
+}
+
+/* rho and kappa at xi >= 0 from the Chebyshev table (kappa = 0 beyond
+ * XI_MAX, where S's continuation cancels the logs exactly) */
+static double rho_table(const layer_tables *t, double xi)
+{
+  return -ONE_OVER_PI * log1p(xi * xi) - TWO_OVER_PI * table_S(t, xi);
+}
+
+static double kappa_table(const layer_tables *t, double xi)
+{
+  return -ONE_OVER_PI * log1p(1 / (xi * xi)) - TWO_OVER_PI * table_S(t, xi);
+}
+
+/* the interpolant of f at FIT_TERMS Chebyshev points of [lo, hi], as
+ * monomials in u = (2 xi - lo - hi) / (hi - lo) (in long double: the
+ * conversion's sums of T_k's coefficients, up to 2^7, stay exact) */
+static void fit_piece(double (*f)(const layer_tables *, double),
+                      const layer_tables *t, double lo, double hi,
+                      double *coef)
+{
+  const long double pi = 3.141592653589793238462643383279502884L;
+  const int n = FIT_TERMS;
+  long double fv[FIT_TERMS], a[FIT_TERMS], T[FIT_TERMS][FIT_TERMS] = {{0}};
+  for (int j = 0; j < n; j++) {
+    long double u = cosl(pi * (j + 0.5L) / n);
+    fv[j] = f(t, 0.5 * (lo + hi) + 0.5 * (hi - lo) * (double)u);
+  }
+  for (int k = 0; k < n; k++) {
+    long double sum = 0.0L;
+    for (int j = 0; j < n; j++)
+      sum += fv[j] * cosl(pi * k * (j + 0.5L) / n);
+    a[k] = (k ? 2.0L : 1.0L) * sum / n;
+  }
+  T[0][0] = 1.0L;
+  T[1][1] = 1.0L;
+  for (int k = 2; k < n; k++)
+    for (int j = 0; j <= k; j++)
+      T[k][j] = (j ? 2 * T[k - 1][j - 1] : 0.0L) - T[k - 2][j];
+  for (int j = 0; j < n; j++) {
+    long double c = 0.0L;
+    for (int k = j; k < n; k++)
+      c += a[k] * T[k][j];
+    coef[j] = (double)c;
+  }
+}
+
+static void tables_free(layer_tables *t)
+{
+  if (!t)
+    return;
+  for (int i = 0; i < PIECES; i++)
+    if (t->piece[i])
+      gsl_cheb_free(t->piece[i]);
+  if (t->gl.g3)
+    gsl_integration_glfixed_table_free(t->gl.g3);
+  if (t->gl.g5)
+    gsl_integration_glfixed_table_free(t->gl.g5);
+  if (t->gl.g16)
+    gsl_integration_glfixed_table_free(t->gl.g16);
+  free(t);
+}
+
+typedef struct {
+  layer_tables *t;
+  int failed[PIECES];
+} tables_job;
+
+/* one Chebyshev piece of S: 25 QAWF integrals, 5 ms */
+static void piece_init(size_t i, void *data)
+{
+  tables_job *job = data;
+  const double width = EHL_LAYER_XI_MAX / PIECES;
+  s_params sp = {job->t->nu, job->t->base, 0};
+  gsl_function F = {s_of, &sp};
+  gsl_cheb_init(job->t->piece[i], &F, (double)i * width,
+                (double)(i + 1) * width);
+  job->failed[i] = sp.failed;
+}
+
+/* S's pieces on the cores (0.34 s on one at nu = 0.3), then the fits */
+static int tables_make(double nu, ehl_layer_base base, layer_tables **out)
+{
+  tables_job job = {NULL, {0}};
+  layer_tables *t = calloc(1, sizeof *t);
+  int ok = t != NULL;
+  *out = NULL;
+  if (!ok)
+    return EHL_ENOMEM;
+  t->nu = nu;
+  t->base = base;
+  t->gl.g3 = gsl_integration_glfixed_table_alloc(3);
+  t->gl.g5 = gsl_integration_glfixed_table_alloc(5);
+  t->gl.g16 = gsl_integration_glfixed_table_alloc(GL_POINTS);
+  ok = t->gl.g3 && t->gl.g5 && t->gl.g16;
+  for (int i = 0; ok && i < PIECES; i++)
+    ok = (t->piece[i] = gsl_cheb_alloc(CHEB_ORDER)) != NULL;
+  if (!ok) {
+    tables_free(t);
+    return EHL_ENOMEM;
+  }
+  job.t = t;
+  ehl_parallel_map(PIECES, 0, piece_init, NULL, &job);
+  for (int i = 0; i < PIECES; i++)
+    if (job.failed[i]) {
+      tables_free(t);
+      return EHL_EEXTERNAL;
+    }
+  for (int i = 0; i < FIT_PIECES; i++) {
+    double lo = (double)i / FIT_PER_UNIT, hi = (double)(i + 1) / FIT_PER_UNIT;
+    fit_piece(rho_table, t, lo, hi, t->rho[i]);
+    if (lo >= 1.0) /* from xi = 1: rounding at NEAR stays on a fit */
+      fit_piece(kappa_table, t, lo, hi, t->kappa[i]);
+  }
+  *out = t;
+  return EHL_SUCCESS;
+}
+
+/* The process keeps the tables of the first CACHE_SLOTS (nu, base) pairs
+ * until it exits (a solver per sweep point would otherwise pay 0.2 s
+ * each); made under the lock, read-only once published. */
+static int rules_ready;
+static int rules_init(void);
+
+enum { CACHE_SLOTS = 16 };
+static pthread_mutex_t cache_lock = PTHREAD_MUTEX_INITIALIZER;
+static layer_tables *cache[CACHE_SLOTS];
+
+static int tables_get(double nu, ehl_layer_base base, const layer_tables **t,
+                      layer_tables **owned)
+{
+  int status = EHL_SUCCESS, slot = -1;
+  *t = NULL;
+  *owned = NULL;
+  pthread_mutex_lock(&cache_lock);
+  for (int i = 0; i < CACHE_SLOTS && !*t; i++) {
+    if (cache[i] && cache[i]->nu == nu && cache[i]->base == base)
+      *t = cache[i];
+    else if (!cache[i] && slot < 0)
+      slot = i;
+  }
+  if (!rules_ready)
+    status = rules_init();
+  if (!*t && status == EHL_SUCCESS) {
+    layer_tables *made = NULL;
+    status = tables_make(nu, base, &made);
+    if (status == EHL_SUCCESS && slot >= 0)
+      cache[slot] = made;
+    else if (status == EHL_SUCCESS)
+      *owned = made;
+    *t = made;
+  }
+  pthread_mutex_unlock(&cache_lock);
+  return status;
+}
+
 void ehl_layer_kernel_free(ehl_layer_kernel *k)
 {
   if (!k)
     return;
-  for (int i = 0; i < PIECES; i++)
-    if (k->piece[i])
-      gsl_cheb_free(k->piece[i]);
-  if (k->gl.g3)
-    gsl_integration_glfixed_table_free(k->gl.g3);
-  if (k->gl.g5)
-    gsl_integration_glfixed_table_free(k->gl.g5);
-  if (k->gl.g16)
-    gsl_integration_glfixed_table_free(k->gl.g16);
+  tables_free(k->owned);
   free(k);
 }
 
@@ -174,9 +364,7 @@ int ehl_layer_kernel_create(double D, double nu, ehl_layer_base base,
                             ehl_layer_kernel **out)
 {
   ehl_layer_kernel *k;
-  s_params sp = {nu, base, 0};
-  gsl_function F = {s_of, &sp};
-  const double width = EHL_LAYER_XI_MAX / PIECES;
+  int status;
   if (!out)
     return EHL_EINVAL;
   *out = NULL;
@@ -186,25 +374,12 @@ int ehl_layer_kernel_create(double D, double nu, ehl_layer_base base,
   if (!(k = calloc(1, sizeof *k)))
     return EHL_ENOMEM;
   k->D = D;
+  k->inv_D = 1 / D;
   k->nu = nu;
   k->base = base;
-  k->gl.g3 = gsl_integration_glfixed_table_alloc(3);
-  k->gl.g5 = gsl_integration_glfixed_table_alloc(5);
-  k->gl.g16 = gsl_integration_glfixed_table_alloc(GL_POINTS);
-  if (!k->gl.g3 || !k->gl.g5 || !k->gl.g16) {
-    ehl_layer_kernel_free(k);
-    return EHL_ENOMEM;
-  }
-  for (int i = 0; i < PIECES; i++) {
-    if (!(k->piece[i] = gsl_cheb_alloc(CHEB_ORDER))) {
-      ehl_layer_kernel_free(k);
-      return EHL_ENOMEM;
-    }
-    gsl_cheb_init(k->piece[i], &F, i * width, (i + 1) * width);
-  }
-  if (sp.failed) {
-    ehl_layer_kernel_free(k);
-    return EHL_EEXTERNAL;
+  if ((status = tables_get(nu, base, &k->t, &k->owned)) != EHL_SUCCESS) {
+    free(k);
+    return status;
   }
   *out = k;
   return EHL_SUCCESS;
@@ -212,14 +387,7 @@ int ehl_layer_kernel_create(double D, double nu, ehl_layer_base base,
 
 double ehl_layer_S(const ehl_layer_kernel *k, double xi)
 {
-  int i;
-  xi = fabs(xi);
-  if (xi >= EHL_LAYER_XI_MAX)
-    return -0.5 * log1p(1 / (xi * xi)); /* K_D = 0 out there */
-  i = (int)(xi / (EHL_LAYER_XI_MAX / PIECES));
-  if (i >= PIECES)
-    i = PIECES - 1;
-  return gsl_cheb_eval(k->piece[i], xi);
+  return table_S(k->t, xi);
 }
 
 double ehl_layer_kernel_at(const ehl_layer_kernel *k, double x)
@@ -229,6 +397,36 @@ double ehl_layer_kernel_at(const ehl_layer_kernel *k, double x)
     return 0.0;
   return -ONE_OVER_PI * log1p(1 / (xi * xi)) -
          TWO_OVER_PI * ehl_layer_S(k, xi);
+}
+
+/* a fitted series at xi in [0, FIT_END) (Horner in u in [-1, 1]) */
+static inline double fit_eval(const double (*c)[FIT_TERMS], double xi)
+{
+  double y = xi * FIT_PER_UNIT, u, r;
+  int i = (int)y;
+  const double *a;
+  if (i >= FIT_PIECES)
+    i = FIT_PIECES - 1;
+  a = c[i];
+  u = 2 * (y - i) - 1;
+  r = a[FIT_TERMS - 1];
+  for (int j = FIT_TERMS - 2; j >= 0; j--)
+    r = r * u + a[j];
+  return r;
+}
+
+double ehl_layer_rho_fit(const ehl_layer_kernel *k, double xi)
+{
+  return fit_eval(k->t->rho, fabs(xi));
+}
+
+double ehl_layer_kernel_fit(const ehl_layer_kernel *k, double x)
+{
+  double xi = fabs(x) * k->inv_D;
+  if (xi >= EHL_LAYER_XI_MAX)
+    return 0.0;
+  return xi >= NEAR ? fit_eval(k->t->kappa, xi)
+                    : TWO_OVER_PI * log(xi) + fit_eval(k->t->rho, xi);
 }
 
 /* Int_0^1 ln|xi - tau| {1, tau} dtau at complex xi off [0, 1]: the hat
@@ -288,7 +486,7 @@ static double s_piece_integral(const ehl_layer_kernel *k, double xm,
 {
   s_piece q = {k, xm, a, H, rise};
   gsl_function F = {s_integrand, &q};
-  const gl_tables *gl = &k->gl;
+  const gl_tables *gl = &k->t->gl;
   double s = a, end = a + H, sum = 0.0, D = k->D;
   if (H < 0.01 * D)
     return gsl_integration_glfixed(&F, a, end, gl->g3);
@@ -310,10 +508,10 @@ static double s_piece_integral(const ehl_layer_kernel *k, double xm,
 }
 
 
-/* Interval [x_e, x_e + H]'s share of the deflection at xm: *fall to the
- * hat of x_e, *rise to that of x_e + H (all three parts of K_D); 0 beyond
- * XI_MAX D, where K_D vanishes */
-static void interval_pair(const ehl_layer_kernel *k, double xm, double xe,
+/* The reference rule: interval [x_e, x_e + H]'s share of the deflection at
+ * xm, *fall to the hat of x_e, *rise to that of x_e + H (all three parts of
+ * K_D over the whole interval); 0 beyond XI_MAX D, where K_D vanishes */
+static void interval_pair_reference(const ehl_layer_kernel *k, double xm, double xe,
                           double H, double *fall, double *rise)
 {
   double g0, g01, half_ln = 0.5 * log(H);
@@ -330,21 +528,8 @@ static void interval_pair(const ehl_layer_kernel *k, double xm, double xe,
   *rise -= TWO_OVER_PI * s_piece_integral(k, xm, xe, H, 1);
 }
 
-int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
-                        double *K)
-{
-  /* hat_0 rises on [-dx, 0] and falls on [0, dx] */
-  for (size_t m = 0; m < n; m++) {
-    double xm = (double)m * dx, fall, rise, unused;
-    interval_pair(k, xm, -dx, dx, &unused, &rise);
-    interval_pair(k, xm, 0.0, dx, &fall, &unused);
-    K[m] = rise + fall;
-  }
-  return EHL_SUCCESS;
-}
-
-int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
-                         double *kmat)
+int ehl_layer_hat_matrix_reference(const ehl_layer_kernel *k, size_t n,
+                                   const double *x, double *kmat)
 {
   for (size_t m = 0; m < n; m++) {
     double *row = kmat + m * n;
@@ -352,10 +537,275 @@ int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
       row[j] = 0.0;
     for (size_t e = 0; e + 1 < n; e++) {
       double fall, rise;
-      interval_pair(k, x[m], x[e], x[e + 1] - x[e], &fall, &rise);
+      interval_pair_reference(k, x[m], x[e], x[e + 1] - x[e], &fall, &rise);
       row[e] += fall;
       row[e + 1] += rise;
     }
+  }
+  return EHL_SUCCESS;
+}
+
+
+/* ---- the fast rule ------------------------------------------------- */
+
+/* Gauss-Legendre rules on [0, 1]: nodes, the weights times the falling
+ * and the rising hat piece, and the panel width (in D) up to which each
+ * keeps (w / 4D)^(2q) below 2e-18 (q = 2: 1.5e-4 D, 3: 4.5e-3, 4: 0.024,
+ * 6: 0.14, 8: 0.32, 16: 1.14) */
+enum { RULES = 9, RULE_MAX = 16 };
+static const int rule_points[RULES] = {2, 3, 4, 5, 6, 8, 10, 12, 16};
+static double rule_tau[RULES][RULE_MAX], rule_wf[RULES][RULE_MAX],
+    rule_wr[RULES][RULE_MAX], rule_width[RULES];
+static int rules_init(void)
+{
+  for (int r = 0; r < RULES; r++) {
+    int q = rule_points[r];
+    gsl_integration_glfixed_table *g = gsl_integration_glfixed_table_alloc(q);
+    if (!g)
+      return EHL_ENOMEM;
+    for (int i = 0; i < q; i++) {
+      double tau, w;
+      gsl_integration_glfixed_point(0.0, 1.0, (size_t)i, &tau, &w, g);
+      rule_tau[r][i] = tau;
+      rule_wf[r][i] = w * (1 - tau);
+      rule_wr[r][i] = w * tau;
+    }
+    gsl_integration_glfixed_table_free(g);
+    rule_width[r] = 4 * pow(2e-18, 1.0 / (2 * q));
+  }
+  rules_ready = 1;
+  return EHL_SUCCESS;
+}
+
+/* the rule for a panel w_D = w / D wide (w_D <= rule_width[RULES - 1]) */
+static inline int rule_for(double w_D)
+{
+  int r = 0;
+  while (r < RULES - 1 && w_D > rule_width[r])
+    r++;
+  return r;
+}
+
+/* Int over [p0, p1] of f(|xm - s| / D) times (p1 - s) / L and (s - p0) /
+ * L, L = p1 - p0, f a fitted series, by rule r; the points placed from
+ * d0 = xm - p0, not from s (with |xm| >> D, xm - s would carry the
+ * rounding of xm: 1e-14 of D at |xm| = 1000 D) */
+static inline void gauss_pair(const double (*c)[FIT_TERMS], double d0,
+                              double L, double inv_D, int r, double *F,
+                              double *R)
+{
+  double sf = 0.0, sr = 0.0;
+  for (int i = 0; i < rule_points[r]; i++) {
+    double v = fit_eval(c, fabs(d0 - L * rule_tau[r][i]) * inv_D);
+    sf += rule_wf[r][i] * v;
+    sr += rule_wr[r][i] * v;
+  }
+  *F = L * sf;
+  *R = L * sr;
+}
+
+/* the same for (2/pi) ln(|xm - s| / D), in closed form */
+static inline void log_pair(double xm, double inv_D, double p0, double p1,
+                            double *F, double *R)
+{
+  double L = p1 - p0, g0, g01, half_ln = 0.5 * log(L * inv_D);
+  ehl_hat_integrals((xm - p0) / L, &g0, &g01);
+  *F = TWO_OVER_PI * L * (half_ln + g01);
+  *R = TWO_OVER_PI * L * (half_ln + g0 - g01);
+}
+
+/* a panel [p0, p1] of interval [a, b]: the panel's own linear pieces F, R
+ * as shares of the interval's falling and rising hat pieces (exactly F
+ * and R for the whole interval) */
+static inline void add_panel(double a, double b, double p0, double p1,
+                             double F, double R, double *fall, double *rise)
+{
+  double H = b - a;
+  *fall += (b - p0) / H * F + (b - p1) / H * R;
+  *rise += (p0 - a) / H * F + (p1 - a) / H * R;
+}
+
+/* rho over [lo, hi] (not containing xm inside): equal panels, at most
+ * rule_width[RULES - 1] D wide */
+static void rho_panels(const ehl_layer_kernel *k, double xm, double a,
+                       double b, double lo, double hi, double *fall,
+                       double *rise)
+{
+  double len = (hi - lo) * k->inv_D, wmax = rule_width[RULES - 1];
+  int P = len <= wmax ? 1 : (int)ceil(len / wmax), r = rule_for(len / P);
+  for (int p = 0; p < P; p++) {
+    double p0 = p ? lo + (hi - lo) * p / P : lo;
+    double p1 = p + 1 < P ? lo + (hi - lo) * (p + 1) / P : hi, F, R;
+    gauss_pair(k->t->rho, xm - p0, p1 - p0, k->inv_D, r, &F, &R);
+    add_panel(a, b, p0, p1, F, R, fall, rise);
+  }
+}
+
+/* [lo, hi] within NEAR D of xm: the log in closed form, rho on each side
+ * of xm (its series is read at |xm - s|: even, but a kink at rounding
+ * level) */
+static void near_segment(const ehl_layer_kernel *k, double xm, double a,
+                         double b, double lo, double hi, double *fall,
+                         double *rise)
+{
+  double F, R;
+  log_pair(xm, k->inv_D, lo, hi, &F, &R);
+  add_panel(a, b, lo, hi, F, R, fall, rise);
+  if (lo < xm && xm < hi) {
+    rho_panels(k, xm, a, b, lo, xm, fall, rise);
+    rho_panels(k, xm, a, b, xm, hi, fall, rise);
+  } else
+    rho_panels(k, xm, a, b, lo, hi, fall, rise);
+}
+
+/* [lo, hi] on one side of xm, beyond NEAR D: kappa alone, panels from the
+ * near end outwards, up to half their distance from xm wide (the log's
+ * singularity then lies outside the Bernstein ellipse of parameter 9.9:
+ * 16 points err by 9.9^-32) */
+static void far_segment(const ehl_layer_kernel *k, double xm, double a,
+                        double b, double lo, double hi, double *fall,
+                        double *rise)
+{
+  const double wmax = rule_width[RULES - 1] * k->D;
+  int right = lo >= xm;
+  double s = right ? lo : hi, end = right ? hi : lo;
+  while (right ? s < end : s > end) {
+    double w = fmax(wmax, 0.5 * fabs(s - xm)), F, R, p0, p1, next;
+    int r;
+    if (w >= fabs(end - s))
+      next = end;
+    else
+      next = right ? s + w : s - w;
+    p0 = right ? s : next;
+    p1 = right ? next : s;
+    r = p1 - p0 <= wmax ? rule_for((p1 - p0) * k->inv_D) : RULES - 1;
+    gauss_pair(k->t->kappa, xm - p0, p1 - p0, k->inv_D, r, &F, &R);
+    add_panel(a, b, p0, p1, F, R, fall, rise);
+    s = next;
+  }
+}
+
+/* Interval [a, b]'s share of the deflection at xm: *fall to the hat of a,
+ * *rise to that of b; only its part within XI_MAX D of xm counts */
+static void interval_share(const ehl_layer_kernel *k, double xm, double a,
+                           double b, double *fall, double *rise)
+{
+  double W = EHL_LAYER_XI_MAX * k->D, N = NEAR * k->D;
+  double lo = fmax(a, xm - W), hi = fmin(b, xm + W);
+  *fall = *rise = 0.0;
+  if (!(lo < hi))
+    return;
+  /* the common case, an interval narrower than 1.14 D wholly on one side
+   * of xm and in one zone: one rule, no panel shares (half the time at
+   * D = 100, n = 1600) */
+  if (lo == a && hi == b && (b - a) * k->inv_D <= rule_width[RULES - 1] &&
+      !(a < xm && xm < b)) {
+    int r = rule_for((b - a) * k->inv_D), near = a >= xm - N && b <= xm + N;
+    if (near || b <= xm - N || a >= xm + N) {
+      double F, R;
+      gauss_pair(near ? k->t->rho : k->t->kappa, xm - a, b - a, k->inv_D, r,
+                 fall, rise);
+      if (near) {
+        log_pair(xm, k->inv_D, a, b, &F, &R);
+        *fall += F;
+        *rise += R;
+      }
+      return;
+    }
+  }
+  if (lo < xm - N)
+    far_segment(k, xm, a, b, lo, fmin(hi, xm - N), fall, rise);
+  {
+    double nlo = fmax(lo, xm - N), nhi = fmin(hi, xm + N);
+    if (nlo < nhi)
+      near_segment(k, xm, a, b, nlo, nhi, fall, rise);
+  }
+  if (hi > xm + N)
+    far_segment(k, xm, a, b, fmax(lo, xm + N), hi, fall, rise);
+}
+
+int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
+                        double *K)
+{
+  /* hat_0 rises on [-dx, 0] and falls on [0, dx] */
+  for (size_t m = 0; m < n; m++) {
+    double xm = (double)m * dx, fall, rise, unused;
+    interval_share(k, xm, -dx, 0.0, &unused, &rise);
+    interval_share(k, xm, 0.0, dx, &fall, &unused);
+    K[m] = rise + fall;
+  }
+  return EHL_SUCCESS;
+}
+
+/* the first interval [x_e, x_e+1] (e < n - 1) with x_e+1 > lo, n - 1 if
+ * none */
+static size_t first_interval(size_t n, const double *x, double lo)
+{
+  size_t l = 0, h = n - 1;
+  while (l < h) {
+    size_t mid = l + (h - l) / 2;
+    if (x[mid + 1] > lo)
+      h = mid;
+    else
+      l = mid + 1;
+  }
+  return l;
+}
+
+static void fill_row(const ehl_layer_kernel *k, size_t n, const double *x,
+                     size_t m, double *row)
+{
+  double xm = x[m], W = EHL_LAYER_XI_MAX * k->D;
+  for (size_t j = 0; j < n; j++)
+    row[j] = 0.0;
+  for (size_t e = first_interval(n, x, xm - W); e + 1 < n && x[e] < xm + W;
+       e++) {
+    double fall, rise;
+    interval_share(k, xm, x[e], x[e + 1], &fall, &rise);
+    row[e] += fall;
+    row[e + 1] += rise;
+  }
+}
+
+/* rows in blocks of ROW_BLOCK, handed to the cores as they come free (the
+ * rows in the edge clusters cost more than the tails'); each entry is
+ * computed the same way on any thread */
+enum { ROW_BLOCK = 16 };
+
+typedef struct {
+  const ehl_layer_kernel *k;
+  size_t n, rows;
+  const double *x;
+  double *kmat;
+} rows_job;
+
+static void fill_block(size_t b, void *data)
+{
+  const rows_job *job = data;
+  size_t end = (b + 1) * ROW_BLOCK < job->rows ? (b + 1) * ROW_BLOCK
+                                               : job->rows;
+  for (size_t m = b * ROW_BLOCK; m < end; m++)
+    fill_row(job->k, job->n, job->x, m, job->kmat + m * job->n);
+}
+
+int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
+                         double *kmat)
+{
+  /* nodes symmetric about 0: K(m, j) = K(n-1-m, n-1-j), half the rows */
+  int mirror = n > 1;
+  rows_job job = {k, n, n, x, kmat};
+  size_t blocks;
+  for (size_t i = 0; i < n && mirror; i++)
+    mirror = x[i] == -x[n - 1 - i];
+  if (mirror)
+    job.rows = n / 2 + 1;
+  blocks = (job.rows + ROW_BLOCK - 1) / ROW_BLOCK;
+  ehl_parallel_map(blocks, blocks > 1 ? 0 : 1, fill_block, NULL, &job);
+  for (size_t m = job.rows; m < n; m++) {
+    const double *src = kmat + (n - 1 - m) * n;
+    double *row = kmat + m * n;
+    for (size_t j = 0; j < n; j++)
+      row[j] = src[n - 1 - j];
   }
   return EHL_SUCCESS;
 }
@@ -364,9 +814,13 @@ double ehl_layer_deflection_at(const ehl_layer_kernel *k, size_t n,
                                const double *x, const double *p, double xq)
 {
   long double sum = 0.0L;
-  for (size_t e = 0; e + 1 < n; e++) {
+  double W = EHL_LAYER_XI_MAX * k->D;
+  if (n < 2)
+    return 0.0;
+  for (size_t e = first_interval(n, x, xq - W); e + 1 < n && x[e] < xq + W;
+       e++) {
     double fall, rise;
-    interval_pair(k, xq, x[e], x[e + 1] - x[e], &fall, &rise);
+    interval_share(k, xq, x[e], x[e + 1], &fall, &rise);
     sum += (long double)fall * p[e] + (long double)rise * p[e + 1];
   }
   return (double)sum;

@@ -45,8 +45,13 @@ double ehl_layer_transfer(double t, double nu, ehl_layer_base base);
 typedef struct ehl_layer_kernel ehl_layer_kernel;
 
 /* S tabulated for nu and base (piecewise Chebyshev series of GSL from
- * GSL's QAWF Fourier integrals); EHL_EINVAL for nu outside [0, 1/2] or D
- * not finite and > 0, EHL_ENOMEM, EHL_EEXTERNAL if a quadrature fails. */
+ * GSL's QAWF Fourier integrals, made on the cores online: 0.2 s), and
+ * short series of the smooth parts fitted to it.  The tables depend on
+ * (nu, base) alone: the process keeps those of the first 16 pairs until it
+ * exits (made under a lock, then read-only), so a second kernel of the
+ * same nu and base, at any D, costs nothing.  EHL_EINVAL for nu outside
+ * [0, 1/2] or D not finite and > 0, EHL_ENOMEM, EHL_EEXTERNAL if a
+ * quadrature fails. */
 int ehl_layer_kernel_create(double D, double nu, ehl_layer_base base,
                             ehl_layer_kernel **out);
 void ehl_layer_kernel_free(ehl_layer_kernel *k);
@@ -58,6 +63,14 @@ double ehl_layer_S_direct(double xi, double nu, ehl_layer_base base);
 /* K_D(x), x != 0 */
 double ehl_layer_kernel_at(const ehl_layer_kernel *k, double x);
 
+/* The fitted series the hat coefficients use (degree 10 on pieces of width
+ * 1/8 in xi, fitted to the table of S; t-layer checks them against it):
+ * rho(xi) = -(1/pi) ln(1 + xi^2) - (2/pi) S(xi), so that K_D = (2/pi)
+ * ln(|x| / D) + rho(|x| / D), for |xi| < 64; and K_D(x) itself (from
+ * |x| = 2D on a series of its own, below it by the log and rho). */
+double ehl_layer_rho_fit(const ehl_layer_kernel *k, double xi);
+double ehl_layer_kernel_fit(const ehl_layer_kernel *k, double x);
+
 /* The Toeplitz coefficients of piecewise-linear hats on a uniform grid of
  * spacing dx: K[m] = Int K_D(m dx - s) hat_0(s) ds, m = 0..n-1 (the layer's
  * counterpart of ehl_influence).  0, or EHL_EEXTERNAL if a quadrature
@@ -67,11 +80,22 @@ int ehl_layer_influence(const ehl_layer_kernel *k, size_t n, double dx,
 
 /* The same for hats on any increasing nodes x[0..n-1]: the n x n matrix
  * K(m, j) = Int K_D(x_m - s) hat_j(s) ds, row major (graded.c's
- * counterpart), and the deflection of nodal p at any point xq; EHL_ENOMEM
- * (NAN) without memory for the quadrature tables. */
+ * counterpart; on the cores online, half the rows if the nodes are
+ * symmetric about 0), and the deflection of nodal p at any point xq.
+ * Only intervals within XI_MAX D of x_m are visited (a binary search);
+ * within 2D the log in closed form and rho, beyond it K_D by
+ * Gauss-Legendre with the order chosen from the panel's width over D
+ * (layer.c).  Returns 0. */
 int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
                          double *kmat);
 double ehl_layer_deflection_at(const ehl_layer_kernel *k, size_t n,
                                const double *x, const double *p, double xq);
+
+/* The first method, kept as the reference (t-layer): every interval whole,
+ * the off-axis log by complex-log primitives, S from its Chebyshev table
+ * by Gauss-Legendre (3 or 5 points, or panels of D/2 with 16); about 100
+ * times slower.  Returns 0. */
+int ehl_layer_hat_matrix_reference(const ehl_layer_kernel *k, size_t n,
+                                   const double *x, double *kmat);
 
 #endif /* EHL_LAYER_H */

@@ -16,8 +16,10 @@
  *  (e) the hat matrix on any nodes against adaptive quadrature on graded
  *      ones; on uniform ones its assembly against the Toeplitz row, and the
  *      deflection at a node against the matrix row. */
+#include <complex.h>
 #include <math.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -337,6 +339,283 @@ static void hat_matrix(void)
   free(p);
 }
 
+/* ---- (f) the fast rule against references ---------------------------- */
+
+/* Int_0^1 ln|xi - tau| {1, tau} dtau at complex (or real) xi, in long
+ * double: the closed form for |xi| < 16 (cancelling ~ 1e-19 xi^2), the
+ * series in 1/xi beyond (40 terms: 16^-40) */
+static void hat_integrals_ld(long double complex xi, long double *g0,
+                             long double *g1)
+{
+  if (cabsl(xi) >= 16) {
+    long double complex r = 1 / xi, s0 = 0, s1 = 0, la = clogl(xi);
+    for (int j = 40; j >= 1; j--) {
+      s0 = (s0 + 1.0L / ((long double)j * (j + 1))) * r;
+      s1 = (s1 + 1.0L / ((long double)j * (j + 1) * (j + 2))) * r;
+    }
+    *g0 = creall(la - s0);
+    *g1 = *g0 - creall(0.5L * la - s1);
+    return;
+  }
+  {
+    long double complex b = xi - 1;
+    long double complex t0 = xi != 0 ? clogl(xi) : 0, t1 = b != 0 ? clogl(b) : 0;
+    *g0 = creall(xi * t0 - b * t1) - 1;
+    *g1 = creall(0.5L * (xi * xi * t0 - (xi * xi - 1) * t1) - (2 * xi + 1) / 4);
+  }
+}
+
+/* Int over [a, b] of ln|z - s| times (b - s)/H and (s - a)/H, z = xm + i y */
+static void log_pair_ld(double xm, double y, double a, double b,
+                        long double *F, long double *R)
+{
+  long double H = (long double)b - a, g0, g1;
+  hat_integrals_ld(((long double)xm - a + I * (long double)y) / H, &g0, &g1);
+  *F = H * (0.5L * logl(H) + g0 - g1);
+  *R = H * (0.5L * logl(H) + g1);
+}
+
+/* Int over [a, b] of S(|xm - s| / D) times the same, 16-point Gauss-
+ * Legendre on panels D/4 wide within XI_MAX D of xm (S analytic within D
+ * of the axis: 16^-32), a tenth of the distance beyond, split at xm, the
+ * sums in long double */
+static void s_pair_ld(const ehl_layer_kernel *k, double D, double xm,
+                      double a, double b, gsl_integration_glfixed_table *g,
+                      long double *F, long double *R)
+{
+  double s = a;
+  *F = *R = 0.0L;
+  while (s < b) {
+    double dist = s >= xm ? s - xm : xm - s, step, e;
+    step = dist < EHL_LAYER_XI_MAX * D ? 0.25 * D : fmax(0.25 * D, 0.1 * dist);
+    e = fmin(b, s + step);
+    if (s < xm && e > xm)
+      e = xm;
+    for (size_t i = 0; i < 16; i++) {
+      /* the point t from s, its distance from xm - s: not from xm - (s +
+       * t), which would carry xm's rounding (1e-14 of D at |xm| = 1e3 D) */
+      double t, w, v;
+      gsl_integration_glfixed_point(0.0, e - s, i, &t, &w, g);
+      v = ehl_layer_S(k, ((xm - s) - t) / D);
+      *F += (long double)w * v * ((long double)b - s - t) / ((long double)b - a);
+      *R += (long double)w * v * ((long double)s - a + t) / ((long double)b - a);
+    }
+    s = e;
+  }
+}
+
+/* the hat matrix entry by entry in long double: the two logs in closed
+ * form and S by panels over every interval whole, as the reference path,
+ * but without its cancellation (the logs' H ln H against K_D) or its
+ * 3- and 5-point rules */
+static void hat_matrix_ld(const ehl_layer_kernel *k, double D, size_t n,
+                          const double *x, size_t nq, const double *xq,
+                          gsl_integration_glfixed_table *g, double *kmat)
+{
+  const long double two_pi = 0.636619772367581343075535053490057448L;
+  for (size_t m = 0; m < nq; m++) {
+    long double *row = calloc(n, sizeof *row);
+    for (size_t e = 0; row && e + 1 < n; e++) {
+      double a = x[e], b = x[e + 1];
+      double xm = xq[m], dist = xm < a ? a - xm : xm > b ? xm - b : 0.0;
+      long double F0, R0, F1, R1, F2, R2;
+      if (dist > EHL_LAYER_XI_MAX * D)
+        continue;
+      log_pair_ld(xm, 0.0, a, b, &F0, &R0);
+      log_pair_ld(xm, D, a, b, &F1, &R1);
+      s_pair_ld(k, D, xm, a, b, g, &F2, &R2);
+      row[e] += two_pi * (F0 - F1 - F2);
+      row[e + 1] += two_pi * (R0 - R1 - R2);
+    }
+    for (size_t j = 0; j < n; j++)
+      kmat[m * n + j] = row ? (double)row[j] : NAN;
+    free(row);
+  }
+}
+
+/* nodes on [-L, L]: uniform, cosine (Chebyshev-Lobatto) or sinh-graded,
+ * symmetric bit for bit */
+static void test_nodes(int kind, size_t n, double L, double *x)
+{
+  for (size_t i = 0; i < n; i++) {
+    double u = -1 + 2.0 * (double)i / (double)(n - 1);
+    x[i] = kind == 0   ? L * u
+           : kind == 1 ? -L * cos(M_PI * (double)i / (double)(n - 1))
+                       : L * sinh(2 * u) / sinh(2);
+  }
+  for (size_t i = 0; i < n / 2; i++)
+    x[n - 1 - i] = -x[i];
+  if (n % 2)
+    x[n / 2] = 0.0;
+}
+
+/* max over rows of max_j |A - B| / scale, the scale the row's largest
+ * entry or floor if larger (nu = 1/2 with h >> D: the entries, O(D^2/h),
+ * are what is left of parts O(D), and carry eps D of them) */
+static double row_error(size_t n, const double *A, const double *B,
+                        double floor)
+{
+  double worst = 0.0;
+  for (size_t m = 0; m < n; m++) {
+    double scale = floor, e = 0.0;
+    for (size_t j = 0; j < n; j++) {
+      scale = fmax(scale, fabs(B[m * n + j]));
+      e = fmax(e, fabs(A[m * n + j] - B[m * n + j]));
+    }
+    worst = fmax(worst, scale > 0 ? e / scale : e);
+  }
+  return worst;
+}
+
+/* the fitted series against the Chebyshev table of S they come from */
+static void fits(void)
+{
+  for (int b = 0; b < 2; b++)
+    for (int i = 0; i < 3; i++) {
+      const double nus[] = {0.0, 0.3, 0.5};
+      ehl_layer_kernel *k = NULL;
+      double wr = 0.0, wk = 0.0;
+      int rc = ehl_layer_kernel_create(1.0, nus[i], b, &k);
+      for (double xi = 0.0; rc == EHL_SUCCESS && xi < 63.9; xi += 1.1e-3) {
+        double r = -M_1_PI * log1p(xi * xi) - M_2_PI * ehl_layer_S(k, xi);
+        wr = fmax(wr, fabs(ehl_layer_rho_fit(k, xi) - r) / fmax(1.0, fabs(r)));
+        if (xi > 0) {
+          double kd = ehl_layer_kernel_at(k, xi);
+          wk = fmax(wk, fabs(ehl_layer_kernel_fit(k, xi) - kd) /
+                            fmax(1.0, fabs(kd)));
+        }
+      }
+      /* both sides round (the log1p, the sum with S, the series): 4 eps */
+      ok(rc == EHL_SUCCESS && wr <= 8.9e-16 && wk <= 8.9e-16,
+         "%s base, nu = %.1f: the fitted rho within %.1e of the table's, "
+         "the fitted K_D within %.1e of ehl_layer_kernel_at (relative to "
+         "max(1, |value|), xi = 0 to 64; <= 4 eps)",
+         b ? "slip" : "bonded", nus[i], wr, wk);
+      ehl_layer_kernel_free(k);
+    }
+}
+
+/* the fast matrix against the long-double reference and the reference
+ * path, D = 1e-3 .. 1e3, h/D = 1e-6 .. 100, three kinds of nodes */
+static void fast_matrix(void)
+{
+  const size_t n = 41;
+  const double Ds[] = {1e-3, 1e-2, 0.1, 1, 10, 100, 1e3};
+  const double hs[] = {1e-6, 1e-3, 0.1, 3, 100}, nus[] = {0.0, 0.3, 0.5};
+  double *x = malloc(n * sizeof *x), *A = malloc(n * n * sizeof *A);
+  double *B = malloc(n * n * sizeof *B), *C = malloc(n * n * sizeof *C);
+  gsl_integration_glfixed_table *g = gsl_integration_glfixed_table_alloc(16);
+  for (int b = 0; b < 2; b++)
+    for (int i = 0; i < 3; i++) {
+      double worst = 0.0, worst_ref = 0.0, at_D = 0, at_h = 0;
+      int all = 1;
+      for (int d = 0; d < 7; d++) {
+        ehl_layer_kernel *k = NULL;
+        all &= ehl_layer_kernel_create(Ds[d], nus[i], b, &k) == EHL_SUCCESS;
+        for (int r = 0; k && r < 5; r++)
+          for (int kind = 0; kind < 3; kind++) {
+            double e, floor;
+            test_nodes(kind, n, 0.5 * (double)(n - 1) * hs[r] * Ds[d], x);
+            all &= ehl_layer_hat_matrix(k, n, x, A) == EHL_SUCCESS;
+            all &= ehl_layer_hat_matrix_reference(k, n, x, C) == EHL_SUCCESS;
+            hat_matrix_ld(k, Ds[d], n, x, n, x, g, B);
+            floor = fmin(Ds[d], x[n / 2 + 1] - x[n / 2]);
+            e = row_error(n, A, B, floor);
+            if (e > worst) {
+              worst = e;
+              at_D = Ds[d];
+              at_h = hs[r];
+            }
+            worst_ref = fmax(worst_ref, row_error(n, C, B, floor));
+          }
+        ehl_layer_kernel_free(k);
+      }
+      /* each entry sums up to four parts as large as the row's largest
+       * entry, each within a few ulp: 3e-15 = 14 eps */
+      ok(all && worst <= 3e-15,
+         "%s base, nu = %.1f: hat matrix (41 uniform, cosine, graded nodes, "
+         "D = 1e-3 .. 1e3, h/D = 1e-6 .. 100) within %.1e of the long-double "
+         "reference, relative to each row's largest entry (worst at D = %g, "
+         "h/D = %g; <= 3e-15); the reference path within %.1e",
+         b ? "slip" : "bonded", nus[i], worst, at_D, at_h, worst_ref);
+    }
+  gsl_integration_glfixed_table_free(g);
+  free(x);
+  free(A);
+  free(B);
+  free(C);
+}
+
+static double seconds(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* nodes uniform in F(x) = asinh x + asinh((x - 1)/0.05) + asinh((x +
+ * 1)/0.05) on [-16, 16] (graded.c's map: tails and two edge clusters) */
+static void clustered_nodes(size_t n, double *x)
+{
+  double F0 = -(asinh(16.0) + asinh(17 / 0.05) + asinh(15 / 0.05));
+  for (size_t i = 0; i < n; i++) {
+    double target = F0 * (1 - 2.0 * (double)i / (double)(n - 1));
+    double lo = -16, hi = 16;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * 16; it++) {
+      double mid = 0.5 * (lo + hi);
+      double F = asinh(mid) + asinh((mid - 1) / 0.05) + asinh((mid + 1) / 0.05);
+      if (F < target)
+        lo = mid;
+      else
+        hi = mid;
+    }
+    x[i] = 0.5 * (lo + hi);
+  }
+  for (size_t i = 0; i < n / 2; i++)
+    x[n - 1 - i] = -x[i];
+  if (n % 2)
+    x[n / 2] = 0.0;
+}
+
+/* (g) the cost against the half-space's closed form on the same nodes,
+ * side by side, min of 3: diag lines, no timed assertion */
+static void timing(void)
+{
+  const size_t ns[] = {400, 800, 1600, 3200};
+  const double Ds[] = {0.01, 1, 100}, nus[] = {0.3, 0.5};
+  diag("n, D, nu: the layer's matrix, the half-space's (ehl_hat_kernel_matrix), ratio; graded nodes on [-16, 16]");
+  for (int i = 0; i < 4; i++) {
+    size_t n = ns[i];
+    double *x = malloc(n * sizeof *x), *K = malloc(n * n * sizeof *K);
+    if (!x || !K) {
+      free(x);
+      free(K);
+      continue;
+    }
+    clustered_nodes(n, x);
+    for (int d = 0; d < 3; d++)
+      for (int u = 0; u < 2; u++) {
+        ehl_layer_kernel *k = NULL;
+        double tl = INFINITY, th = INFINITY;
+        if (ehl_layer_kernel_create(Ds[d], nus[u], EHL_BASE_BONDED, &k))
+          continue;
+        for (int rep = 0; rep < 3; rep++) {
+          double t0 = seconds();
+          ehl_layer_hat_matrix(k, n, x, K);
+          tl = fmin(tl, seconds() - t0);
+          t0 = seconds();
+          ehl_hat_kernel_matrix(n, x, K);
+          th = fmin(th, seconds() - t0);
+        }
+        diag("n = %4zu  D = %-5g nu = %.1f  layer %8.4f s  half-space %8.4f s  ratio %.2f",
+             n, Ds[d], nus[u], tl, th, tl / th);
+        ehl_layer_kernel_free(k);
+      }
+    free(x);
+    free(K);
+  }
+}
+
 int main(void)
 {
   gsl_set_error_handler_off(); /* the quadratures report by status */
@@ -345,5 +624,8 @@ int main(void)
   compliance();
   limits();
   hat_matrix();
+  fits();
+  fast_matrix();
+  timing();
   return tap_done();
 }
