@@ -45,7 +45,7 @@ lib_libehl_la_SOURCES = \
 	lib/dense.c \
 	lib/sweep.c \
 	lib/parallel.c \
-	lib/layer.c \
+	lib/layer.c lib/layer_dry.c \
 	lib/guess.c \
 	lib/solver.c \
 	lib/continuation.c \
@@ -55,7 +55,7 @@ lib_libehl_la_SOURCES = \
 	lib/units.c \
 	lib/coupling.c \
 	lib/constants.c
-noinst_HEADERS = lib/hodlr.h lib/layer.h lib/model.h lib/solver_impl.h lib/jacobian.h tests/tap.h
+noinst_HEADERS = lib/hodlr.h lib/layer.h lib/layer_dry.h lib/model.h lib/solver_impl.h lib/jacobian.h tests/tap.h
 lib_libehl_la_LIBADD = $(EHL_DEPS_LIBS)
 # -version-info: see the table and the update rule in configure.ac.
 lib_libehl_la_LDFLAGS = -version-info $(EHL_LT_VERSION) -no-undefined $(EHL_LIB_LDFLAGS)
@@ -196,6 +196,7 @@ check_PROGRAMS = \
 	tests/t-grid \
 	tests/t-graded \
 	tests/t-layer \
+	tests/t-layer-dry \
 	tests/t-estimate \
 	tests/t-coverage \
 	tests/t-coarse \
@@ -242,6 +243,9 @@ tests_t_json_SOURCES = tests/t-json.c
 tests_t_api_SOURCES = tests/t-api.c
 tests_t_threads_SOURCES = tests/t-threads.c
 tests_t_layer_SOURCES = tests/t-layer.c
+# The layer's dry contact against Hertz, Winkler and the incompressible
+# thin layer; admissibility and the load.
+tests_t_layer_dry_SOURCES = tests/t-layer-dry.c
 tests_t_stress_SOURCES = tests/t-stress.c
 tests_fuzz_replay_cli_SOURCES = tests/fuzz/replay.c tests/fuzz/fuzz-cli.c \
 	apps/cli_options.c apps/cli_options.h
