@@ -198,6 +198,7 @@ check_PROGRAMS = \
 	tests/t-graded \
 	tests/t-layer \
 	tests/t-layer-solve \
+	tests/t-layer-dry \
 	tests/t-estimate \
 	tests/t-coverage \
 	tests/t-coarse \
@@ -249,6 +250,9 @@ tests_t_api_SOURCES = tests/t-api.c
 tests_t_threads_SOURCES = tests/t-threads.c
 tests_t_layer_SOURCES = tests/t-layer.c
 tests_t_layer_solve_SOURCES = tests/t-layer-solve.c
+# The layer's dry contact against Hertz, Winkler and the incompressible
+# thin layer; admissibility and the load.
+tests_t_layer_dry_SOURCES = tests/t-layer-dry.c
 tests_t_stress_SOURCES = tests/t-stress.c
 tests_fuzz_replay_cli_SOURCES = tests/fuzz/replay.c tests/fuzz/fuzz-cli.c \
 	apps/cli_options.c apps/cli_options.h
