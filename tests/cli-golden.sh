@@ -1,8 +1,9 @@
 #!/bin/sh
 # cli-golden.sh -- ehl-spectral's JSON for a few commands against saved
 # references (tests/golden/NAME.json, made with NAME.args by the build
-# before the restructuring of issue 16): the same keys in the same order,
-# the same strings, and every number within 1e-9 of its reference relative
+# before the restructuring of issue 16): every key of the reference (keys
+# added since are allowed: the output contract adds, never renames), the
+# same strings, and every number within 1e-9 of its reference relative
 # (plus 1e-12 absolute, for error bars of order 1e-10).  A restructuring
 # must leave them bit for bit; the tolerance admits the last bits a change
 # of BLAS kernel or of the continuation's path moves (the solutions are
@@ -19,25 +20,42 @@
 cli_setup cli-golden
 golden=${top_srcdir:-$(dirname "$0")/..}/tests/golden
 
-# tokens FILE: one token per line, numbers marked N, the rest as they are;
-# the values of wall_s and version dropped
-tokens() {
-  sed -E -e 's/"(wall_s|newton_iterations|krylov_iterations|continuation_steps|convolutions|total_convolutions|brent_iterations)": *[-0-9.eE+]*/"\1": X/g' \
-      -e 's/"version": *"[^"]*"/"version": X/' "$1" |
-    awk '{
-      s = $0
+# flat FILE: the JSON as "path<TAB>value" lines, one per leaf (strings
+# with their quotes; array members by index)
+flat() {
+  awk '
+    function emit(v) { print path() "\t" v }
+    function path(   i, s) { s = ""; for (i = 1; i <= depth; i++) s = s "/" key[i]; return s }
+    { buf = buf $0 "\n" }
+    END {
+      s = buf; depth = 0
       while (length(s) > 0) {
-        if (match(s, /^-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?/)) {
-          print "N " substr(s, 1, RLENGTH); s = substr(s, RLENGTH + 1)
-        } else if (match(s, /^"[^"]*"/)) {
-          print "S " substr(s, 1, RLENGTH); s = substr(s, RLENGTH + 1)
-        } else if (match(s, /^[ \t]+/)) {
-          s = substr(s, RLENGTH + 1)
-        } else {
-          print "P " substr(s, 1, 1); s = substr(s, 2)
+        if (match(s, /^[ \t\r\n]+/)) { s = substr(s, RLENGTH + 1); continue }
+        c = substr(s, 1, 1)
+        if (c == "{" || c == "[") {
+          depth++; arr[depth] = (c == "["); idx[depth] = 0
+          key[depth] = arr[depth] ? 0 : ""; expect_key[depth] = !arr[depth]
+          s = substr(s, 2); continue
         }
+        if (c == "}" || c == "]") { depth--; s = substr(s, 2); continue }
+        if (c == ",") {
+          if (arr[depth]) { idx[depth]++; key[depth] = idx[depth] } else expect_key[depth] = 1
+          s = substr(s, 2); continue
+        }
+        if (c == ":") { s = substr(s, 2); continue }
+        if (match(s, /^"([^"\\]|\\.)*"/)) {
+          tok = substr(s, 1, RLENGTH); s = substr(s, RLENGTH + 1)
+          if (!arr[depth] && expect_key[depth]) { key[depth] = tok; expect_key[depth] = 0 }
+          else emit(tok)
+          continue
+        }
+        if (match(s, /^[-+0-9.eE]+|^true|^false|^null/)) {
+          emit(substr(s, 1, RLENGTH)); s = substr(s, RLENGTH + 1); continue
+        }
+        print "BAD\t" substr(s, 1, 20); exit 1
       }
-    }'
+    }
+  ' "$1"
 }
 
 for args in "$golden"/*.args; do
@@ -45,31 +63,30 @@ for args in "$golden"/*.args; do
   line=$(cat "$args")
   (cd "$tmp" && "$prog" $line -f json) >"$tmp/$name.json" 2>"$tmp/$name.err"
   rc=$?
-  tokens "$golden/$name.json" >"$tmp/$name.ref"
-  tokens "$tmp/$name.json" >"$tmp/$name.new"
-  verdict=$(paste -d '\t' "$tmp/$name.ref" "$tmp/$name.new" | awk -F '\t' '
+  flat "$golden/$name.json" >"$tmp/$name.ref"
+  flat "$tmp/$name.json" >"$tmp/$name.new"
+  # every leaf of the reference, in the new output: a key the program added
+  # since is no change (the output contract adds keys, never renames)
+  verdict=$(awk -F '\t' '
     function abs(v) { return v < 0 ? -v : v }
+    NR == FNR { got[$1] = $2; next }
+    $1 ~ /"(version|wall_s|newton_iterations|krylov_iterations|continuation_steps|convolutions|total_convolutions|brent_iterations)"$/ { next }
     {
-      split($1, a, " "); split($2, b, " ")
-      if (a[1] != b[1] || (a[1] != "N" && $1 != $2)) {
-        print "token " NR ": " $1 " against " $2; bad = 1; exit
-      }
-      if (a[1] == "N") {
-        d = abs(a[2] - b[2]); lim = 1e-9 * abs(a[2]) + 1e-12
-        if (d > lim) { print "number " NR ": " b[2] " against " a[2]; bad = 1; exit }
-        if (d > worst) worst = d
-      }
       n++
+      if (!($1 in got)) { print "missing " $1; bad = 1; exit }
+      a = $2; b = got[$1]
+      if (a ~ /^[-+0-9.eE]+$/ && b ~ /^[-+0-9.eE]+$/) {
+        d = abs(a - b); lim = 1e-9 * abs(a) + 1e-12
+        if (d > lim) { print $1 ": " b " against " a; bad = 1; exit }
+        if (d > worst) worst = d
+      } else if (a != b) { print $1 ": " b " against " a; bad = 1; exit }
     }
-    END {
-      if (!bad) printf "ok %d tokens, largest difference %.1e", n, worst
-    }')
-  lines_ref=$(wc -l <"$tmp/$name.ref")
-  lines_new=$(wc -l <"$tmp/$name.new")
+    END { if (!bad) printf "ok %d values, largest difference %.1e", n, worst }
+  ' "$tmp/$name.new" "$tmp/$name.ref")
   case $verdict in
-    ok*) [ "$rc" -eq 0 ] && [ "$lines_ref" -eq "$lines_new" ]; s=$? ;;
+    ok*) [ "$rc" -eq 0 ]; s=$? ;;
     *) s=1 ;;
   esac
-  ok $s "$name ($line): exit $rc, the saved reference's keys and strings, numbers within 1e-9 relative + 1e-12 (${verdict#ok }; $lines_new of $lines_ref tokens)"
+  ok $s "$name ($line): exit $rc, every value of the saved reference, numbers within 1e-9 relative + 1e-12 (${verdict#ok })"
 done
 echo "1..$count"
