@@ -77,6 +77,10 @@ const ehl_model *ehl_model_of(ehl_substrate sub);
 
 /** model_layer.c: the layer's table (its instances: create, instance). */
 const ehl_model *ehl_model_layer(void);
+/** model_layer.c: the layer's large-Lambda law of h0 from its parameters */
+double ehl_layer_rigid_h0(const ehl_problem *p, double Lambda);
+/** model_layer.c: the layer's contact scale from its parameters (<= 1) */
+double ehl_layer_contact_scale(const ehl_problem *p);
 /* The rigid cylinder's load with the Reynolds (Swift-Stieber) outlet,
  * K Lambda / h0 for h = h0 + x^2 (doc/model.md sec. 8: K and the rupture
  * X_r = x_r / sqrt(h0) from two quadratures; the tests compute them anew) */

@@ -74,16 +74,46 @@ static double layer_edge_width(const ehl_model *m, double Lambda)
 }
 
 /* large Lambda: 48^(-1/3) Lambda^(2/3) (thick), alpha^2 (pi/128)^(2/7)
- * Lambda_thin^(4/7) (thin), by the deformed zone's length sqrt(h0) */
+ * Lambda_thin^(4/7) (thin), by the deformed zone's length sqrt(h0); from
+ * the layer's parameters alone (the domain is sized from it before any
+ * kernel is made) */
+double ehl_layer_rigid_h0(const ehl_problem *p, double Lambda)
+{
+  layer_instance li;
+  double thick = pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3), thin;
+  li.D = p->thickness;
+  li.nu = p->poisson;
+  if (ehl_layer_compliance(p->thickness, p->poisson, p->base, &li.s,
+                           &li.alpha) != EHL_SUCCESS || !(li.s > 0))
+    return thick;
+  thin = li.alpha * li.alpha * pow(M_PI / 128, 2.0 / 7) *
+         pow(Lambda * li.s / pow(li.alpha, 5), 4.0 / 7);
+  return blend(thin, thick, thin_weight(&li, sqrt(thick)));
+}
+
+/* the contact's scale before its dry contact is solved: the coating's
+ * alpha, or the incompressible layer's (15 pi D^3 / 2)^(1/5) (layer_dry.c),
+ * at most the half-space's 1 */
+double ehl_layer_contact_scale(const ehl_problem *p)
+{
+  double s, alpha;
+  if (ehl_layer_compliance(p->thickness, p->poisson, p->base, &s, &alpha) !=
+      EHL_SUCCESS)
+    return 1.0;
+  return fmin(1.0, s > 0 ? alpha : pow(7.5 * M_PI * pow(p->thickness, 3),
+                                       0.2));
+}
+
 static double layer_rigid_h0(const ehl_model *m, double Lambda)
 {
   const layer_instance *li = m->data;
-  double thick = pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3), thin;
+  ehl_problem p;
   if (!li)
-    return thick;
-  thin = li->alpha * li->alpha * pow(M_PI / 128, 2.0 / 7) *
-         pow(Lambda * li->s / pow(li->alpha, 5), 4.0 / 7);
-  return blend(thin, thick, thin_weight(li, sqrt(thick)));
+    return pow(48.0, -1.0 / 3) * pow(Lambda, 2.0 / 3);
+  p.thickness = li->D;
+  p.poisson = li->nu;
+  p.base = li->base;
+  return ehl_layer_rigid_h0(&p, Lambda);
 }
 
 static void layer_deflect(struct ehl_solver *s, const double *p,
@@ -215,11 +245,9 @@ static int instance_make(double D, double nu, ehl_layer_base base,
   li->D = D;
   li->nu = nu;
   li->base = base;
-  /* the local law's compliance, 2 D T'(0): (1 - 2 nu) D / (1 - nu)^2
-   * bonded, D on a slipping base (0 for the incompressible bonded layer,
+  /* the local law's compliance (0 for the incompressible bonded layer,
    * which is no Winkler coating) */
-  li->s = 2 * D * ehl_layer_transfer(1e-8, nu, base) / 1e-8;
-  li->alpha = cbrt(3 * M_PI * li->s / 8);
+  ehl_layer_compliance(D, nu, base, &li->s, &li->alpha);
   rc = ehl_layer_kernel_create(D, nu, base, &li->k);
   if (rc == EHL_SUCCESS)
     rc = ehl_layer_dry_contact(li->k, D, nu, M_PI / 2, &li->dry);

@@ -121,7 +121,11 @@ double ehl_horizontal_length(ehl_substrate sub, double Lambda)
 double ehl_problem_length(const ehl_problem *pb, double Lambda)
 {
   const ehl_model *m = ehl_model_of(pb->substrate);
-  double L = ehl_horizontal_length(pb->substrate, Lambda);
+  /* the layer: its own contact scale (below 1) and law of h0 */
+  double L = pb->substrate == EHL_LAYER
+                 ? fmax(ehl_layer_contact_scale(pb),
+                        sqrt(ehl_layer_rigid_h0(pb, Lambda)))
+                 : ehl_horizontal_length(pb->substrate, Lambda);
   if (m && pb->cavitation == EHL_CAVITATION_REYNOLDS)
     L = fmax(L, sqrt(EHL_REYNOLDS_K * Lambda / m->load));
   return L;
@@ -145,12 +149,17 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
    * beyond; the thin coating's E at 3.16e-6 by 4.8e-5 relative from 2 L to
    * 8 L, and by 1e-11 beyond. */
   /* A layer's far film is x^2 - c only beyond a few D (its kernel's
-   * reach, layer.h): its domain reaches 8 D at least. */
-  if (o->tuning.grid == EHL_GRID_GRADED && o->problem.domain_factor == 0)
-    return fmax((Lambda < 0.5 ? 16 : 128) *
-                    ehl_problem_length(&o->problem, Lambda),
-                o->problem.substrate == EHL_LAYER ? 8 * o->problem.thickness
-                                                  : 0.0);
+   * reach, layer.h): its domain reaches 8 D at least; and its length
+   * (below 1 where its contact is narrow: it grades the nodes) is taken
+   * at least 1 for the tails, as the others' (D = 1e-3, Lambda = 0.01:
+   * 16 alpha = 1.6 left a truncation of 4.7e-6, 16 none to tol) */
+  if (o->tuning.grid == EHL_GRID_GRADED && o->problem.domain_factor == 0) {
+    double L = ehl_problem_length(&o->problem, Lambda);
+    if (o->problem.substrate == EHL_LAYER)
+      return fmax((Lambda < 0.5 ? 16 : 128) * fmax(1.0, L),
+                  8 * o->problem.thickness);
+    return (Lambda < 0.5 ? 16 : 128) * L;
+  }
   double f = o->problem.domain_factor > 0 ? o->problem.domain_factor
              : thin && Lambda < 1e-5      ? 2
              : thin && Lambda < 0.01      ? 4
