@@ -58,6 +58,38 @@ bad "--lambda given twice" --lambda --lambda 1 --lambda 2
 bad "missing --lambda" --lambda --torque 0.1
 bad "no arguments at all" --lambda
 
+# --substrate layer, --thickness, --poisson, --base, --layer-family (issue 18)
+bad "--substrate layer without --thickness" --thickness --lambda 1 \
+  --substrate layer
+for v in 0 -1 nan inf 1e5 abc ""; do
+  bad "--thickness '$v' (layer)" --thickness --lambda 1 --substrate layer \
+    --thickness "$v"
+done
+bad "--poisson -0.2 (layer)" --poisson --lambda 1 --substrate layer \
+  --thickness 1 --poisson -0.2
+bad "--poisson 0.6 (layer)" --poisson --lambda 1 --substrate layer \
+  --thickness 1 --poisson 0.6
+bad "--base 'glued'" --base --lambda 1 --substrate layer --thickness 1 \
+  --base glued
+bad "--base without --substrate layer" --base --lambda 1 --base slip
+bad "--substrate layer on the uniform grid" --grid --lambda 1 \
+  --substrate layer --thickness 1 --grid uniform
+bad "--substrate layer with --sliding" "--substrate layer" --sliding 0.1 \
+  --substrate layer
+bad "--substrate layer with --constants" "--substrate layer" --constants \
+  --substrate layer
+bad "--substrate layer in physical units" "--substrate layer" --radius 0.01 \
+  --load 10 --shear-modulus 1e5 --poisson 0.3 --viscosity 1 --speed 0.01 \
+  --substrate layer --thickness 1e-3
+for v in 0 -1 1,,2 ,1 1e5 abc ""; do
+  bad "--layer-family '$v'" --layer-family --layer-family "$v" \
+    --lambda-range 0.01:1:3 --output f.csv
+done
+bad "--layer-family without --output" --output --layer-family 1 \
+  --lambda-range 0.01:1:3
+bad "--layer-family with --substrate thin" --layer-family --layer-family 1 \
+  --lambda-range 0.01:1:3 --output f.csv --substrate thin
+
 # --cavitation and --cavity-pressure (issue 19)
 for v in -1 -0.5 nan inf 1e13 abc ""; do
   bad "--cavity-pressure '$v'" --cavity-pressure --lambda 1 \
