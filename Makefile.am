@@ -148,7 +148,8 @@ dist_doc_DATA = doc/model.md
 docfiguresdir = $(docdir)/figures
 dist_docfigures_DATA = doc/figures/AB-thick.png doc/figures/c-thick.png \
   doc/figures/omega-thick.png doc/figures/profiles-thick.png \
-  doc/figures/thin.png doc/figures/torque-thick.png
+  doc/figures/thin.png doc/figures/torque-thick.png \
+  doc/figures/layer-family.png
 
 bench: $(EXTRA_PROGRAMS)
 	@for b in $(EXTRA_PROGRAMS); do \

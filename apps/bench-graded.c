@@ -461,6 +461,60 @@ static void cavitation_table(void)
   table_close(&t);
 }
 
+/* The layer against the half-space at equal nodes: ehl_compute on a fixed
+ * graded n, the minimum wall time of 3 cold calls each (the layer's
+ * kernel tables are made once per process: the first call, outside the
+ * minimum, pays them), and the ratio (target 2). */
+static void layer_table(void)
+{
+  static const char *cols[] = {"Lambda", "n", "substrate", "D", "status",
+                               "wall_s", "newton", "A", "A_bar", "ratio"};
+  const double lambdas[2] = {1e-2, 1}, Ds[3] = {0.01, 1, 100};
+  const size_t ns[2] = {1600, 3200};
+  bench_table t;
+  table_begin(&t, NULL, NULL, md, 10, cols);
+  for (int l = 0; l < 2; l++)
+    for (int k = 0; k < (quick ? 1 : 2); k++) {
+      double base = NAN;
+      for (int d = -1; d < 3; d++) {
+        ehl_options o;
+        ehl_result r;
+        double wall = INFINITY;
+        int rc = 0;
+        ehl_options_default(&o);
+        o.tuning.grid = EHL_GRID_GRADED;
+        o.tuning.n = ns[k];
+        if (d >= 0) {
+          o.problem.substrate = EHL_LAYER;
+          o.problem.thickness = Ds[d];
+          o.problem.poisson = 0.3;
+          ehl_compute(&o, lambdas[l], 0.0, &r); /* the tables, once */
+        }
+        for (int rep = 0; rep < 3; rep++) {
+          rc = ehl_compute(&o, lambdas[l], 0.0, &r);
+          wall = fmin(wall, r.wall_s);
+        }
+        if (d < 0)
+          base = wall;
+        table_cell(&t, "%g", lambdas[l]);
+        table_cell(&t, "%zu", ns[k]);
+        table_cell(&t, "%s", d < 0 ? "thick" : "layer");
+        if (d < 0)
+          table_cell(&t, "%s", "-");
+        else
+          table_cell(&t, "%g", Ds[d]);
+        table_cell(&t, "%d", rc);
+        table_cell(&t, "%.3f", wall);
+        table_cell(&t, "%d", r.newton_iterations);
+        table_cell(&t, "%.12g", r.A.value);
+        table_cell(&t, "%.1e", r.A.error);
+        table_cell(&t, "%.2f", wall / base);
+        table_end_row(&t);
+      }
+    }
+  table_close(&t);
+}
+
 static void section(const char *title, const char *text)
 {
   printf("# %s\n", title);
@@ -536,6 +590,14 @@ int main(int argc, char **argv)
           "next power of two up to 2^22 points, scaled by n log n to "
           "uniform_n).");
   deflection_table();
+  section("The elastic layer against the half-space",
+          "`ehl_compute` on a fixed graded n (levels n/8 .. n and the "
+          "truncation pair), cold, minimum of 3: the half-space, then the "
+          "layer (nu = 0.3, bonded) at D = 0.01, 1 and 100 on the same n; "
+          "ratio: the layer's wall time over the half-space's (target 2). "
+          "The layer's kernel tables, made once per process, are paid "
+          "before the timed calls.");
+  layer_table();
 cavitation:
   section("Cavitation: the Reynolds outlet against Sommerfeld",
           "`ehl_compute` on a fixed graded n (levels n/8 .. n and the "

@@ -28,6 +28,9 @@
 #   omega-thick.png    torque-free Omega(lambda), both asymptotes, closed form
 #   torque-thick.png   Omega(lambda) at T = 0, +-0.05, +-0.15, +-0.2, +-0.3
 #   thin.png           thin coating: c(Lambda) and torque-free Omega(lambda)
+#   layer-family.png   the elastic layer (nu = 0.3) at D = 1e-3 .. 1e3: torque-
+#                      free Omega/lambda and h_min against Lambda, with the
+#                      half-space and each D's mapped Winkler limit
 
 set -e
 
@@ -74,6 +77,17 @@ for T in 0 0.05 -0.05 0.15 -0.15 0.2 -0.2 0.3 -0.3; do
   awk -F, -v T=$T '$1 == T && $1 != "T" && $1 !~ /^#/ { print $4, $6 }' \
     "$D/torque-curves-thick.csv" >"$D/curve-T$T.dat"
 done
+
+FAMILY=1e-3,1e-2,1e-1,1,10,100,1e3
+if ! test -s "$D/layer-family.csv"; then
+  say "layer family $FAMILY, Lambda = 1e-4..1e4 --tol $TOL"
+  "$EHL" --layer-family $FAMILY --lambda-range 1e-4:1e4:17 --poisson 0.3 \
+    --tol $TOL --output "$D/layer-family.csv" >/dev/null
+fi
+# one file per model and D: Lambda, Omega/lambda, h_min
+awk -F, '/^(layer|winkler|half-space),/ && $4 == "success" {
+    f = dir "/family-" $1 "-" sprintf("%g", $2) ".dat"; print $3, $5, $7 > f }' \
+  dir="$D" "$D/layer-family.csv"
 
 if ! test -s "$D/constants.json"; then
   say "constants --tol $TOL"
@@ -293,4 +307,34 @@ plot for [L in "$PROFILES"] "$D/profile-".L.".csv" using 1:3 with lines lw 2 tit
 unset multiplot
 EOF
 
-say "wrote $F/c-thick.png profiles-thick.png AB-thick.png omega-thick.png torque-thick.png thin.png ($(($(date +%s) - start)) s)"
+# (g) the layer family: its own terminal size, two panels
+"$GP" <<EOF
+set terminal pngcairo size 900,1000 enhanced font "sans,12"
+set output "$F/layer-family.png"
+set key box opaque
+set grid
+set multiplot layout 2,1
+set logscale x
+set format x "10^{%T}"
+set xlabel "{/Symbol L}"
+set title "Elastic layer on a rigid base ({/Symbol n} = 0.3, bonded): torque-free rotation"
+set ylabel "{/Symbol W}/{/Symbol l}"
+set yrange [0:1]
+set key right top
+DS = "0.001 0.01 0.1 1 10 100 1000"
+plot for [i=1:words(DS)] "$D/family-layer-".word(DS, i).".dat" using 1:2 with linespoints pt 7 ps 0.5 lw 2 lc i title "D = ".word(DS, i), \
+     for [i=1:3] "$D/family-winkler-".word(DS, i).".dat" using 1:2 with lines dt 2 lw 2 lc i notitle, \
+     "$D/family-half-space-inf.dat" using 1:2 with lines lw 3 lc "black" title "half-space (D = {/Symbol \245})"
+set title "Minimum film h_{min} (dashed: the coating's limit mapped, D = 1e-3 .. 1e-1)"
+set ylabel "h_{min}"
+set logscale y
+set format y "10^{%T}"
+set yrange [*:*]
+set key left top
+plot for [i=1:words(DS)] "$D/family-layer-".word(DS, i).".dat" using 1:3 with linespoints pt 7 ps 0.5 lw 2 lc i title "D = ".word(DS, i), \
+     for [i=1:3] "$D/family-winkler-".word(DS, i).".dat" using 1:3 with lines dt 2 lw 2 lc i notitle, \
+     "$D/family-half-space-inf.dat" using 1:3 with lines lw 3 lc "black" title "half-space"
+unset multiplot
+EOF
+
+say "wrote $F/c-thick.png profiles-thick.png AB-thick.png omega-thick.png torque-thick.png thin.png layer-family.png ($(($(date +%s) - start)) s)"
