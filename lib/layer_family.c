@@ -27,8 +27,10 @@ int ehl_layer_compliance(double D, double nu, ehl_layer_base base,
   if (!(D > 0) || !isfinite(D) || !(nu >= 0 && nu <= 0.5) ||
       (base != EHL_BASE_BONDED && base != EHL_BASE_SLIP))
     return EHL_EINVAL;
-  /* 2 D T'(0): (1 - 2 nu) D / (1 - nu)^2 bonded, D slipping (layer.c) */
-  *s = 2 * D * ehl_layer_transfer(1e-8, nu, base) / 1e-8;
+  /* 2 D T'(0) in closed form (layer.h's limits; t-layer checks T's):
+   * (1 - 2 nu) D / (1 - nu)^2 bonded, exactly 0 for the incompressible
+   * layer, and D slipping */
+  *s = base == EHL_BASE_SLIP ? D : (1 - 2 * nu) * D / ((1 - nu) * (1 - nu));
   *alpha = cbrt(3 * M_PI * *s / 8);
   return EHL_SUCCESS;
 }

@@ -37,7 +37,10 @@ static double thin_weight(const layer_instance *li, double L)
 
 static double blend(double thin, double thick, double w)
 {
-  return exp(w * log(thin) + (1 - w) * log(thick));
+  /* the ends exactly: where the layer has no coating's law (s = 0), thin
+   * is not a number */
+  return w <= 0 ? thick : w >= 1 ? thin
+                        : exp(w * log(thin) + (1 - w) * log(thick));
 }
 
 static double layer_dry_pressure(const ehl_model *m, double x)
