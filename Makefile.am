@@ -276,6 +276,7 @@ dist_check_SCRIPTS = \
 	tests/cli-coupling.sh \
 	tests/cli-repro.sh \
 	tests/cli-golden.sh \
+	tests/cli-layer.sh \
 	tests/readme-example.sh \
 	tests/pkgconfig.test
 

@@ -1,7 +1,8 @@
 /* cli_layer.c -- --layer-family: the elastic layer mapped between its two
  * limits (issue 18).  At each Lambda of --lambda-range: the half-space (the
  * deep layer's limit), the layer at each D, and, where the layer has a
- * Winkler limit (s > 0), the coating mapped into the layer's units
+ * Winkler limit (s > 0) and is thin (D < 1), the coating mapped into the
+ * layer's units
  * (ehl_layer_winkler_limit): torque-free Omega / lambda, h_min, h0 and c
  * with their bars, one CSV row each, in --output; --format json prints
  * the same rows on stdout. */
@@ -108,7 +109,8 @@ static size_t family_rows(const cli_args *a, family_row *rows)
     for (size_t d = 0; d < a->family_count; d++) {
       double s, alpha;
       rows[k++] = (family_row){ROW_LAYER, a->family_D[d], L, 0, {0}};
-      if (ehl_layer_compliance(a->family_D[d], a->poisson, a->base, &s,
+      if (a->family_D[d] < 1 && /* thin against its contact, b ~ 1 */
+          ehl_layer_compliance(a->family_D[d], a->poisson, a->base, &s,
                                &alpha) == EHL_SUCCESS && s > 0)
         rows[k++] = (family_row){ROW_WINKLER, a->family_D[d], L, 0, {0}};
     }

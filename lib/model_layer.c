@@ -25,6 +25,20 @@ typedef struct {
   int refs;
 } layer_instance;
 
+int ehl_layer_compliance(double D, double nu, ehl_layer_base base,
+                         double *s, double *alpha)
+{
+  if (!(D > 0) || !isfinite(D) || !(nu >= 0 && nu <= 0.5) ||
+      (base != EHL_BASE_BONDED && base != EHL_BASE_SLIP))
+    return EHL_EINVAL;
+  /* 2 D T'(0) in closed form (layer.h's limits; t-layer checks T's):
+   * (1 - 2 nu) D / (1 - nu)^2 bonded, exactly 0 for the incompressible
+   * layer, and D slipping */
+  *s = base == EHL_BASE_SLIP ? D : (1 - 2 * nu) * D / ((1 - nu) * (1 - nu));
+  *alpha = cbrt(3 * M_PI * *s / 8);
+  return EHL_SUCCESS;
+}
+
 /* the weight of the Winkler law against the half-space's, from the ratio
  * of the layer's thickness D to the length L it is compared with: 0 for D
  * >= L (the half-space's), 1 for D <= L/10 (the coating's), log-linear

@@ -378,6 +378,15 @@ int main(void)
            "--format json",
            shell_weird);
   check_mode(prog, dir, "--convergence", args, 0, "study", "convergence");
+  snprintf(args, sizeof args,
+           "--layer-family 0.1 --lambda-range 0.1:1:3 --poisson 0.3 --tol "
+           "1e-3 --output %s --format json",
+           shell_weird);
+  check_mode(prog, dir, "--layer-family (a thin layer, its Winkler limit)",
+             args, 0, NULL, NULL);
+  check_mode(prog, dir, "--lambda 0.1, layer",
+             "--lambda 0.1 --substrate layer --thickness 0.5 --poisson 0.3 "
+             "--n 512 --format json", 0, "base", "bonded");
   check_mode(prog, dir, "--boundary-layer, thin",
              "--boundary-layer --substrate thin --lambda-range 1e-2:1e-1:3 "
              "--format json", 0, "study", "boundary-layer");
