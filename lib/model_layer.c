@@ -39,20 +39,38 @@ int ehl_layer_compliance(double D, double nu, ehl_layer_base base,
   return EHL_SUCCESS;
 }
 
-/* the weight of the Winkler law against the half-space's, from the ratio
- * of the layer's thickness D to the length L it is compared with: 0 for D
- * >= L (the half-space's), 1 for D <= L/10 (the coating's), log-linear
- * between (the laws only start the solve and place the nodes) */
+/* the weight of the thin layer's law against the half-space's, from the
+ * ratio of the layer's thickness D to the length L it is compared with: 0
+ * for D >= L (the half-space's), 1 for D <= L/10 (the thin layer's: the
+ * coating's, or the incompressible layer's below), log-linear between (the
+ * laws only start the solve and place the nodes) */
 static double thin_weight(const layer_instance *li, double L)
 {
   double t = -log10(li->D / L);
-  return !(li->s > 0) ? 0.0 : t <= 0 ? 0.0 : t >= 1 ? 1.0 : t;
+  return t <= 0 ? 0.0 : t >= 1 ? 1.0 : t;
+}
+
+/* The incompressible thin layer (nu = 1/2 bonded: s = 0, delta = (4/3)
+ * D^3 p'', no coating): its laws as measured on its own solves (D = 1e-3
+ * to 0.1, n = 1600), h0 = 0.26 (Lambda D)^(1/2) near dry (0.245, 0.295,
+ * 0.239 at D = 1e-3, 1e-2, 0.1, Lambda = 1e-4; exponent 0.505 in Lambda),
+ * edge layers of 0.25 to 0.4 Lambda^(1/2) (the inlet width), and at large
+ * Lambda h0 = 0.7 D^(2/3) Lambda^(4/9), the small-deformation balance of
+ * delta ~ D^3 Lambda h0^(-5/2) against the load (0.70 at D = 0.01,
+ * Lambda = 10; 1.14 against 1.17 at D = 0.1, 100). */
+static double incompressible_film(double D, double Lambda)
+{
+  return 0.26 * sqrt(Lambda * D);
+}
+
+static double incompressible_h0(double D, double Lambda)
+{
+  return 0.7 * pow(D, 2.0 / 3) * pow(Lambda, 4.0 / 9);
 }
 
 static double blend(double thin, double thick, double w)
 {
-  /* the ends exactly: where the layer has no coating's law (s = 0), thin
-   * is not a number */
+  /* the ends exactly (one law alone where it holds) */
   return w <= 0 ? thick : w >= 1 ? thin
                         : exp(w * log(thin) + (1 - w) * log(thick));
 }
@@ -74,8 +92,9 @@ static double layer_dry_film(const ehl_model *m, double Lambda)
   double thick = 0.7 * pow(Lambda, 0.6), thin;
   if (!li)
     return thick;
-  thin = 0.7 * li->alpha * li->alpha *
-         sqrt(Lambda * li->s / pow(li->alpha, 5));
+  thin = li->s > 0 ? 0.7 * li->alpha * li->alpha *
+                         sqrt(Lambda * li->s / pow(li->alpha, 5))
+                   : incompressible_film(li->D, Lambda);
   return blend(thin, thick, thin_weight(li, li->dry.b));
 }
 
@@ -86,7 +105,8 @@ static double layer_edge_width(const ehl_model *m, double Lambda)
   double thick = pow(Lambda, 0.4), thin;
   if (!li)
     return thick;
-  thin = li->alpha * sqrt(Lambda * li->s / pow(li->alpha, 5));
+  thin = li->s > 0 ? li->alpha * sqrt(Lambda * li->s / pow(li->alpha, 5))
+                   : 0.3 * sqrt(Lambda);
   return blend(thin, thick, thin_weight(li, li->dry.b));
 }
 
@@ -101,10 +121,11 @@ double ehl_layer_rigid_h0(const ehl_problem *p, double Lambda)
   li.D = p->thickness;
   li.nu = p->poisson;
   if (ehl_layer_compliance(p->thickness, p->poisson, p->base, &li.s,
-                           &li.alpha) != EHL_SUCCESS || !(li.s > 0))
+                           &li.alpha) != EHL_SUCCESS)
     return thick;
-  thin = li.alpha * li.alpha * pow(M_PI / 128, 2.0 / 7) *
-         pow(Lambda * li.s / pow(li.alpha, 5), 4.0 / 7);
+  thin = li.s > 0 ? li.alpha * li.alpha * pow(M_PI / 128, 2.0 / 7) *
+                        pow(Lambda * li.s / pow(li.alpha, 5), 4.0 / 7)
+                  : incompressible_h0(li.D, Lambda);
   return blend(thin, thick, thin_weight(&li, sqrt(thick)));
 }
 
