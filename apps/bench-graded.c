@@ -28,6 +28,7 @@
 
 #include <fftw3.h>
 #include <gsl/gsl_cblas.h>
+#include <gsl/gsl_errno.h>
 
 #include "bench_table.h"
 #include "bench_util.h"
@@ -543,6 +544,7 @@ int main(int argc, char **argv)
       return 2;
     }
   }
+  gsl_set_error_handler_off(); /* libehl reports through status codes */
   bench_machine_get(&m);
   printf("# cpu = %s\n# nproc = %ld\n# date = %s\n# loadavg = %s\n"
          "# OPENBLAS_NUM_THREADS = %s\n",

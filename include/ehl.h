@@ -23,7 +23,14 @@
  * ehl_solver_free() plan and destroy FFTW plans, which FFTW does not allow
  * concurrently; they serialize on an internal lock.  Distinct solver objects
  * may then be used from distinct threads at the same time.  The library never
- * calls fftw_cleanup() and never installs a GSL error handler.
+ * calls fftw_cleanup() and never installs a GSL error handler for good: the
+ * statuses of GSL's routines are checked where they are called, and
+ * GSL's default handler aborts on any error, so callers that do not want
+ * that call gsl_set_error_handler_off() (as ehl-spectral does).  Where
+ * the library expects GSL to report an error it handles (the layer's
+ * Fourier quadratures, tabulated once per Poisson ratio and base) it turns
+ * the handler off for that call and restores the caller's after; a thread
+ * of the caller that uses GSL at that moment shares the switch.
  */
 #ifndef EHL_H
 #define EHL_H

@@ -298,7 +298,15 @@ static int tables_make(double nu, ehl_layer_base base, layer_tables **out)
     return EHL_ENOMEM;
   }
   job.t = t;
-  ehl_parallel_map(PIECES, 0, piece_init, NULL, &job);
+  {
+    /* QAWF reports GSL_EROUND where its tolerance is below rounding, which
+     * S_direct takes as the answer: GSL's default handler would abort the
+     * caller's program on it, so it is off while the pieces are made (the
+     * caller's handler is back after; ehl.h) */
+    gsl_error_handler_t *caller = gsl_set_error_handler_off();
+    ehl_parallel_map(PIECES, 0, piece_init, NULL, &job);
+    gsl_set_error_handler(caller);
+  }
   for (int i = 0; i < PIECES; i++)
     if (job.failed[i]) {
       tables_free(t);
