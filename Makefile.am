@@ -277,6 +277,7 @@ dist_check_SCRIPTS = \
 	tests/cli-repro.sh \
 	tests/cli-golden.sh \
 	tests/cli-layer.sh \
+	tests/cli-cavitation.sh \
 	tests/readme-example.sh \
 	tests/pkgconfig.test
 

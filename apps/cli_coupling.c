@@ -121,7 +121,7 @@ static int sweep_commit(size_t k, void *data)
   /* a row is whole or absent: no signal between its first byte and its
    * sync */
   sigprocmask(SIG_BLOCK, &j->block, &old);
-  sweep_write_row(j->f, i, r);
+  sweep_write_row(j->f, i, r, j->o->problem.cavitation);
   if (fflush(j->f) != 0 || fsync(fileno(j->f)) != 0 || ferror(j->f)) {
     sigprocmask(SIG_SETMASK, &old, NULL);
     cli_error("--output: cannot write '%s': %s", j->part, strerror(errno));
@@ -165,7 +165,8 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
   strcat(part, ".part");
   sweep_substrate_tag(tag, sizeof tag, &o->problem);
   sweep_params_line(params, sizeof params, tag, a->sweep_lo, a->sweep_hi,
-                    a->sweep_points, o->tuning.n, o->driver.tol, method);
+                    a->sweep_points, o->tuning.n, o->driver.tol, method,
+                    o->problem.cavitation, o->problem.cavity_pressure);
   if (stat(target, &st) == 0 && !S_ISREG(st.st_mode)) {
     cli_error("--output: '%s' exists and is not a regular file", target);
     free(part);
@@ -183,7 +184,8 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
       return CLI_EXIT_USAGE;
     }
     sweep_params_line(check, sizeof check, sf.substrate, sf.lo, sf.hi,
-                      sf.points, sf.n, sf.tol, sf.method);
+                      sf.points, sf.n, sf.tol, sf.method, sf.cavitation,
+                      sf.cavity_pressure);
     if (strcmp(check, params) != 0) {
       cli_error("--resume: '%s' holds a different sweep (%s); refusing to "
                 "mix them", part, check + 2);
@@ -215,7 +217,7 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
     f = fdopen(fd, "w");
     if (f)
       fprintf(f, "# ehl-spectral sweep v%d\n%s\n%s\n", SWEEP_VERSION, params,
-              sweep_columns);
+              sweep_columns_of(o->problem.cavitation));
   }
   if (!f || fflush(f) != 0 || fsync(fileno(f)) != 0) {
     cli_error("--output: cannot write '%s': %s", part, strerror(errno));
@@ -459,6 +461,13 @@ static int sliding_range(const cli_args *a, ehl_sliding_options *so,
   if (a->table) {
     if (read_sweep(a->table, "--table", sf) != 0)
       return CLI_EXIT_USAGE;
+    if (sf->cavitation != EHL_CAVITATION_NONE) {
+      cli_error("--table: '%s' is a cavitating sweep (cavitation=reynolds): "
+                "--sliding and physical units solve Sommerfeld films only",
+                a->table);
+      free(sf->row);
+      return CLI_EXIT_USAGE;
+    }
     if (strcmp(sf->substrate, ehl_substrate_name(a->substrate)) != 0) {
       cli_error("--table: '%s' is a %s-substrate sweep, not %s", a->table,
                 sf->substrate, ehl_substrate_name(a->substrate));

@@ -84,6 +84,12 @@ int cli_run_curves(const cli_args *a, const ehl_options *o)
   (void)o;
   if (read_sweep(a->table, "--table", &sf) != 0)
     return CLI_EXIT_USAGE;
+  if (sf.cavitation != EHL_CAVITATION_NONE) {
+    cli_error("--table: '%s' is a cavitating sweep (cavitation=reynolds): "
+              "--torque-curves takes Sommerfeld sweeps only", a->table);
+    free(sf.row);
+    return CLI_EXIT_USAGE;
+  }
   if (sf.rows != sf.points) {
     cli_error("--table: '%s' holds %zu of its %zu rows (an unfinished "
               "sweep: complete it with --resume)", a->table, sf.rows,

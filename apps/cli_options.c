@@ -111,7 +111,8 @@ static const cli_option options[OPT_COUNT] = {
   [OPT_CAVITATION] = {"cavitation", 0, "none|reynolds",
                       "outlet condition: none: full Sommerfeld (p may be "
                       "negative); reynolds: Swift-Stieber, p >= -P with a "
-                      "rupture where p' = 0 (graded grid)", "none"},
+                      "rupture where p' = 0 (graded grid; a solve, "
+                      "--convergence, --sweep)", "none"},
   [OPT_CAVITY_PRESSURE] = {"cavity-pressure", 0, "P",
                            "--cavitation reynolds: the bound p >= -P, P >= 0 "
                            "in units of p_max (ambient minus cavity "
@@ -671,8 +672,9 @@ static void report_getopt_error(int c, char **argv)
 #define LAYER_OPTIONS (B(OPT_THICKNESS) | B(OPT_POISSON) | B(OPT_BASE))
 
 /* cavitation: the modes of one graded grid per Lambda (its solve is
- * correct there; the continuations' uniform grid is refused), without
- * --sweep, whose file records neither the outlet nor the rupture */
+ * correct there; the continuations' uniform grid is refused); a sweep's
+ * file records the outlet and the rupture (cli_sweepfile.c), its
+ * --torque-curves are refused in check_grid */
 #define CAVITATION (B(OPT_CAVITATION) | B(OPT_CAVITY_PRESSURE))
 
 typedef struct {
@@ -705,7 +707,7 @@ static const mode_rule modes[] = {
      {OPT_RADIUS, OPT_LOAD, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED, -1}, NULL},
     {CLI_MODE_SWEEP, "--sweep",
      COMMON | LAYER_OPTIONS | B(OPT_SWEEP) | B(OPT_OUTPUT) | B(OPT_RESUME) |
-         B(OPT_THREADS) | B(OPT_TORQUE_CURVES),
+         B(OPT_THREADS) | B(OPT_TORQUE_CURVES) | CAVITATION,
      {OPT_OUTPUT, -1}, "the table is written row by row"},
     {CLI_MODE_CURVES, "--torque-curves",
      COMMON | B(OPT_TORQUE_CURVES) | B(OPT_TABLE), {OPT_TABLE, -1},
@@ -987,6 +989,12 @@ static int check_grid(const cli_args *a, const int *count)
       a->grid != EHL_GRID_GRADED) {
     cli_error("--cavitation reynolds needs --grid graded (or auto): its "
               "solve is made correct on the graded grid only");
+    return -1;
+  }
+  if (a->cavitation != EHL_CAVITATION_NONE && count[OPT_TORQUE_CURVES]) {
+    cli_error("--torque-curves conflicts with --cavitation reynolds: the "
+              "curves are drawn from Sommerfeld sweeps only (write the "
+              "cavitating sweep alone)");
     return -1;
   }
   if (count[OPT_CAVITY_PRESSURE] && a->cavitation == EHL_CAVITATION_NONE) {

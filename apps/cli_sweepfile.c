@@ -7,6 +7,11 @@
  *   # substrate=thick lo=... hi=... points=N n=0 tol=1e-06 method=nk
  *   index,Lambda,converged,n,c,c_error,...,wall_s
  *   0,1.0000000000000001e-05,1,16384,...
+ * A cavitating sweep (--cavitation reynolds) ends line 2 with
+ * " cavitation=reynolds cavity_pressure=P" and its rows with four more
+ * columns, x_rupture,x_rupture_error,cavitated_length,
+ * cavitated_length_error (after wall_s: the first 21 keep their places);
+ * a Sommerfeld sweep's file is what it always was.
  * --resume checks the header against the command line and every row (its
  * index, its Lambda, its field count, a final newline) before appending;
  * anything else is refused with exit 2 and the file left as it is. */
@@ -26,6 +31,11 @@ const char *const sweep_columns =
     "index,Lambda,converged,n,c,c_error,A,A_error,B,B_error,E,E_error,"
     "h_min,h_min_error,x_h_min,x_h_min_error,h0,h0_error,p_max,p_max_error,"
     "wall_s";
+const char *const sweep_columns_cavitating =
+    "index,Lambda,converged,n,c,c_error,A,A_error,B,B_error,E,E_error,"
+    "h_min,h_min_error,x_h_min,x_h_min_error,h0,h0_error,p_max,p_max_error,"
+    "wall_s,x_rupture,x_rupture_error,cavitated_length,"
+    "cavitated_length_error";
 
 double sweep_Lambda(double lo, double hi, size_t points, size_t i)
 {
@@ -45,29 +55,46 @@ void sweep_substrate_tag(char *buf, size_t len, const ehl_problem *p)
     snprintf(buf, len, "%s", ehl_substrate_name(p->substrate));
 }
 
-void sweep_params_line(char *buf, size_t len, const char *substrate,
-                              double lo, double hi, size_t points, size_t n,
-                              double tol, const char *method)
+const char *sweep_columns_of(ehl_cavitation cavitation)
 {
-  snprintf(buf, len, "# substrate=%s lo=%.17g hi=%.17g points=%zu n=%zu "
-           "tol=%.17g method=%s", substrate, lo, hi, points, n, tol, method);
+  return cavitation == EHL_CAVITATION_REYNOLDS ? sweep_columns_cavitating
+                                               : sweep_columns;
 }
 
-void sweep_write_row(FILE *f, size_t i, const ehl_result *r)
+void sweep_params_line(char *buf, size_t len, const char *substrate,
+                       double lo, double hi, size_t points, size_t n,
+                       double tol, const char *method,
+                       ehl_cavitation cavitation, double cavity_pressure)
+{
+  int k = snprintf(buf, len, "# substrate=%s lo=%.17g hi=%.17g points=%zu "
+                   "n=%zu tol=%.17g method=%s", substrate, lo, hi, points, n,
+                   tol, method);
+  if (cavitation == EHL_CAVITATION_REYNOLDS && k >= 0 && (size_t)k < len)
+    snprintf(buf + k, len - (size_t)k,
+             " cavitation=reynolds cavity_pressure=%.17g", cavity_pressure);
+}
+
+void sweep_write_row(FILE *f, size_t i, const ehl_result *r,
+                     ehl_cavitation cavitation)
 {
   const ehl_estimate *q[] = {&r->c, &r->A, &r->B, &r->E, &r->h_min,
                              &r->x_h_min, &r->h0, &r->p_max};
   fprintf(f, "%zu,%.17g,%d,%zu", i, r->Lambda, r->converged, r->n);
   for (size_t k = 0; k < sizeof q / sizeof q[0]; k++)
     fprintf(f, ",%.17g,%.17g", q[k]->value, q[k]->error);
-  fprintf(f, ",%.6g\n", r->wall_s);
+  fprintf(f, ",%.6g", r->wall_s);
+  if (cavitation == EHL_CAVITATION_REYNOLDS)
+    fprintf(f, ",%.17g,%.17g,%.17g,%.17g", r->x_rupture.value,
+            r->x_rupture.error, r->cavitated_length.value,
+            r->cavitated_length.error);
+  fputc('\n', f);
 }
 
-/* Parse one row; 0 or -1 with *why. */
+/* Parse one row of ncol fields; 0 or -1 with *why. */
 static int parse_row(char *line, size_t want_index, double want_Lambda,
-                     ehl_result *r, const char **why)
+                     size_t ncol, ehl_result *r, const char **why)
 {
-  double v[SWEEP_COLUMNS];
+  double v[SWEEP_COLUMNS_CAVITATING];
   size_t k = 0;
   char *save = NULL;
   ehl_estimate *q[] = {&r->c, &r->A, &r->B, &r->E, &r->h_min,
@@ -75,7 +102,7 @@ static int parse_row(char *line, size_t want_index, double want_Lambda,
   for (char *tok = strtok_r(line, ",", &save); tok;
        tok = strtok_r(NULL, ",", &save)) {
     char *end;
-    if (k == SWEEP_COLUMNS) {
+    if (k == ncol) {
       *why = "has too many fields";
       return -1;
     }
@@ -87,7 +114,7 @@ static int parse_row(char *line, size_t want_index, double want_Lambda,
     }
     k++;
   }
-  if (k != SWEEP_COLUMNS) {
+  if (k != ncol) {
     *why = "has too few fields";
     return -1;
   }
@@ -117,6 +144,13 @@ static int parse_row(char *line, size_t want_index, double want_Lambda,
     q[j]->error = v[5 + 2 * j];
   }
   r->wall_s = v[20];
+  r->x_rupture.value = r->cavitated_length.value = NAN; /* as ehl_compute */
+  if (ncol == SWEEP_COLUMNS_CAVITATING) {
+    r->x_rupture.value = v[21];
+    r->x_rupture.error = v[22];
+    r->cavitated_length.value = v[23];
+    r->cavitated_length.error = v[24];
+  }
   if (r->converged && !(r->A.value > 0 && r->B.value > 0 &&
                         isfinite(r->c.value) && isfinite(r->E.value))) {
     *why = "is marked converged but holds unusable values";
@@ -166,17 +200,30 @@ int read_sweep(const char *path, const char *option, sweep_file *sf)
       }
     } else if (lineno == 2) {
       char check[512];
+      int used = -1, tail = -1;
       if (sscanf(line, "# substrate=%127s lo=%lf hi=%lf points=%zu n=%zu "
-                 "tol=%lf method=%15s", sf->substrate, &sf->lo, &sf->hi,
-                 &sf->points, &sf->n, &sf->tol, sf->method) != 7 ||
-          !(sf->lo > 0) || !(sf->hi > sf->lo) || sf->points < 2 ||
-          sf->points > 100000) {
+                 "tol=%lf method=%15s%n", sf->substrate, &sf->lo, &sf->hi,
+                 &sf->points, &sf->n, &sf->tol, sf->method, &used) != 7 ||
+          used < 0 || !(sf->lo > 0) || !(sf->hi > sf->lo) ||
+          sf->points < 2 || sf->points > 100000) {
         cli_error("%s: '%s' line 2 does not hold the sweep parameters",
                   option, path);
         goto done;
       }
+      if (line[used] != '\0') { /* a cavitating sweep's outlet */
+        if (sscanf(line + used, " cavitation=reynolds cavity_pressure=%lf%n",
+                   &sf->cavity_pressure, &tail) != 1 || tail < 0 ||
+            !(sf->cavity_pressure >= 0 &&
+              sf->cavity_pressure <= EHL_CAVITY_PRESSURE_MAX)) {
+          cli_error("%s: '%s' line 2 does not hold the sweep parameters "
+                    "(after method=: not a cavitation)", option, path);
+          goto done;
+        }
+        sf->cavitation = EHL_CAVITATION_REYNOLDS;
+      }
       sweep_params_line(check, sizeof check, sf->substrate, sf->lo, sf->hi,
-                        sf->points, sf->n, sf->tol, sf->method);
+                        sf->points, sf->n, sf->tol, sf->method,
+                        sf->cavitation, sf->cavity_pressure);
       if (strcmp(check, line) != 0) {
         cli_error("%s: '%s' line 2 is corrupted", option, path);
         goto done;
@@ -187,9 +234,10 @@ int read_sweep(const char *path, const char *option, sweep_file *sf)
         goto done;
       }
     } else if (lineno == 3) {
-      if (strcmp(line, sweep_columns) != 0) {
+      if (strcmp(line, sweep_columns_of(sf->cavitation)) != 0) {
         cli_error("%s: '%s' line 3 is not the column header of format "
-                  "version %d", option, path, SWEEP_VERSION);
+                  "version %d%s", option, path, SWEEP_VERSION,
+                  sf->cavitation ? " with cavitation" : "");
         goto done;
       }
     } else {
@@ -200,6 +248,8 @@ int read_sweep(const char *path, const char *option, sweep_file *sf)
       }
       if (parse_row(line, sf->rows,
                     sweep_Lambda(sf->lo, sf->hi, sf->points, sf->rows),
+                    sf->cavitation ? SWEEP_COLUMNS_CAVITATING
+                                   : SWEEP_COLUMNS,
                     &sf->row[sf->rows], &why) != 0) {
         cli_error("%s: '%s' line %zu %s; refusing it (the file is left as "
                   "it is)", option, path, lineno, why);

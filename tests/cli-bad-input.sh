@@ -104,8 +104,8 @@ bad "--cavitation on the uniform grid" --cavitation --lambda 1 \
   --cavitation reynolds --grid uniform
 bad "--cavitation with --sliding" --cavitation --sliding 1 \
   --cavitation reynolds
-bad "--cavitation with --sweep" --cavitation --sweep 1:10:2 --output s.csv \
-  --cavitation reynolds
+bad "--cavitation with --sweep --torque-curves" --torque-curves \
+  --sweep 1:10:2 --output s.csv --cavitation reynolds --torque-curves 0
 
 # --n: a whole number, 0 or 16..2^24; absurd sizes refused by name.
 for v in 1 2 15 16777217 1099511627776 -5 3.5 "" 0x10 1e3 \

@@ -98,6 +98,11 @@ static void check_accepted(const sweep_file *sf)
   if (memchr(sf->substrate, '\0', sizeof sf->substrate) == NULL ||
       memchr(sf->method, '\0', sizeof sf->method) == NULL)
     abort();
+  if (sf->cavitation == EHL_CAVITATION_NONE ? sf->cavity_pressure != 0
+      : sf->cavitation != EHL_CAVITATION_REYNOLDS ||
+            !(sf->cavity_pressure >= 0 &&
+              sf->cavity_pressure <= EHL_CAVITY_PRESSURE_MAX))
+    abort();
   sub = strcmp(sf->substrate, "thin") == 0 ? EHL_THIN : EHL_THICK;
   for (size_t i = 0; i < sf->rows; i++) {
     const ehl_result *r = &sf->row[i];
