@@ -22,8 +22,11 @@
  * 0.0036), large Lambda 1e2..1e5 (4 per substrate, each solved with the
  * default domain and with one twice as long: their difference is the
  * domain truncation error, which the grid-refinement bar does not see),
- * and
- * about 12 solves per Brent root of c. */
+ * about 12 solves per Brent root of c, and the Reynolds outlet's thick
+ * small Lambda 1e-3..1e-10 (6 on the graded n = 3200, 3.0 s of the thick
+ * run's 18.6 s on an idle machine: H_min_cavitating 0.30900 +- 1.7e-4,
+ * outlet_offset_cavitating -0.0978 +- 1.0e-3, and their h0 limit 0.388114
+ * +- 4.2e-5, H_star within the bars). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -486,8 +489,42 @@ static void print_text(const constant *c, size_t n, double wall)
   printf("wall time %.1f s\n", wall);
 }
 
-enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, OFIT, TLC0, THSTAR, TROLL, TK7,
-       NC };
+/* H_min_cavitating (thick): h_min / Lambda^(3/5) as Lambda -> 0 with the
+ * Reynolds outlet at P = 0 (doc/model.md sec. 8), from CAV_POINTS solves
+ * Lambda = 1e-3..1e-10 on the fixed graded grid n = CAV_N (the cavitating
+ * bars do not extrapolate across the rupture, so a tol would drive them
+ * to the largest grid: at tol 1e-4, Lambda = 1e-6 took n = 6400 and 2.3 s;
+ * n = 3200 takes 0.5-0.8 s a solve with bars of 1e-4 to 3e-4 on
+ * h_min / Lambda^(3/5)).  The same solves' h0 limit is printed beside it:
+ * it is H_star within the bars (the inlet sets h0), so there is no
+ * H_star_cavitating. */
+#define CAV_POINTS 6
+#define CAV_N 3200
+
+/* The cavitating series' h0 limit and its distance from H_star, appended
+ * to c's method */
+static void append_h0_check(constant *c, const series *sr,
+                            const constant *hstar)
+{
+  constant h0c;
+  size_t len = strlen(c->method);
+  memset(&h0c, 0, sizeof h0c);
+  small_limit(&h0c, sr, 0, 0.6, 0.2, "s = Lambda^(1/5)", 3, 4);
+  if (!h0c.have || len + 1 >= sizeof c->method)
+    return;
+  snprintf(c->method + len, sizeof c->method - len,
+           "; h0/Lambda^0.6 of the same solves -> %.7g +- %.2g%s%s",
+           h0c.e.value, h0c.e.error,
+           !hstar->have ? ""
+           : fabs(h0c.e.value - hstar->e.value) <=
+                   h0c.e.error + hstar->e.error
+               ? ", H_star within the bars (the inlet sets h0)"
+               : ", NOT H_star within the bars",
+           "");
+}
+
+enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, OFIT, HMINCAV, OFFCAV, TLC0,
+       THSTAR, TROLL, TK7, NC };
 
 int cli_run_constants(const cli_args *a, const ehl_options *o)
 {
@@ -499,12 +536,14 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
     [K3] = {"K_third", 0, {0, 0}, 0, 0, ""},
     [TBACK] = {"T_back_min", 0, {0, 0}, 0, 0, ""},
     [OFIT] = {"omega_closed_form_max_error", 0, {0, 0}, 0, 0, ""},
+    [HMINCAV] = {"H_min_cavitating", 0, {0, 0}, 0, 0, ""},
+    [OFFCAV] = {"outlet_offset_cavitating", 0, {0, 0}, 0, 0, ""},
     [TLC0] = {"thin_Lambda_c0", 0, {0, 0}, 0, 0, ""},
     [THSTAR] = {"thin_H_star", 0, {0, 0}, 1, 0, ""},
     [TROLL] = {"thin_rolling_ratio", 0, {0, 0}, 0, 0, ""},
     [TK7] = {"thin_K_seventh", 0, {0, 0}, 1, 0, ""},
   };
-  static series small, mid, large, tsmall, tlarge;
+  static series small, mid, large, tsmall, tlarge, csmall;
   int thick = !a->substrate_given || a->substrate == EHL_THICK;
   int thin = !a->substrate_given || a->substrate == EHL_THIN;
   int failed = 0, v = a->verbose;
@@ -524,6 +563,27 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
       small_limit(&c[HSTAR], &small, 0, 0.6, 0.2, "s = Lambda^(1/5)", 3, 4);
       small_limit(&c[HMIN], &small, 1, 0.6, 0.2, "s = Lambda^(1/5)", 3, 4);
       small_limit(&c[OFFSET], &small, 2, 0.4, 0.2, "s = Lambda^(1/5)", 3, 4);
+    }
+    {
+      ehl_options oc = os;
+      oc.problem.cavitation = EHL_CAVITATION_REYNOLDS;
+      oc.problem.cavity_pressure = 0;
+      oc.tuning.grid = EHL_GRID_GRADED;
+      oc.tuning.n = CAV_N;
+      if (solve_series(&oc, 1e-3, 1e-10, CAV_POINTS, 0, 0, &csmall, v) == 0) {
+        char head[sizeof c[HMINCAV].method];
+        small_limit(&c[HMINCAV], &csmall, 1, 0.6, 0.2, "s = Lambda^(1/5)",
+                    3, 4);
+        small_limit(&c[OFFCAV], &csmall, 2, 0.4, 0.2, "s = Lambda^(1/5)",
+                    3, 4);
+        for (int k = HMINCAV; k <= OFFCAV; k++) {
+          memcpy(head, c[k].method, sizeof head);
+          snprintf(c[k].method, sizeof c[k].method,
+                   "Reynolds outlet, P = 0, graded n = %d: %.900s", CAV_N,
+                   head);
+        }
+        append_h0_check(&c[HMINCAV], &csmall, &c[HSTAR]);
+      }
     }
     if (solve_series(&ot, 1e2, 1e5, 4, 1, 0, &large, v) == 0) {
       /* Omega ~ K lambda^(1/3) is the first deformation correction to the

@@ -3,8 +3,9 @@
  * h = h0 + x^2 (its constants computed here by GSL quadrature and root
  * finding), the complementarity at a solution (from the profile, by the
  * midpoint scheme's own fluxes), continuity with the Sommerfeld solution as
- * the cavity pressure grows, and the observed order of A, h0 and the
- * rupture point on nested graded grids. */
+ * the cavity pressure grows, the observed order of A, h0 and the
+ * rupture point on nested graded grids, and the near-dry contact (h0 set
+ * by the inlet, h_min and its place moved by the outlet). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -341,6 +342,69 @@ static void refusals(void)
   }
 }
 
+/* Near dry (thick, P = 0, graded n = 1600 for both outlets, so that
+ * the two share their grid): h0 is the inlet's, and the outlet moves it
+ * little: |h0_cav / h0 - 1| = 4.6e-3 at Lambda = 0.1, 8.5e-4, 1.5e-4 at
+ * 1e-3, and from 1e-4 on it is zero within the cavitating bar (8.6e-5 at
+ * 1e-4, 1.3e-4 at 1e-6: measured, ~5.5x per decade while it is above
+ * them); each step shrinks it beyond both bars, or it is within its bar.
+ * h_min is not the inlet's: with the Reynolds outlet the constriction is
+ * shallower by 5 % (h_min_cav / h_min = 1.0596 at 0.1, 1.0503 at 1e-6;
+ * the constants H_min_cavitating / H_min = 1.0503) and it sits before the
+ * dry edge (x_h_min = 0.9466 at 0.1, 0.99961 at 1e-6) where the
+ * Sommerfeld film's is after it (1.0651, 1.00091): both apart beyond
+ * both bars.  (So --constants has H_min_cavitating and no
+ * H_star_cavitating: the cavitating h0's limit is H_star within bars.) */
+static void near_dry(void)
+{
+  static const double Lambda[] = {1e-1, 1e-2, 1e-3, 1e-4, 1e-6};
+  const size_t m = sizeof Lambda / sizeof Lambda[0];
+  double prev_d = NAN, prev_b = NAN;
+  for (size_t k = 0; k < m; k++) {
+    ehl_options o;
+    ehl_result s, c;
+    int rs, rc;
+    double d, b;
+    cavitation_options(&o, EHL_THICK, 0.0);
+    o.tuning.n = 1600;
+    rc = ehl_compute(&o, Lambda[k], 0.0, &c);
+    o.problem.cavitation = EHL_CAVITATION_NONE;
+    rs = ehl_compute(&o, Lambda[k], 0.0, &s);
+    if (rs != EHL_SUCCESS || rc != EHL_SUCCESS || !s.converged ||
+        !c.converged) {
+      ok(0, "near dry Lambda = %g: solves (%s, %s)", Lambda[k],
+         ehl_strerror(rs), ehl_strerror(rc));
+      continue;
+    }
+    d = fabs(c.h0.value / s.h0.value - 1);
+    b = c.h0.error / c.h0.value + s.h0.error / s.h0.value;
+    ok(d <= 5e-3, "near dry Lambda = %g: |h0_cav/h0 - 1| = %.3g +- %.2g <= "
+       "5e-3 (h0 %.10g, Sommerfeld %.10g: the inlet sets it)", Lambda[k], d,
+       b, c.h0.value, s.h0.value);
+    if (k > 0)
+      ok(d + b < prev_d - prev_b || d <= b,
+         "  Lambda %g -> %g: |h0_cav/h0 - 1| %.3g -> %.3g %s (bars %.2g, "
+         "%.2g)", Lambda[k - 1], Lambda[k], prev_d, d,
+         d + b < prev_d - prev_b ? "shrinks beyond both bars"
+         : d <= b                ? "is zero within its bar"
+                                 : "neither shrinks nor is within its bar",
+         prev_b, b);
+    prev_d = d;
+    prev_b = b;
+    ok(c.h_min.value - s.h_min.value > c.h_min.error + s.h_min.error &&
+           c.h_min.value / s.h_min.value - 1 > 0.04,
+       "  h_min_cav %.8g +- %.2g against Sommerfeld %.8g +- %.2g: ratio %.6f, "
+       "more than 4 %% above beyond both bars", c.h_min.value,
+       c.h_min.error, s.h_min.value, s.h_min.error,
+       c.h_min.value / s.h_min.value);
+    ok(c.x_h_min.value + c.x_h_min.error < 1 &&
+           1 < s.x_h_min.value - s.x_h_min.error,
+       "  x_h_min_cav %.6f +- %.2g before the dry edge, Sommerfeld %.6f +- "
+       "%.2g after it", c.x_h_min.value, c.x_h_min.error, s.x_h_min.value,
+       s.x_h_min.error);
+  }
+}
+
 int main(void)
 {
   gsl_set_error_handler_off(); /* the statuses are checked */
@@ -353,5 +417,6 @@ int main(void)
   continuity(EHL_THIN, 1.0);
   convergence(EHL_THICK, 1.0);
   convergence(EHL_THIN, 1.0);
+  near_dry();
   return tap_done();
 }
