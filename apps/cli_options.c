@@ -112,7 +112,7 @@ static const cli_option options[OPT_COUNT] = {
                       "outlet condition: none: full Sommerfeld (p may be "
                       "negative); reynolds: Swift-Stieber, p >= -P with a "
                       "rupture where p' = 0 (graded grid; a solve, "
-                      "--convergence, --sweep)", "none"},
+                      "--convergence, --boundary-layer, --sweep)", "none"},
   [OPT_CAVITY_PRESSURE] = {"cavity-pressure", 0, "P",
                            "--cavitation reynolds: the bound p >= -P, P >= 0 "
                            "in units of p_max (ambient minus cavity "
@@ -672,7 +672,8 @@ static void report_getopt_error(int c, char **argv)
 #define LAYER_OPTIONS (B(OPT_THICKNESS) | B(OPT_POISSON) | B(OPT_BASE))
 
 /* cavitation: the modes of one graded grid per Lambda (its solve is
- * correct there; the continuations' uniform grid is refused); a sweep's
+ * correct there; the continuations' uniform grid is refused: a solve,
+ * --convergence, --boundary-layer, --sweep); a sweep's
  * file records the outlet and the rupture (cli_sweepfile.c), its
  * --torque-curves are refused in check_grid */
 #define CAVITATION (B(OPT_CAVITATION) | B(OPT_CAVITY_PRESSURE))
@@ -696,7 +697,7 @@ static const mode_rule modes[] = {
      {OPT_LAMBDA, -1}, NULL},
     {CLI_MODE_BOUNDARY_LAYER, "--boundary-layer",
      COMMON | B(OPT_BOUNDARY_LAYER) | B(OPT_LAMBDA_RANGE) | B(OPT_TORQUE) |
-         B(OPT_OUTPUT),
+         B(OPT_OUTPUT) | CAVITATION,
      {OPT_LAMBDA_RANGE, -1}, NULL},
     {CLI_MODE_SLIDING, "--sliding",
      COMMON | B(OPT_SLIDING) | B(OPT_TORQUE) | B(OPT_LAMBDA_RANGE) |

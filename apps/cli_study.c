@@ -283,6 +283,21 @@ static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
         y[k++] = bl_value(&res[j], q)->value;
       }
     b->fit_ok[q] = k >= 3 && ehl_fit_power(k, x, y, &b->fits[q]) == EHL_SUCCESS;
+    /* a quantity negative throughout (the Reynolds outlet's constriction
+     * before the dry edge: outlet_offset < 0) is fitted as -q, and its
+     * prefactor reported negative */
+    if (!b->fit_ok[q] && k == 0) {
+      for (size_t j = 0; j < m; j++)
+        if (bl_fits(&res[j], status[j], bl_value(&res[j], q)) &&
+            bl_value(&res[j], q)->value < 0) {
+          x[k] = res[j].Lambda;
+          y[k++] = -bl_value(&res[j], q)->value;
+        }
+      b->fit_ok[q] =
+          k >= 3 && ehl_fit_power(k, x, y, &b->fits[q]) == EHL_SUCCESS;
+      if (b->fit_ok[q])
+        b->fits[q].prefactor = -b->fits[q].prefactor;
+    }
   }
   /* the paper's prefactors, fitted by both small-Lambda models (thick);
    * lim[2 which + model] */
@@ -317,6 +332,10 @@ static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
   cli_json_text(out, "substrate",
                 ehl_substrate_name(o->problem.substrate), 1);
   cli_json_num(out, "T", a->T, 1);
+  if (o->problem.cavitation == EHL_CAVITATION_REYNOLDS) { /* else: as ever */
+    cli_json_text(out, "cavitation", "reynolds", 1);
+    cli_json_num(out, "cavity_pressure", o->problem.cavity_pressure, 1);
+  }
   fprintf(out, "\"rows\": [");
   for (size_t j = 0; j < m; j++) {
     const ehl_result *r = &res[j];
@@ -379,6 +398,10 @@ static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
   fprintf(out, "# boundary layers, %s substrate: %zu Lambda from %g to %g\n",
           ehl_substrate_name(o->problem.substrate), m, a->lambda_lo,
           a->lambda_hi);
+  if (o->problem.cavitation == EHL_CAVITATION_REYNOLDS)
+    fprintf(out, "# Reynolds outlet (--cavitation reynolds), P = %g: the "
+                 "constriction sits before the dry edge (outlet_offset < "
+                 "0, fitted as -q)\n", o->problem.cavity_pressure);
   fprintf(out, "# outlet_offset = x_hmin - 1; inlet_width = -1 - x where "
                "p(x) = p(-1)/2 on the inlet side\n");
   fprintf(out, "%11s %8s %16s %16s %16s %16s %16s %16s %11s %11s\n",

@@ -4,8 +4,9 @@
 # cavitated_length with their bars (the same numbers as a single solve), a
 # resumed sweep of another outlet or P is refused with the .part kept, a
 # resume of the same one equals the uninterrupted sweep, and the --table
-# readers (Sommerfeld only) refuse a cavitating table by name.  Thin
-# coating on fixed grids: about a second.  TAP output.
+# readers (Sommerfeld only) refuse a cavitating table by name; and
+# --boundary-layer with the Reynolds outlet.  Thin coating on fixed grids
+# and a 4-point thick study at tol 1e-4: about 6 s.  TAP output.
 
 . "${top_srcdir:-$(dirname "$0")/..}/tests/cli-lib.sh"
 cli_setup cli-cavitation
@@ -98,4 +99,33 @@ run --sweep 1:10:2 --n 800 --cavitation reynolds --output k.csv
 awk -F, 'NR > 3 { if (!($3 == 1 && $22 > 1 && $24 > 0)) bad = 1; n++ }
          END { exit bad || n != 2 }' "$tmp/k.csv"
 ok $? "thick sweep 1:10:2 (exit $rc): 2 converged rows with a rupture past x = 1"
+
+# --boundary-layer with the Reynolds outlet: h0, h_min ~ Lambda^(3/5) and
+# the constriction Lambda^(2/5) before the dry edge (a negative prefactor)
+run --boundary-layer --lambda-range 1e-6:1e-3:4 --cavitation reynolds \
+  --tol 1e-4 --format json
+if command -v python3 >/dev/null 2>&1; then
+  python3 -c "
+import json,sys
+d=json.load(open('$tmp/out'))
+f={q['quantity']: q for q in d['fits']}
+good=d['cavitation']=='reynolds' and d['cavity_pressure']==0 and d['converged']
+for q in ('h0','h_min','outlet_offset','inlet_width'):
+    e=f[q]
+    print('# %s: exponent %.5f +- %.2g (theory %.1f), prefactor %.5g +- %.2g' % (q, e['exponent'], e['exponent_ci'], e['theory_exponent'], e['prefactor'], e['prefactor_ci']))
+    good = good and abs(e['exponent']-e['theory_exponent']) <= e['exponent_ci'] and e['points']==4
+good = good and f['outlet_offset']['prefactor'] < 0 < f['h_min']['prefactor']
+good = good and all(r['outlet_offset'] < 0 for r in d['rows'])
+sys.exit(0 if good else 1)"
+  ok $? "--boundary-layer --cavitation reynolds (exit $rc): h0, h_min, the offsets at their exponents within the 95 % intervals, outlet_offset < 0"
+  run --boundary-layer --lambda-range 1e-3:1e-2:3 --format json
+  python3 -c "
+import json,sys
+d=json.load(open('$tmp/out'))
+sys.exit(0 if 'cavitation' not in d and 'cavity_pressure' not in d else 1)"
+  ok $? "a Sommerfeld --boundary-layer JSON (exit $rc) has no cavitation keys"
+else
+  count=$((count + 1)); echo "ok $count # SKIP python3 not installed"
+  count=$((count + 1)); echo "ok $count # SKIP python3 not installed"
+fi
 echo "1..$count"
