@@ -432,9 +432,15 @@ static int sliding_from_si(const cli_args *a, sliding_run *r)
     cli_error("--speed: the dimensionless sliding speed overflows");
     return CLI_EXIT_USAGE;
   }
-  if (sc.thickness_ratio > 0.1)
+  if (a->substrate == EHL_THIN && sc.thickness_ratio > 0.1)
     cli_error("warning: --thickness: d/a = %.3g > 0.1; the thin-coating "
               "(Winkler) model assumes d << a", sc.thickness_ratio);
+  if (a->substrate == EHL_LAYER &&
+      !(sc.thickness_ratio > 0 && sc.thickness_ratio <= 1e4)) {
+    cli_error("--thickness: d/a = %.3g is outside (0, 1e4] (a thicker "
+              "layer is the half-space)", sc.thickness_ratio);
+    return CLI_EXIT_USAGE;
+  }
   r->sc = sc;
   r->scp = &r->sc;
   r->lambda_s = lambda_s;
@@ -444,9 +450,11 @@ static int sliding_from_si(const cli_args *a, sliding_run *r)
 
 /* The scan's range, from --lambda-range or the --table (exit status, or
  * CLI_EXIT_OK; *sf holds the table's rows) */
-static int sliding_range(const cli_args *a, ehl_sliding_options *so,
-                         sweep_file *sf)
+static int sliding_range(const cli_args *a, const ehl_options *o,
+                         ehl_sliding_options *so, sweep_file *sf)
 {
+  char tag[128];
+  sweep_substrate_tag(tag, sizeof tag, &o->problem);
   if (a->lambda_lo > 0) {
     so->Lambda_min = a->lambda_lo;
     so->Lambda_max = a->lambda_hi;
@@ -459,9 +467,9 @@ static int sliding_range(const cli_args *a, ehl_sliding_options *so,
   if (a->table) {
     if (read_sweep(a->table, "--table", sf) != 0)
       return CLI_EXIT_USAGE;
-    if (strcmp(sf->substrate, ehl_substrate_name(a->substrate)) != 0) {
+    if (strcmp(sf->substrate, tag) != 0) {
       cli_error("--table: '%s' is a %s-substrate sweep, not %s", a->table,
-                sf->substrate, ehl_substrate_name(a->substrate));
+                sf->substrate, tag);
       free(sf->row);
       return CLI_EXIT_USAGE;
     }
@@ -490,6 +498,13 @@ static void sliding_print_json(const cli_args *a, const sliding_run *r)
   cli_json_num(stdout, "T", T, 1);
   cli_json_text(stdout, "version", ehl_version(), 1);
   cli_json_text(stdout, "substrate", ehl_substrate_name(a->substrate), 1);
+  if (a->substrate == EHL_LAYER) { /* its D (in SI: from d / a) and nu */
+    cli_json_num(stdout, "thickness",
+                 scp ? sc->thickness_ratio : a->thickness, 1);
+    cli_json_num(stdout, "poisson", a->poisson, 1);
+    cli_json_text(stdout, "base", a->base == EHL_BASE_SLIP ? "slip" : "bonded",
+                  1);
+  }
   printf("\"Lambda_range\": [");
   cli_json_double(stdout, so->Lambda_min);
   printf(", ");
@@ -517,8 +532,10 @@ static void sliding_print_json(const cli_args *a, const sliding_run *r)
     cli_json_num(stdout, "viscosity_Pa_s", a->viscosity, 1);
     cli_json_num(stdout, "speed_m_s", a->speed, 1);
     cli_json_num(stdout, "torque_N", a->torque_si, 1);
-    if (a->substrate == EHL_THIN)
+    if (a->substrate == EHL_THIN || a->substrate == EHL_LAYER)
       cli_json_num(stdout, "thickness_m", a->thickness, 1);
+    if (a->substrate == EHL_LAYER)
+      cli_json_num(stdout, "thickness_ratio", sc->thickness_ratio, 1);
     cli_json_num(stdout, "half_width_m", sc->a, 1);
     cli_json_num(stdout, "p_hertz_Pa", sc->p_max, 1);
     cli_json_num(stdout, "film_scale_m", sc->film, 1);
@@ -543,6 +560,10 @@ static void sliding_print_text(const cli_args *a, const sliding_run *r)
   printf(CLI_PROGRAM " %s: %s substrate, sliding speed lambda = %.10g, "
          "T = %.10g\n", ehl_version(), ehl_substrate_name(a->substrate),
          lambda_s, T);
+  if (a->substrate == EHL_LAYER)
+    printf("  layer   D = %.10g, nu = %.10g, %s base\n",
+           scp ? sc->thickness_ratio : a->thickness, a->poisson,
+           a->base == EHL_BASE_SLIP ? "slipping" : "bonded");
   if (scp)
     printf("  from SI: a = %.6g m, p_Hertz = %.6g Pa, film scale "
            "a^2/(2R) = %.6g m, speed scale %.6g m/s, torque scale L a = "
@@ -588,11 +609,14 @@ int cli_run_sliding(const cli_args *a, const ehl_options *o)
   ehl_sliding_options_default(&r.so);
   r.lambda_s = a->lambda_s;
   r.T = a->T;
+  ehl_options lo = *o;
   if (a->mode == CLI_MODE_SI && (code = sliding_from_si(a, &r)) != CLI_EXIT_OK)
     return code;
-  if ((code = sliding_range(a, &r.so, &sf)) != CLI_EXIT_OK)
+  if (a->mode == CLI_MODE_SI && a->substrate == EHL_LAYER)
+    lo.problem.thickness = r.sc.thickness_ratio; /* D = d / a */
+  if ((code = sliding_range(a, &lo, &r.so, &sf)) != CLI_EXIT_OK)
     return code;
-  r.rc = ehl_sliding_states(o, &r.so, r.lambda_s, r.T,
+  r.rc = ehl_sliding_states(&lo, &r.so, r.lambda_s, r.T,
                             a->table ? sf.row : NULL, sf.rows, &r.st);
   free(sf.row);
   if (r.rc > 0) {

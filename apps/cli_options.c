@@ -697,8 +697,8 @@ static const mode_rule modes[] = {
          B(OPT_OUTPUT),
      {OPT_LAMBDA_RANGE, -1}, NULL},
     {CLI_MODE_SLIDING, "--sliding",
-     COMMON | B(OPT_SLIDING) | B(OPT_TORQUE) | B(OPT_LAMBDA_RANGE) |
-         B(OPT_TABLE),
+     COMMON | LAYER_OPTIONS | B(OPT_SLIDING) | B(OPT_TORQUE) |
+         B(OPT_LAMBDA_RANGE) | B(OPT_TABLE),
      {-1}, NULL},
     {CLI_MODE_SI, "physical units",
      COMMON | SI_OPTIONS | B(OPT_LAMBDA_RANGE) | B(OPT_TABLE),
@@ -901,10 +901,16 @@ static int check_si(cli_args *a, const int *count)
       return -1;
     }
   } else if (a->substrate == EHL_LAYER) {
-    cli_error("physical units: --substrate layer is not supported yet (its "
-              "sliding states need the uniform grid's continuation, which "
-              "the layer does not have): give D = d / a to a single solve");
-    return -1;
+    if (!count[OPT_THICKNESS]) {
+      cli_error("physical units: --substrate layer needs --thickness D "
+                "(the layer's thickness d, m)");
+      return -1;
+    }
+    if (!(a->poisson >= 0)) {
+      cli_error("--poisson: %g must be in [0, 1/2] for the layer",
+                a->poisson);
+      return -1;
+    }
   } else if (count[OPT_THICKNESS]) {
     cli_error("--thickness goes with --substrate thin (the thick "
               "substrate is a half-space)");
@@ -943,12 +949,15 @@ static int check_layer(cli_args *a, const int *count)
       }
     return 0;
   }
+  if (a->mode == CLI_MODE_CURVES)
+    return 0; /* the table holds the layer's D and nu */
   if (a->mode != CLI_MODE_SOLVE && a->mode != CLI_MODE_CONVERGENCE &&
-      a->mode != CLI_MODE_SWEEP) {
+      a->mode != CLI_MODE_SWEEP && a->mode != CLI_MODE_SLIDING) {
     for (size_t m = 0; m < N_MODES; m++)
       if (modes[m].mode == a->mode)
         cli_error("--substrate layer: not with %s yet (a single solve, "
-                  "--convergence and --sweep take it)", modes[m].name);
+                  "--convergence, --sweep, --sliding, --torque-curves and "
+                  "physical units take it)", modes[m].name);
     return -1;
   }
   if (!count[OPT_THICKNESS]) {

@@ -20,8 +20,9 @@ static int positive(double v)
 
 static const char *check(const ehl_si_params *p)
 {
-  if (p->substrate != EHL_THICK && p->substrate != EHL_THIN)
-    return "substrate is neither thick nor thin";
+  if (p->substrate != EHL_THICK && p->substrate != EHL_THIN &&
+      p->substrate != EHL_LAYER)
+    return "substrate is none of thick, thin, layer";
   if (!positive(p->radius))
     return "radius must be > 0 and finite";
   if (!positive(p->load))
@@ -32,6 +33,12 @@ static const char *check(const ehl_si_params *p)
     return "Poisson ratio must be in (-1, 1/2]";
   if (!positive(p->viscosity))
     return "viscosity must be > 0 and finite";
+  if (p->substrate == EHL_LAYER) {
+    if (!(p->poisson >= 0))
+      return "Poisson ratio must be in [0, 1/2] for the layer";
+    if (!positive(p->thickness))
+      return "thickness must be > 0 and finite for the layer";
+  }
   if (p->substrate == EHL_THIN) {
     if (p->poisson == 0.5)
       return "Poisson ratio 1/2 (incompressible) has no Winkler response: "
@@ -59,11 +66,12 @@ int ehl_units_scales(const ehl_si_params *p, ehl_scales *s, const char **why)
     return EHL_EINVAL;
   R = p->radius, L = p->load, G = p->shear_modulus, nu = p->poisson;
   mu = p->viscosity;
-  if (p->substrate == EHL_THICK) {
+  if (p->substrate == EHL_THICK || p->substrate == EHL_LAYER) {
+    /* the layer in the half-space's scales of its own G and nu, D = d/a */
     a = sqrt(2 * (1 - nu) * R * L / (M_PI * G));
     out.p_max = 2 * L / (M_PI * a);
     speed = (1 - nu) * L * L / (6 * M_PI * M_PI * mu * G * R);
-    out.thickness_ratio = 0;
+    out.thickness_ratio = p->substrate == EHL_LAYER ? p->thickness / a : 0;
   } else {
     a = cbrt(3 * L * p->thickness * R * (1 - 2 * nu) / (4 * G * (1 - nu)));
     out.p_max = 3 * L / (4 * a);

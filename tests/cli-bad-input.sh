@@ -74,13 +74,18 @@ bad "--base 'glued'" --base --lambda 1 --substrate layer --thickness 1 \
 bad "--base without --substrate layer" --base --lambda 1 --base slip
 bad "--substrate layer on the uniform grid" --grid --lambda 1 \
   --substrate layer --thickness 1 --grid uniform
-bad "--substrate layer with --sliding" "--substrate layer" --sliding 0.1 \
-  --substrate layer
+bad "--substrate layer with --sliding, no --thickness" --thickness \
+  --sliding 0.1 --substrate layer
 bad "--substrate layer with --constants" "--substrate layer" --constants \
   --substrate layer
-bad "--substrate layer in physical units" "--substrate layer" --radius 0.01 \
-  --load 10 --shear-modulus 1e5 --poisson 0.3 --viscosity 1 --speed 0.01 \
-  --substrate layer --thickness 1e-3
+bad "--substrate layer with --boundary-layer" "--substrate layer" \
+  --boundary-layer --lambda-range 1e-3:1e-2:3 --substrate layer
+bad "--substrate layer in physical units, no --thickness" --thickness \
+  --radius 0.01 --load 10 --shear-modulus 1e5 --poisson 0.3 --viscosity 1 \
+  --speed 0.01 --substrate layer
+bad "--substrate layer in physical units, --poisson -0.1" --poisson \
+  --radius 0.01 --load 10 --shear-modulus 1e5 --poisson -0.1 --viscosity 1 \
+  --speed 0.01 --substrate layer --thickness 1e-3
 for v in 0 -1 1,,2 ,1 1e5 abc ""; do
   bad "--layer-family '$v'" --layer-family --layer-family "$v" \
     --lambda-range 0.01:1:3 --output f.csv

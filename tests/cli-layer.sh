@@ -55,4 +55,40 @@ ok $? "D = 1000 against the half-space: Omega/lambda, h_min, h0 within $1 <= 1e-
 set -- $(worst layer 0.001 winkler 0.001)
 awk -v w="$1" -v n="$2" 'BEGIN { exit !(n == 9 && w >= 0 && w <= 1e-3) }'
 ok $? "D = 1e-3 against its Winkler limit: within $1 <= 1e-3 relative ($2 values)"
+
+# --sliding on a deep layer finds the half-space's state: D = 1000 (its
+# deviation falls like D^-2: 5e-6 of h_min at Lambda = 0.01 from D = 1000)
+(cd "$tmp" && "$prog" --sliding 0.01 --format json) >"$tmp/sl0.json" 2>&1
+(cd "$tmp" && "$prog" --sliding 0.01 --substrate layer --thickness 1000 \
+  --poisson 0.3 --format json) >"$tmp/sl1.json" 2>"$tmp/sl1.err"
+rc=$?
+L0=$(grep -o '{"Lambda": [^,]*' "$tmp/sl0.json" | sed -n '1s/.*: //p')
+L1=$(grep -o '{"Lambda": [^,]*' "$tmp/sl1.json" | sed -n '1s/.*: //p')
+awk -v a="$L1" -v b="$L0" 'BEGIN { d = a - b; if (d < 0) d = -d;
+  exit !(b > 0 && d <= 1e-4 * b) }'
+s=$?
+[ "$rc" -eq 0 ] && [ "$s" -eq 0 ] && grep -q '"thickness": 1000' "$tmp/sl1.json"
+ok $? "--sliding 0.01 on the layer D = 1000: exit $rc, Lambda = $L1 against the half-space's $L0 (1e-4 relative)"
+
+# physical units: d = 1 mm under the half-space's a, the state found
+(cd "$tmp" && "$prog" --radius 0.01 --load 10 --shear-modulus 1e5 \
+  --poisson 0.45 --viscosity 1 --speed 0.01 --substrate layer \
+  --thickness 1e-3 --format json) >"$tmp/si.json" 2>"$tmp/si.err"
+rc=$?
+grep -q '"substrate": "layer"' "$tmp/si.json" &&
+  grep -q '"thickness_ratio": ' "$tmp/si.json" &&
+  grep -q '"count": 1' "$tmp/si.json"
+s=$?
+[ "$rc" -eq 0 ] && [ "$s" -eq 0 ]
+ok $? "physical units with --substrate layer --thickness 1e-3 (m): exit $rc, one state, d/a in the JSON"
+
+# --torque-curves from a layer's sweep
+(cd "$tmp" && "$prog" --sweep 0.01:10:6 --substrate layer --thickness 0.5 \
+  --poisson 0.3 --tol 1e-4 --output lsw.csv >/dev/null 2>&1 &&
+  "$prog" --torque-curves 0,0.05 --table lsw.csv) >"$tmp/curves.csv" \
+  2>"$tmp/curves.err"
+rc=$?
+rows=$(grep -c '^0\(\.05\)\?,' "$tmp/curves.csv")
+[ "$rc" -eq 0 ] && [ "$rows" -gt 4 ]
+ok $? "--torque-curves 0,0.05 on a layer's --sweep: exit $rc, $rows curve rows"
 echo "1..$count"
