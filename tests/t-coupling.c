@@ -61,6 +61,20 @@ static void test_units_hand(void)
   is_rel(ehl_units_from_si(&s, EHL_UNIT_SPEED, 1e-3), 0.05079683366, 1e-8,
          "thin Lambda at v = 1 mm/s");
   is_rel(s.thickness_ratio, 1e-4 / 7.937005260e-4, 1e-9, "thin d/a");
+
+  /* the layer: the half-space's scales (the thick case above), and D =
+   * d/a = 1e-3 / 1.784124116e-3 = 0.5604991216 */
+  p = (ehl_si_params){EHL_LAYER, 0.01, 100.0, 1e5, 0.5, 1.0, 1e-3};
+  rc = ehl_units_scales(&p, &s, &why);
+  ok(rc == EHL_SUCCESS, "layer scales: status %d (%s)", rc, why);
+  is_rel(s.a, 1.784124116e-3, 1e-9, "layer a: the half-space's");
+  is_rel(ehl_units_from_si(&s, EHL_UNIT_SPEED, 1e-3), 0.01184352528, 1e-9,
+         "layer Lambda at v = 1 mm/s: the half-space's");
+  is_rel(s.thickness_ratio, 0.5604991216, 1e-9, "layer D = d/a");
+  p.thickness = 0;
+  rc = ehl_units_scales(&p, &s, &why);
+  ok(rc == EHL_EINVAL && strstr(why, "layer"),
+     "layer without a thickness: EHL_EINVAL ('%s')", why);
 }
 
 static void test_units_invalid(void)
