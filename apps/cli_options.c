@@ -976,10 +976,6 @@ static int check_layer(cli_args *a, const int *count)
     cli_error("--poisson: %g must be in [0, 1/2] for the layer", a->poisson);
     return -1;
   }
-  if (a->grid != CLI_GRID_AUTO && a->grid != EHL_GRID_GRADED) {
-    cli_error("--grid: the layer is solved on the graded grid alone");
-    return -1;
-  }
   return 0;
 }
 

@@ -67,7 +67,7 @@ static void fill_options(const cli_args *a, ehl_options *o)
    * the time.) */
   if (a->grid != CLI_GRID_AUTO)
     o->tuning.grid = (ehl_grid)a->grid;
-  else if (a->substrate == EHL_LAYER) /* its one grid (check_layer) */
+  else if (a->substrate == EHL_LAYER) /* its contact and tails: graded */
     o->tuning.grid = EHL_GRID_GRADED;
   else
     o->tuning.grid =

@@ -80,7 +80,9 @@ typedef enum {
   EHL_THIN = 1,    /**< thin compressible coating, Winkler (W), load 4/3 */
   EHL_LAYER = 2    /**< an elastic layer of thickness D on a rigid base
                         (doc/model.md sec. 7), in the half-space's units
-                        and load pi/2; the graded grid only            */
+                        and load pi/2; every grid (the graded one places
+                        its nodes by the layer's own contact; the
+                        uniform ones pay for a domain of 8 D)          */
 } ehl_substrate;
 
 /** @brief "thick", "thin" or "layer" (NULL for no substrate). */

@@ -166,6 +166,9 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
              : Lambda < 0.05              ? 8
              : Lambda < 0.5               ? 16
                                           : 32;
+  if (o->problem.substrate == EHL_LAYER) /* as on the graded grid */
+    return fmax(f * fmax(1.0, ehl_problem_length(&o->problem, Lambda)),
+                8 * o->problem.thickness);
   return f * ehl_problem_length(&o->problem, Lambda);
 }
 
@@ -175,13 +178,14 @@ long ehl_work_limit(const ehl_options *o)
                                         : EHL_DEFAULT_MAX_CONVOLUTIONS;
 }
 
-/* The layer: its thickness and Poisson ratio in range, on the graded grid
- * (its contact and edge layers are placed by the map; a uniform grid
- * would hold them only at the clustered grid's cost, not built yet). */
+/* The layer: its thickness and Poisson ratio in range (any grid; the
+ * graded one places its nodes by the layer's own contact and edge layers,
+ * and its tails reach 8 D at a few dozen nodes, where a uniform grid pays
+ * for all of them). */
 static int layer_valid(const ehl_options *o)
 {
   const ehl_problem *p = &o->problem;
-  return o->tuning.grid == EHL_GRID_GRADED && p->thickness > 0 &&
+  return p->thickness > 0 &&
          p->thickness <= 1e4 && p->poisson >= 0 && p->poisson <= 0.5 &&
          (p->base == EHL_BASE_BONDED || p->base == EHL_BASE_SLIP);
 }

@@ -72,8 +72,6 @@ bad "--poisson 0.6 (layer)" --poisson --lambda 1 --substrate layer \
 bad "--base 'glued'" --base --lambda 1 --substrate layer --thickness 1 \
   --base glued
 bad "--base without --substrate layer" --base --lambda 1 --base slip
-bad "--substrate layer on the uniform grid" --grid --lambda 1 \
-  --substrate layer --thickness 1 --grid uniform
 bad "--substrate layer with --sliding, no --thickness" --thickness \
   --sliding 0.1 --substrate layer
 bad "--substrate layer with --constants" "--substrate layer" --constants \

@@ -10,8 +10,8 @@
  *      alpha^5, so that A = (alpha^4 / s) A_thin and B = (alpha^4 / s)
  *      B_thin: D = 1e-3 and 1e-2 (nu = 0.3) at Lambda_thin = 1, c and h_min
  *      within 1e-3 at D = 1e-3 and closer there than at 1e-2;
- *  (c) the options the layer refuses: no thickness, nu outside [0, 1/2],
- *      a uniform grid. */
+ *  (c) the options the layer refuses: no thickness, nu outside [0, 1/2];
+ *  (d) the uniform and clustered grids (the FFT) against the graded one. */
 #include <math.h>
 #include <string.h>
 
@@ -149,16 +149,45 @@ static void refusals(void)
   o.problem.poisson = 0.6;
   ok(ehl_solver_create(&o, 0.1, &s) == EHL_EINVAL && !s,
      "layer with nu = 0.6: EHL_EINVAL");
-  o.problem.poisson = 0.3;
-  o.tuning.grid = EHL_GRID_UNIFORM;
-  ok(ehl_solver_create(&o, 0.1, &s) == EHL_EINVAL && !s,
-     "layer on the uniform grid: EHL_EINVAL (the graded grid alone)");
+}
+
+/* the uniform and clustered grids (the FFT with the layer's Toeplitz
+ * coefficients) against the graded one (its dense hat matrix): D = 1, nu =
+ * 0.3, Lambda = 0.1, A and h_min within the sum of the bars */
+static void grids_agree(void)
+{
+  const ehl_grid grids[3] = {EHL_GRID_GRADED, EHL_GRID_UNIFORM,
+                             EHL_GRID_CLUSTERED};
+  const char *names[3] = {"graded", "uniform", "clustered"};
+  ehl_result r[3];
+  int rc[3];
+  for (int g = 0; g < 3; g++) {
+    ehl_options o;
+    ehl_options_default(&o);
+    o.problem.substrate = EHL_LAYER;
+    o.problem.thickness = 1;
+    o.problem.poisson = 0.3;
+    o.tuning.grid = grids[g];
+    memset(&r[g], 0, sizeof r[g]);
+    rc[g] = ehl_compute(&o, 0.1, 0.0, &r[g]);
+  }
+  for (int g = 1; g < 3; g++)
+    ok(rc[0] == EHL_SUCCESS && rc[g] == EHL_SUCCESS &&
+           fabs(r[g].A.value - r[0].A.value) <= r[g].A.error + r[0].A.error &&
+           fabs(r[g].h_min.value - r[0].h_min.value) <=
+               r[g].h_min.error + r[0].h_min.error,
+       "layer D = 1, Lambda = 0.1 on the %s grid (%zu nodes): A = %.12g +- "
+       "%.1e, h_min = %.10g +- %.1e, the graded grid's %.12g +- %.1e, "
+       "%.10g +- %.1e", names[g], r[g].nodes, r[g].A.value, r[g].A.error,
+       r[g].h_min.value, r[g].h_min.error, r[0].A.value, r[0].A.error,
+       r[0].h_min.value, r[0].h_min.error);
 }
 
 int main(void)
 {
   gsl_set_error_handler_off();
   refusals();
+  grids_agree();
   thick_limit();
   thin_limit();
   return tap_done();
