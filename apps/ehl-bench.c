@@ -877,8 +877,10 @@ static void header(const bench_machine *m)
             "(apps/ehl-bench.c); every number below comes from that run. "
             "Do not edit by hand. The graded grid, the CLI's default for "
             "one Lambda, is measured by apps/bench-graded.c in "
-            "[performance-graded.md](performance-graded.md); the sections "
-            "below are the uniform and clustered grids.\n\n| key | value "
+            "[performance-graded.md](performance-graded.md), with the "
+            "elastic layer against the half-space at equal nodes and "
+            "cavitation against Sommerfeld; the sections below are the "
+            "uniform and clustered grids.\n\n| key | value "
             "|\n|---|---|\n");
     for (int i = 0; i < 10; i++)
       fprintf(cfg.md, "| %s | %s |\n", keys[i], vals[i]);
