@@ -183,11 +183,43 @@ static void grids_agree(void)
        r[0].h_min.value, r[0].h_min.error);
 }
 
+/* the Reynolds outlet on a deep layer is the half-space's: D = 100, nu =
+ * 0.3, Lambda = 1, P = 0, h0, h_min and the rupture point within 1e-3
+ * (the deviation falls like D^-2: 4.5e-5 without cavitation at 1e-2) */
+static void cavitating_deep_layer(void)
+{
+  ehl_result r[2];
+  int rc[2];
+  double dev = NAN;
+  for (int k = 0; k < 2; k++) {
+    ehl_options o;
+    ehl_options_default(&o);
+    o.tuning.grid = EHL_GRID_GRADED;
+    o.tuning.n = 800;
+    o.problem.cavitation = EHL_CAVITATION_REYNOLDS;
+    if (k) {
+      o.problem.substrate = EHL_LAYER;
+      o.problem.thickness = 100;
+      o.problem.poisson = 0.3;
+    }
+    memset(&r[k], 0, sizeof r[k]);
+    rc[k] = ehl_compute(&o, 1.0, 0.0, &r[k]);
+  }
+  if (rc[0] == EHL_SUCCESS && rc[1] == EHL_SUCCESS)
+    dev = fmax(fmax(rel(r[1].h0.value, r[0].h0.value),
+                    rel(r[1].h_min.value, r[0].h_min.value)),
+               rel(r[1].x_rupture.value, r[0].x_rupture.value));
+  ok(dev <= 1e-3, "cavitating layer D = 100 at Lambda = 1: h0, h_min and "
+     "x_rupture = %.8g within %.1e <= 1e-3 of the half-space's (%.8g)",
+     r[1].x_rupture.value, dev, r[0].x_rupture.value);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
   refusals();
   grids_agree();
+  cavitating_deep_layer();
   thick_limit();
   thin_limit();
   return tap_done();
