@@ -7,7 +7,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "layer.h"
 #include "solver_impl.h"
 
 /* q -> scale q, value and every part of its budget */

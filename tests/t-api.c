@@ -560,14 +560,51 @@ static void work_budget(void)
 }
 
 /* Two results the same bit for bit apart from the call's own time: every
- * field, estimates whole. */
+ * field, each double by its bytes (a NaN equals itself), not the struct's
+ * padding. */
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+static int same_estimate(const ehl_estimate *a, const ehl_estimate *b)
+{
+  return same_bits(a->value, b->value) && same_bits(a->error, b->error) &&
+         same_bits(a->discretization, b->discretization) &&
+         same_bits(a->domain, b->domain) && same_bits(a->solver, b->solver);
+}
+
 static int same_result(const ehl_result *a, const ehl_result *b)
 {
-  ehl_result x, y;
-  memcpy(&x, a, sizeof x);
-  memcpy(&y, b, sizeof y);
-  x.wall_s = y.wall_s = 0;
-  return memcmp(&x, &y, sizeof x) == 0;
+  const ehl_estimate *ea[] = {&a->c, &a->A, &a->B, &a->E, &a->h_min,
+                              &a->x_h_min, &a->h0, &a->p_max, &a->x_p_max,
+                              &a->outlet_offset, &a->inlet_width,
+                              &a->x_rupture, &a->cavitated_length,
+                              &a->Omega, &a->lambda, &a->D};
+  const ehl_estimate *eb[] = {&b->c, &b->A, &b->B, &b->E, &b->h_min,
+                              &b->x_h_min, &b->h0, &b->p_max, &b->x_p_max,
+                              &b->outlet_offset, &b->inlet_width,
+                              &b->x_rupture, &b->cavitated_length,
+                              &b->Omega, &b->lambda, &b->D};
+  for (size_t i = 0; i < sizeof ea / sizeof ea[0]; i++)
+    if (!same_estimate(ea[i], eb[i]))
+      return 0;
+  return a->converged == b->converged && a->substrate == b->substrate &&
+         same_bits(a->Lambda, b->Lambda) && same_bits(a->T, b->T) &&
+         same_bits(a->load_error, b->load_error) &&
+         same_bits(a->flux_error, b->flux_error) &&
+         same_bits(a->x_min, b->x_min) && same_bits(a->x_max, b->x_max) &&
+         a->n == b->n && a->nodes == b->nodes && a->grid == b->grid &&
+         same_bits(a->dx_min, b->dx_min) &&
+         a->newton_iterations == b->newton_iterations &&
+         a->krylov_iterations == b->krylov_iterations &&
+         a->continuation_steps == b->continuation_steps &&
+         a->convolutions == b->convolutions &&
+         a->total_convolutions == b->total_convolutions &&
+         same_bits(a->residual, b->residual) &&
+         same_bits(a->observed_order, b->observed_order) &&
+         a->error_levels == b->error_levels &&
+         strcmp(a->message, b->message) == 0 &&
+         same_bits(a->thickness, b->thickness) &&
+         same_bits(a->poisson, b->poisson) && a->base == b->base &&
+         same_bits(a->contact_halfwidth, b->contact_halfwidth);
 }
 
 /* The refinement family: a call at the same Lambda and another torque

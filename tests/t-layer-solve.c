@@ -18,6 +18,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "ehl.h"
+#include "layer.h"
 #include "tap.h"
 
 static int solve(ehl_substrate sub, double D, double nu, double Lambda,
@@ -104,11 +105,23 @@ static void thin_limit(void)
       o.tuning.n = 800;
       o.problem.thickness = D[k];
       o.problem.poisson = nu;
+      /* against the slope of T itself, 2 D T(t) / t at t = 1e-6 (T's cubic
+       * term leaves 1e-12), on both bases */
       rk = ehl_layer_compliance(D[k], nu, EHL_BASE_BONDED, &s_lib, &a_lib);
-      ok(rk == EHL_SUCCESS && rel(s_lib, s) < 1e-12 &&
-             rel(a_lib, alpha) < 1e-12,
-         "ehl_layer_compliance: s = %.12g, alpha = %.12g (closed forms "
-         "%.12g, %.12g)", s_lib, a_lib, s, alpha);
+      {
+        double t = 1e-6, s_T = 2 * D[k] * ehl_layer_transfer(t, nu,
+                                                             EHL_BASE_BONDED) / t;
+        double s_slip, a_slip, s_Tslip =
+            2 * D[k] * ehl_layer_transfer(t, nu, EHL_BASE_SLIP) / t;
+        int rs = ehl_layer_compliance(D[k], nu, EHL_BASE_SLIP, &s_slip,
+                                      &a_slip);
+        ok(rk == EHL_SUCCESS && rs == EHL_SUCCESS && rel(s_lib, s_T) < 1e-9 &&
+               rel(s_slip, s_Tslip) < 1e-9 &&
+               rel(a_lib, cbrt(3 * M_PI * s_T / 8)) < 1e-9,
+           "ehl_layer_compliance: s = %.12g bonded, %.12g slipping, against "
+           "T's slope %.12g, %.12g; alpha = %.12g", s_lib, s_slip, s_T,
+           s_Tslip, a_lib);
+      }
       rk = ehl_layer_winkler_limit(&o, Lambda, 0.0, &map);
       /* its coating solve is at Lambda_thin = 1 to rounding, a solve of
        * its own: the two agree within their bars */
