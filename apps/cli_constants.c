@@ -99,6 +99,8 @@ static int solve_series(const ehl_options *o, double lo, double hi, size_t m,
       if (rc == EHL_SUCCESS) {
 #define DOM(q) r2.q.error += fabs(r2.q.value - r->q.value)
         DOM(c); DOM(A); DOM(B); DOM(h0); DOM(h_min); DOM(Omega); DOM(lambda);
+        if (isfinite(r2.x_rupture.value)) /* a cavitating solve */
+          DOM(x_rupture);
 #undef DOM
         *r = r2;
       }
@@ -523,8 +525,75 @@ static void append_h0_check(constant *c, const series *sr,
            "");
 }
 
-enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, OFIT, HMINCAV, OFFCAV, TLC0,
-       THSTAR, TROLL, TK7, NC };
+/* The rigid limit with the Reynolds outlet (doc/model.md sec. 8): from
+ * CAV_LARGE solves Lambda = 1e2..1e5 on the fixed graded grid of n
+ * intervals (thick 1600, 0.5 s a solve, bars 1.3e-4 relative on h0 /
+ * Lambda and 1.5e-4 on Omega / lambda; thin 6400, 0.2 s, 1.5e-5), each
+ * again on the doubled domain (solve_series), the limits as Lambda -> inf
+ * of h0 / Lambda, x_rupture / sqrt(h0) and the torque-free Omega / lambda,
+ * extrapolated in s = Lambda^-q, the deformation's relative size (thick
+ * q = 1, thin 3/2; the deviations fall 10.1-10.4x per decade thick), with
+ * the closed forms of ehl_rigid_cavity_constants beside them. */
+#define CAV_LARGE 4
+#define CAV_THICK_LARGE_N 1600
+#define CAV_THIN_N 6400
+
+static void rigid_cav_limits(constant *h0c, constant *xr, constant *roll,
+                             const series *sr, double q, const char *sname,
+                             const ehl_rigid_cavity *rc, double load_over_K,
+                             size_t n)
+{
+  double s[MAXPTS], y[MAXPTS], ye[MAXPTS], x[MAXPTS], xe[MAXPTS];
+  for (size_t i = 0; i < sr->m; i++) {
+    const ehl_result *r = &sr->r[i];
+    double L = sr->Lambda[i], sq = sqrt(r->h0.value);
+    s[i] = pow(L, -q);
+    y[i] = r->h0.value / L;
+    ye[i] = r->h0.error / L;
+    x[i] = r->x_rupture.value / sq;
+    xe[i] = r->x_rupture.error / sq + 0.5 * x[i] * r->h0.error / r->h0.value;
+  }
+  snprintf(h0c->method, sizeof h0c->method, "Reynolds outlet, P = 0, graded "
+           "n = %zu, each Lambda also on the doubled domain: limit of "
+           "h0/Lambda as Lambda -> inf, Lambda = %.3g..%.3g (ehl_compute "
+           "each); the rigid film carries the load pi/2 or 4/3 by its "
+           "rupture alone", n, sr->Lambda[0], sr->Lambda[sr->m - 1]);
+  limit_of(h0c, sr->m, s, y, ye, 2, 3, sname);
+  h0c->has_closed = 1;
+  h0c->closed = rc->K / load_over_K;
+  snprintf(xr->method, sizeof xr->method, "Reynolds outlet, P = 0, graded "
+           "n = %zu, each Lambda also on the doubled domain: limit of "
+           "x_rupture/sqrt(h0) as Lambda -> inf, Lambda = %.3g..%.3g "
+           "(ehl_compute each)", n, sr->Lambda[0], sr->Lambda[sr->m - 1]);
+  limit_of(xr, sr->m, s, x, xe, 2, 3, sname);
+  xr->has_closed = 1;
+  xr->closed = rc->X_r;
+  {
+    char what[256];
+    snprintf(what, sizeof what, "Reynolds outlet, P = 0, graded n = %zu, "
+             "each Lambda also on the doubled domain: limit of the "
+             "torque-free Omega/lambda as lambda -> inf (the rigid film's "
+             "3A/B < 1: it rolls forward at a fixed fraction of the sliding "
+             "speed)", n);
+    omega_limit(roll, sr, 1.0, -q, sname, what, 2, 3, NULL, NULL);
+  }
+  roll->has_closed = 1;
+  roll->closed = rc->rolling_ratio;
+  for (constant *c = h0c; c; c = c == h0c ? xr : c == xr ? roll : NULL) {
+    size_t len = strlen(c->method);
+    if (c->have && len + 1 < sizeof c->method)
+      snprintf(c->method + len, sizeof c->method - len,
+               "; closed form %s of the rigid film (ehl_rigid_cavity_"
+               "constants), %.2g from the limit",
+               c == h0c ? (load_over_K > 1.5 ? "2K/pi" : "3K/4")
+               : c == xr ? "X_r" : "(1 - r)/(1 + r), r = 3a/b",
+               c->e.value - c->closed);
+  }
+}
+
+enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, OFIT, HMINCAV, OFFCAV, RH0CAV,
+       RXRCAV, RROLLCAV, TLC0, THSTAR, TROLL, TK7, THSTARCAV, TROLLCAV,
+       TRH0CAV, TRXRCAV, TRROLLCAV, NC };
 
 int cli_run_constants(const cli_args *a, const ehl_options *o)
 {
@@ -542,8 +611,20 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
     [THSTAR] = {"thin_H_star", 0, {0, 0}, 1, 0, ""},
     [TROLL] = {"thin_rolling_ratio", 0, {0, 0}, 0, 0, ""},
     [TK7] = {"thin_K_seventh", 0, {0, 0}, 1, 0, ""},
+    [RH0CAV] = {"rigid_h0_cavitating", 0, {0, 0}, 0, 0, ""},
+    [RXRCAV] = {"rigid_rupture_cavitating", 0, {0, 0}, 0, 0, ""},
+    [RROLLCAV] = {"rigid_rolling_ratio_cavitating", 0, {0, 0}, 0, 0, ""},
+    [THSTARCAV] = {"thin_H_star_cavitating", 0, {0, 0}, 1, 0, ""},
+    [TROLLCAV] = {"thin_rolling_ratio_cavitating", 0, {0, 0}, 0, 0, ""},
+    [TRH0CAV] = {"thin_rigid_h0_cavitating", 0, {0, 0}, 0, 0, ""},
+    [TRXRCAV] = {"thin_rigid_rupture_cavitating", 0, {0, 0}, 0, 0, ""},
+    [TRROLLCAV] = {"thin_rigid_rolling_ratio_cavitating", 0, {0, 0}, 0, 0,
+                   ""},
   };
-  static series small, mid, large, tsmall, tlarge, csmall;
+  static series small, mid, large, tsmall, tlarge, csmall, clarge, tcsmall,
+      tclarge;
+  ehl_rigid_cavity rcav;
+  int have_rcav = ehl_rigid_cavity_constants(&rcav) == EHL_SUCCESS;
   int thick = !a->substrate_given || a->substrate == EHL_THICK;
   int thin = !a->substrate_given || a->substrate == EHL_THIN;
   int failed = 0, v = a->verbose;
@@ -584,6 +665,13 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
         }
         append_h0_check(&c[HMINCAV], &csmall, &c[HSTAR]);
       }
+      oc.tuning.n = CAV_THICK_LARGE_N;
+      oc.driver.tol = o->driver.tol;
+      if (have_rcav &&
+          solve_series(&oc, 1e2, 1e5, CAV_LARGE, 1, 0, &clarge, v) == 0)
+        rigid_cav_limits(&c[RH0CAV], &c[RXRCAV], &c[RROLLCAV], &clarge, 1.0,
+                         "s = 1/Lambda", &rcav, M_PI / 2,
+                         CAV_THICK_LARGE_N);
     }
     if (solve_series(&ot, 1e2, 1e5, 4, 1, 0, &large, v) == 0) {
       /* Omega ~ K lambda^(1/3) is the first deformation correction to the
@@ -628,6 +716,51 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
       omega_limit(&c[TK7], &tlarge, 1.0 / 7, -6.0 / 7, "s = Lambda^(-6/7)",
                   "limit of Omega/lambda^(1/7) as lambda -> inf", 2, 2, NULL,
                   NULL);
+    {
+      /* the Reynolds outlet on the thin coating, fixed graded n =
+       * CAV_THIN_N (0.1-0.3 s a solve; bars 2e-6 relative on h0 and
+       * 7e-7 on Omega/lambda at small Lambda) */
+      ehl_options oc = on;
+      oc.problem.cavitation = EHL_CAVITATION_REYNOLDS;
+      oc.problem.cavity_pressure = 0;
+      oc.tuning.grid = EHL_GRID_GRADED;
+      oc.tuning.n = CAV_THIN_N;
+      if (solve_series(&oc, 1e-3, 1e-12, 10, 0, 0, &tcsmall, v) == 0) {
+        static const ehl_limit_term thin_roll[6] = {
+            {0, 0}, {1, 0}, {1.5, 1}, {1.5, 0}, {2, 0}, {3, 0}};
+        char head[sizeof c[0].method];
+        /* the inlet's fold sets h0 whatever the outlet: sqrt(6)/9 */
+        small_limit(&c[THSTARCAV], &tcsmall, 0, 0.5, 1.0 / 3,
+                    "s = Lambda^(1/3)", 3, 4);
+        c[THSTARCAV].closed = sqrt(6.0) / 9;
+        omega_limit(&c[TROLLCAV], &tcsmall, 1.0, 1.0 / 3, "s = Lambda^(1/3)",
+                    "limit of Omega/lambda as lambda -> 0", 5, 0, thin_roll,
+                    "1, s, s^(3/2) ln s, s^(3/2), s^2, s^3");
+        for (int k = THSTARCAV; k <= TROLLCAV; k++) {
+          memcpy(head, c[k].method, sizeof head);
+          snprintf(c[k].method, sizeof c[k].method,
+                   "Reynolds outlet, P = 0, graded n = %d: %.900s",
+                   CAV_THIN_N, head);
+        }
+        if (c[TROLL].have && c[TROLLCAV].have) {
+          size_t len = strlen(c[TROLLCAV].method);
+          double d = c[TROLLCAV].e.value - c[TROLL].e.value;
+          if (len + 1 < sizeof c[TROLLCAV].method)
+            snprintf(c[TROLLCAV].method + len,
+                     sizeof c[TROLLCAV].method - len,
+                     "; thin_rolling_ratio (Sommerfeld) %.7g, %.2g from it "
+                     "(%s the bars)", c[TROLL].e.value, d,
+                     fabs(d) <= c[TROLL].e.error + c[TROLLCAV].e.error
+                         ? "within" : "NOT within");
+        }
+      }
+      oc.driver.tol = o->driver.tol;
+      if (have_rcav &&
+          solve_series(&oc, 1e2, 1e5, CAV_LARGE, 1, 0, &tclarge, v) == 0)
+        rigid_cav_limits(&c[TRH0CAV], &c[TRXRCAV], &c[TRROLLCAV], &tclarge,
+                         1.5, "s = Lambda^(-3/2)", &rcav, 4.0 / 3,
+                         CAV_THIN_N);
+    }
   }
   for (int i = 0; i < NC; i++) {
     int wanted = (i < TLC0) ? thick : thin;

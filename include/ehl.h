@@ -891,6 +891,27 @@ int ehl_fit_omega_form(size_t m, const double *lambda, const double *Omega,
  * solution with torque integrals A, B (doc/model.md sec. 3). */
 double ehl_back_spin_torque(ehl_substrate substrate, double A, double B);
 
+/** The rigid cylinder's film h = h0 + x^2 with the Reynolds outlet at
+ * P = 0 (doc/model.md sec. 8), in X = x / sqrt(h0): the pressure
+ * Lambda h0^(-3/2) Int_-inf^X (t^2 - X_r^2) / (1 + t^2)^3 dt up to the
+ * rupture X_r where it returns to 0, its load (Lambda / h0) K, and the
+ * torque integrals A = Lambda h0^(-1/2) a, B = Lambda h0^(-1/2) b over the
+ * whole film (the cavity's full gap in B).  Their large-Lambda laws:
+ * h0 / Lambda -> K / load (2K/pi thick, 3K/4 thin), x_r / sqrt(h0) -> X_r,
+ * and the torque-free Omega / lambda -> (1 - r) / (1 + r), r = 3a / b, on
+ * either substrate. */
+typedef struct {
+  double X_r;           /**< the rupture point, 0.4751299               */
+  double K;             /**< the load's constant, 0.2039570             */
+  double a, b;          /**< A and B per Lambda h0^(-1/2); b = pi        */
+  double rolling_ratio; /**< (1 - r) / (1 + r), r = 3a / b               */
+} ehl_rigid_cavity;
+
+/** @brief The numbers of ehl_rigid_cavity from the closed antiderivatives
+ * of (1 + t^2)^-n (n = 1, 2, 3) and X_r by GSL Brent to 1e-15.
+ * @return EHL_SUCCESS, or EHL_EINVAL for a NULL out. */
+int ehl_rigid_cavity_constants(ehl_rigid_cavity *out);
+
 /** @brief The Lambda in [lo, hi] at which c (torque-free) crosses zero:
  * GSL Brent (gsl_root_fsolver_brent, in ln Lambda) on ehl_compute(opts)
  * solves; c(lo) and c(hi) must differ in sign.  root->error = (c's error

@@ -297,6 +297,68 @@ double ehl_back_spin_torque(ehl_substrate substrate, double A, double B)
   return (3 * A - B) / ehl_torque_factor(substrate);
 }
 
+/* ---- the rigid film with the Reynolds outlet ---------------------------- */
+
+/* J_n(X) = Int_-inf^X dt / (1 + t^2)^n, n = 1, 2, 3, by the reduction
+ * J_n = X / (2 (n-1) u^(n-1)) + (2n - 3)/(2n - 2) J_(n-1), u = 1 + X^2 */
+static void rigid_J(double X, double J[4])
+{
+  double u = 1 + X * X;
+  J[1] = atan(X) + M_PI / 2;
+  J[2] = X / (2 * u) + 0.5 * J[1];
+  J[3] = X / (4 * u * u) + 0.75 * J[2];
+}
+
+/* The pressure's value at X with rupture Xr (t^2 = u - 1):
+ * Int (t^2 - Xr^2) / (1 + t^2)^3 = J_2 - (1 + Xr^2) J_3 */
+static double rigid_pressure(double Xr, void *data)
+{
+  double J[4];
+  (void)data;
+  rigid_J(Xr, J);
+  return J[2] - (1 + Xr * Xr) * J[3];
+}
+
+int ehl_rigid_cavity_constants(ehl_rigid_cavity *out)
+{
+  gsl_root_fsolver *rs;
+  gsl_function F = {rigid_pressure, NULL};
+  double Xr = NAN, J[4], u;
+  int status = GSL_CONTINUE;
+  if (!out)
+    return EHL_EINVAL;
+  /* P(0.1) < 0 < P(1): the pressure rises from the inlet and falls back
+   * to zero past the film's minimum */
+  rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!rs)
+    return EHL_ENOMEM;
+  if (gsl_root_fsolver_set(rs, &F, 0.1, 1.0) == GSL_SUCCESS)
+    for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
+      if (gsl_root_fsolver_iterate(rs) != GSL_SUCCESS)
+        break;
+      Xr = gsl_root_fsolver_root(rs);
+      status = gsl_root_test_interval(gsl_root_fsolver_x_lower(rs),
+                                      gsl_root_fsolver_x_upper(rs), 0, 1e-15);
+    }
+  gsl_root_fsolver_free(rs);
+  if (status != GSL_SUCCESS)
+    return EHL_ENOCONV;
+  rigid_J(Xr, J);
+  u = 1 + Xr * Xr;
+  out->X_r = Xr;
+  /* K = Int_-inf^Xr t (Xr^2 - t^2) / u(t)^3: t/u^3 -> -1/(4 u^2),
+   * t^3/u^3 = t/u^2 - t/u^3 -> -1/(2u) + 1/(4u^2) */
+  out->K = -Xr * Xr / (4 * u * u) + 1 / (2 * u) - 1 / (4 * u * u);
+  /* A: h p' = Lambda (1/h - h_s/h^2) up to Xr; B: Lambda/h on the line */
+  out->a = J[1] - u * J[2];
+  out->b = M_PI;
+  {
+    double r = 3 * out->a / out->b;
+    out->rolling_ratio = (1 - r) / (1 + r);
+  }
+  return EHL_SUCCESS;
+}
+
 /* ---- zero of c(Lambda) -------------------------------------------------- */
 
 typedef struct {

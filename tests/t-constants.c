@@ -1,11 +1,13 @@
 /* t-constants.c -- the tools of ehl-spectral --constants (lib/constants.c):
  * the extrapolation helper on synthetic data with a known limit, the zero
- * of c(Lambda) on a fixed grid against an independent sign check, and the
- * back-spin torque bound against direct Omega evaluations. */
+ * of c(Lambda) on a fixed grid against an independent sign check, the
+ * back-spin torque bound against direct Omega evaluations, and the rigid
+ * film's cavitating constants against GSL quadrature. */
 #include <math.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
 
 #include "ehl.h"
 #include "tap.h"
@@ -254,6 +256,73 @@ static void test_omega_form(void)
      "ehl_fit_omega_form refuses 5 samples and K_third = 0 (EHL_EINVAL)");
 }
 
+/* The rigid film with the Reynolds outlet by quadrature (GSL QAGIL on
+ * (-inf, X], not the closed antiderivatives of the library): the
+ * pressure's return to zero at X_r, the load K, and A's constant a =
+ * Int_-inf^X_r (1/u - u_r/u^2) dX, u = 1 + X^2; B's is pi. */
+typedef struct {
+  double Xr;
+  int which; /* 0: the pressure; 1: K's integrand; 2: a's */
+} rigid_q;
+
+static double rigid_f(double t, void *data)
+{
+  const rigid_q *q = data;
+  double u = 1 + t * t, ur = 1 + q->Xr * q->Xr;
+  switch (q->which) {
+  case 0: return (t * t - q->Xr * q->Xr) / (u * u * u);
+  case 1: return t * (q->Xr * q->Xr - t * t) / (u * u * u);
+  default: return 1 / u - ur / (u * u);
+  }
+}
+
+static double rigid_quad(double Xr, int which)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
+  rigid_q q = {Xr, which};
+  gsl_function F = {rigid_f, &q};
+  double v = NAN, err;
+  if (!w || gsl_integration_qagil(&F, Xr, 1e-14, 1e-12, 200, w, &v, &err))
+    v = NAN;
+  gsl_integration_workspace_free(w);
+  return v;
+}
+
+static void test_rigid_cavity(void)
+{
+  ehl_rigid_cavity c;
+  double h = 1e-6, dP;
+  ok(ehl_rigid_cavity_constants(&c) == EHL_SUCCESS,
+     "ehl_rigid_cavity_constants");
+  /* the seven digits */
+  is_abs(c.X_r, 0.4751299, 5e-8, "X_r");
+  is_abs(c.K, 0.2039570, 5e-8, "K");
+  is_abs(2 * c.K / M_PI, 0.1298431, 5e-8, "thick h0/Lambda -> 2K/pi");
+  /* the same numbers by quadrature: P(X_r) = 0 against the slope of P
+   * (a root to 1e-12), K and a to the quadrature's 1e-12 */
+  dP = (rigid_quad(c.X_r + h, 0) - rigid_quad(c.X_r - h, 0)) / (2 * h);
+  ok(fabs(rigid_quad(c.X_r, 0)) <= 1e-12 * fabs(dP),
+     "P(X_r) = %.2e by quadrature (slope %.4g): X_r is its root to 1e-12",
+     rigid_quad(c.X_r, 0), dP);
+  is_rel(c.K, rigid_quad(c.X_r, 1), 1e-11, "K by quadrature");
+  is_rel(c.a, rigid_quad(c.X_r, 2), 1e-11, "a = A h0^(1/2) / Lambda by "
+         "quadrature");
+  is_abs(c.b, M_PI, 0, "b = Int dX / (1 + X^2) = pi");
+  /* the torque-free state of the rigid film by the library's torque
+   * balance (ehl_sliding_speed), on either substrate: Omega = Lambda -
+   * lambda with A = Lambda h0^(-1/2) a, B = Lambda h0^(-1/2) b */
+  for (int k = 0; k < 2; k++) {
+    ehl_substrate sub = k ? EHL_THIN : EHL_THICK;
+    double L = 1e4, h0 = L * c.K / (k ? 4.0 / 3 : M_PI / 2);
+    double A = L * c.a / sqrt(h0), B = L * c.b / sqrt(h0);
+    double lam = ehl_sliding_speed(sub, L, A, B, 0.0);
+    is_rel((L - lam) / lam, c.rolling_ratio, 1e-14,
+           "%s: the torque balance's Omega/lambda of the rigid film",
+           k ? "thin" : "thick");
+  }
+  ok(ehl_rigid_cavity_constants(NULL) == EHL_EINVAL, "NULL refused");
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -263,5 +332,6 @@ int main(void)
   test_back_spin();
   test_prefactors();
   test_omega_form();
+  test_rigid_cavity();
   return tap_done();
 }
