@@ -293,7 +293,8 @@ int cli_run_sweep(const cli_args *a, const ehl_options *o)
 
 /* ----------------------------------------------------------- sliding */
 
-static void print_state_text(const ehl_state *s, const ehl_scales *sc)
+static void print_state_text(const ehl_state *s, const ehl_scales *sc,
+                             int cavitating)
 {
   const ehl_result *r = &s->result;
   printf("  Lambda  = %-19.10g " PLUS_MINUS " %-8.2g  entrainment speed\n",
@@ -313,6 +314,16 @@ static void print_state_text(const ehl_state *s, const ehl_scales *sc)
          "0\n", r->h0.value, r->h0.error);
   printf("  p_max   = %-19.10g " PLUS_MINUS " %-8.2g  peak pressure\n",
          r->p_max.value, r->p_max.error);
+  if (cavitating) {
+    if (isfinite(r->x_rupture.value))
+      printf("  x_rupt  = %-19.10g " PLUS_MINUS " %-8.2g  rupture (p' = 0, "
+             "p = -P)\n", r->x_rupture.value, r->x_rupture.error);
+    else
+      printf("  x_rupt  = %-19s   %-8s  no cavity\n", "none", "");
+    printf("  cavity  = %-19.10g " PLUS_MINUS " %-8.2g  cavitated length "
+           "inside the domain\n", r->cavitated_length.value,
+           r->cavitated_length.error);
+  }
   printf("  branch  %s (d lambda / d Lambda = %.4g), %d Brent iterations, "
          "n = %zu\n", s->slope > 0 ? "rising" : "falling", s->slope,
          s->iterations, r->n);
@@ -334,10 +345,18 @@ static void print_state_text(const ehl_state *s, const ehl_scales *sc)
            "%.6g m\n", ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.value),
            ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.error),
            ehl_units_to_si(sc, EHL_UNIT_FILM, r->c.value));
+    if (cavitating && isfinite(r->x_rupture.value))
+      printf("      rupture x = %.6g " PLUS_MINUS " %.2g m, cavitated length "
+             "%.6g " PLUS_MINUS " %.2g m\n",
+             ehl_units_to_si(sc, EHL_UNIT_LENGTH, r->x_rupture.value),
+             ehl_units_to_si(sc, EHL_UNIT_LENGTH, r->x_rupture.error),
+             ehl_units_to_si(sc, EHL_UNIT_LENGTH, r->cavitated_length.value),
+             ehl_units_to_si(sc, EHL_UNIT_LENGTH, r->cavitated_length.error));
   }
 }
 
-static void print_state_json(const ehl_state *s, const ehl_scales *sc)
+static void print_state_json(const ehl_state *s, const ehl_scales *sc,
+                             int cavitating)
 {
   const ehl_result *r = &s->result;
   printf("\n    {");
@@ -353,6 +372,10 @@ static void print_state_json(const ehl_state *s, const ehl_scales *sc)
   cli_json_num(stdout, "x_h_min", r->x_h_min.value, 1);
   cli_json_num(stdout, "h0", r->h0.value, 1);
   cli_json_num(stdout, "p_max", r->p_max.value, 1);
+  if (cavitating) { /* else: as ever */
+    cli_json_num(stdout, "x_rupture", r->x_rupture.value, 1);
+    cli_json_num(stdout, "cavitated_length", r->cavitated_length.value, 1);
+  }
   printf("\"error_estimate\": {");
   cli_json_num(stdout, "Lambda", s->Lambda.error, 1);
   cli_json_num(stdout, "Omega", r->Omega.error, 1);
@@ -364,7 +387,11 @@ static void print_state_json(const ehl_state *s, const ehl_scales *sc)
   cli_json_num(stdout, "h_min", r->h_min.error, 1);
   cli_json_num(stdout, "x_h_min", r->x_h_min.error, 1);
   cli_json_num(stdout, "h0", r->h0.error, 1);
-  cli_json_num(stdout, "p_max", r->p_max.error, 0);
+  cli_json_num(stdout, "p_max", r->p_max.error, !!cavitating);
+  if (cavitating) {
+    cli_json_num(stdout, "x_rupture", r->x_rupture.error, 1);
+    cli_json_num(stdout, "cavitated_length", r->cavitated_length.error, 0);
+  }
   printf("}, ");
   cli_json_num(stdout, "slope", s->slope, 1);
   cli_json_text(stdout, "branch", s->slope > 0 ? "rising" : "falling", 1);
@@ -399,7 +426,21 @@ static void print_state_json(const ehl_state *s, const ehl_scales *sc)
     cli_json_est(stdout, "drag_N_per_m",
              (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.value),
                             .error = ehl_units_to_si(sc, EHL_UNIT_FORCE, r->D.error)},
-             0);
+             !!cavitating);
+    if (cavitating) {
+      cli_json_est(stdout, "x_rupture_m",
+                   (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_LENGTH,
+                                                           r->x_rupture.value),
+                                  .error = ehl_units_to_si(sc, EHL_UNIT_LENGTH,
+                                                           r->x_rupture.error)},
+                   1);
+      cli_json_est(stdout, "cavitated_length_m",
+                   (ehl_estimate){.value = ehl_units_to_si(sc, EHL_UNIT_LENGTH,
+                                                           r->cavitated_length.value),
+                                  .error = ehl_units_to_si(sc, EHL_UNIT_LENGTH,
+                                                           r->cavitated_length.error)},
+                   0);
+    }
     printf("}");
   }
   printf("}");
@@ -412,6 +453,8 @@ typedef struct {
   ehl_states st;
   ehl_scales sc, *scp;
   double lambda_s, T;
+  double P;            /* the cavity pressure in units of p_max */
+  int cavitating;      /* --cavitation reynolds */
   int rc;
 } sliding_run;
 
@@ -443,6 +486,15 @@ static int sliding_from_si(const cli_args *a, sliding_run *r)
               "layer is the half-space)", sc.thickness_ratio);
     return CLI_EXIT_USAGE;
   }
+  if (a->cavitation != EHL_CAVITATION_NONE) {
+    double P = ehl_units_from_si(&sc, EHL_UNIT_PRESSURE, a->cavity_pressure_si);
+    if (!(P >= 0 && P <= EHL_CAVITY_PRESSURE_MAX)) {
+      cli_error("--cavity-pressure-si: %g Pa is %g p_Hertz, more than 1e12",
+                a->cavity_pressure_si, P);
+      return CLI_EXIT_USAGE;
+    }
+    r->P = P + 0.0;
+  }
   r->sc = sc;
   r->scp = &r->sc;
   r->lambda_s = lambda_s;
@@ -469,10 +521,22 @@ static int sliding_range(const cli_args *a, const ehl_options *o,
   if (a->table) {
     if (read_sweep(a->table, "--table", sf) != 0)
       return CLI_EXIT_USAGE;
-    if (sf->cavitation != EHL_CAVITATION_NONE) {
-      cli_error("--table: '%s' is a cavitating sweep (cavitation=reynolds): "
-                "--sliding and physical units solve Sommerfeld films only",
-                a->table);
+    /* the table's outlet must be the solves': its rows bracket the roots
+     * that the solves refine (P from Pa: equal to 1e-9 relative) */
+    if (sf->cavitation != o->problem.cavitation ||
+        fabs(sf->cavity_pressure - o->problem.cavity_pressure) >
+            1e-9 * fmax(sf->cavity_pressure, o->problem.cavity_pressure)) {
+      if (sf->cavitation != EHL_CAVITATION_NONE && !o->problem.cavitation)
+        cli_error("--table: '%s' is a cavitating sweep (cavitation=reynolds "
+                  "cavity_pressure=%.17g): solve it with --cavitation "
+                  "reynolds and that P", a->table, sf->cavity_pressure);
+      else if (sf->cavitation != EHL_CAVITATION_NONE)
+        cli_error("--table: '%s' is a cavitating sweep at cavity_pressure="
+                  "%.17g, not this command's %.17g", a->table,
+                  sf->cavity_pressure, o->problem.cavity_pressure);
+      else
+        cli_error("--table: '%s' is a Sommerfeld sweep, not a cavitating "
+                  "one (drop --cavitation, or sweep with it)", a->table);
       free(sf->row);
       return CLI_EXIT_USAGE;
     }
@@ -514,6 +578,10 @@ static void sliding_print_json(const cli_args *a, const sliding_run *r)
     cli_json_text(stdout, "base", a->base == EHL_BASE_SLIP ? "slip" : "bonded",
                   1);
   }
+  if (r->cavitating) { /* else: as ever */
+    cli_json_text(stdout, "cavitation", "reynolds", 1);
+    cli_json_num(stdout, "cavity_pressure", r->P, 1);
+  }
   printf("\"Lambda_range\": [");
   cli_json_double(stdout, so->Lambda_min);
   printf(", ");
@@ -521,7 +589,7 @@ static void sliding_print_json(const cli_args *a, const sliding_run *r)
   printf("], \"scan_points\": %zu, ", st->scan_points);
   printf("\"count\": %zu, \"states\": [", st->count);
   for (size_t k = 0; k < st->count; k++) {
-    print_state_json(&st->state[k], scp);
+    print_state_json(&st->state[k], scp, r->cavitating);
     if (k + 1 < st->count)
       printf(",");
   }
@@ -541,6 +609,8 @@ static void sliding_print_json(const cli_args *a, const sliding_run *r)
     cli_json_num(stdout, "viscosity_Pa_s", a->viscosity, 1);
     cli_json_num(stdout, "speed_m_s", a->speed, 1);
     cli_json_num(stdout, "torque_N", a->torque_si, 1);
+    if (r->cavitating)
+      cli_json_num(stdout, "cavity_pressure_Pa", a->cavity_pressure_si, 1);
     if (a->substrate == EHL_THIN || a->substrate == EHL_LAYER)
       cli_json_num(stdout, "thickness_m", a->thickness, 1);
     if (a->substrate == EHL_LAYER)
@@ -573,6 +643,9 @@ static void sliding_print_text(const cli_args *a, const sliding_run *r)
     printf("  layer   D = %.10g, nu = %.10g, %s base\n",
            scp ? sc->thickness_ratio : a->thickness, a->poisson,
            a->base == EHL_BASE_SLIP ? "slipping" : "bonded");
+  if (r->cavitating)
+    printf("  outlet  Reynolds (Swift-Stieber), p >= -P, P = %.10g%s\n", r->P,
+           scp ? " (from --cavity-pressure-si)" : "");
   if (scp)
     printf("  from SI: a = %.6g m, p_Hertz = %.6g Pa, film scale "
            "a^2/(2R) = %.6g m, speed scale %.6g m/s, torque scale L a = "
@@ -585,7 +658,7 @@ static void sliding_print_text(const cli_args *a, const sliding_run *r)
            st->count == 1 ? "" : "s", so->Lambda_min, so->Lambda_max);
   for (size_t k = 0; k < st->count; k++) {
     printf(" state %zu\n", k + 1);
-    print_state_text(&st->state[k], scp);
+    print_state_text(&st->state[k], scp, r->cavitating);
   }
   if (st->below)
     printf("  and at least one more state with Lambda < %g (lambda -> 0 "
@@ -623,6 +696,11 @@ int cli_run_sliding(const cli_args *a, const ehl_options *o)
     return code;
   if (a->mode == CLI_MODE_SI && a->substrate == EHL_LAYER)
     lo.problem.thickness = r.sc.thickness_ratio; /* D = d / a */
+  r.cavitating = lo.problem.cavitation == EHL_CAVITATION_REYNOLDS;
+  if (a->mode == CLI_MODE_SI && r.cavitating) /* P from Pa */
+    lo.problem.cavity_pressure = r.P;
+  else
+    r.P = lo.problem.cavity_pressure;
   if ((code = sliding_range(a, &lo, &r.so, &sf)) != CLI_EXIT_OK)
     return code;
   r.rc = ehl_sliding_states(&lo, &r.so, r.lambda_s, r.T,

@@ -13,7 +13,10 @@
 
 /* Omega-lambda curves at each torque of a->curve_T, by interpolation of
  * the table in ln Lambda (ehl_table_interp), 8 samples per table interval,
- * in order of Lambda along each curve; a branch ends where lambda turns. */
+ * in order of Lambda along each curve; a branch ends where lambda turns.
+ * A cavitating table (a->cavitation: the sweep's outlet) has the same
+ * torque balance in its A and B (doc/model.md sec. 8); its outlet is named
+ * in the output. */
 int cli_write_curves(const cli_args *a, const ehl_result *rows,
                         size_t count)
 {
@@ -28,13 +31,21 @@ int cli_write_curves(const cli_args *a, const ehl_result *rows,
   ehl_table_interp_range(t, &lo, &hi);
   samples = 8 * (count - 1) + 1;
   json = a->format == CLI_FORMAT_JSON;
-  if (json)
-    printf("{\"curves\": [");
-  else
+  if (json) {
+    printf("{");
+    if (a->cavitation == EHL_CAVITATION_REYNOLDS) { /* else: as ever */
+      cli_json_text(stdout, "cavitation", "reynolds", 1);
+      cli_json_num(stdout, "cavity_pressure", a->cavity_pressure, 1);
+    }
+    printf("\"curves\": [");
+  } else {
     printf("# Omega-lambda curves by Akima interpolation in ln Lambda of a "
-           "table of %zu rows (Lambda %g to %g)\n"
-           "T,branch,Lambda,lambda,lambda_error,Omega,Omega_error\n",
-           count, lo, hi);
+           "table of %zu rows (Lambda %g to %g)\n", count, lo, hi);
+    if (a->cavitation == EHL_CAVITATION_REYNOLDS)
+      printf("# Reynolds outlet (cavitation=reynolds), cavity_pressure = "
+             "%.17g\n", a->cavity_pressure);
+    printf("T,branch,Lambda,lambda,lambda_error,Omega,Omega_error\n");
+  }
   for (size_t k = 0; k < a->curves; k++) {
     double T = a->curve_T[k], prev_lambda = NAN, prev_d = 0;
     int branch = 0;
@@ -80,16 +91,14 @@ int cli_write_curves(const cli_args *a, const ehl_result *rows,
 int cli_run_curves(const cli_args *a, const ehl_options *o)
 {
   sweep_file sf;
+  cli_args b = *a;
   int code;
   (void)o;
   if (read_sweep(a->table, "--table", &sf) != 0)
     return CLI_EXIT_USAGE;
-  if (sf.cavitation != EHL_CAVITATION_NONE) {
-    cli_error("--table: '%s' is a cavitating sweep (cavitation=reynolds): "
-              "--torque-curves takes Sommerfeld sweeps only", a->table);
-    free(sf.row);
-    return CLI_EXIT_USAGE;
-  }
+  /* the outlet is the table's: the curves solve nothing */
+  b.cavitation = sf.cavitation;
+  b.cavity_pressure = sf.cavity_pressure;
   if (sf.rows != sf.points) {
     cli_error("--table: '%s' holds %zu of its %zu rows (an unfinished "
               "sweep: complete it with --resume)", a->table, sf.rows,
@@ -97,7 +106,7 @@ int cli_run_curves(const cli_args *a, const ehl_options *o)
     free(sf.row);
     return CLI_EXIT_USAGE;
   }
-  code = cli_write_curves(a, sf.row, sf.rows);
+  code = cli_write_curves(&b, sf.row, sf.rows);
   free(sf.row);
   return code;
 }

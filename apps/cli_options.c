@@ -20,7 +20,7 @@ typedef enum {
   OPT_SHEAR_MODULUS, OPT_YOUNGS_MODULUS, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED,
   OPT_TORQUE_SI, OPT_THICKNESS, OPT_SWEEP, OPT_RESUME, OPT_THREADS, OPT_TABLE,
   OPT_TORQUE_CURVES, OPT_CONSTANTS, OPT_BASE, OPT_LAYER_FAMILY,
-  OPT_CAVITATION, OPT_CAVITY_PRESSURE, OPT_VERBOSE, OPT_HELP, OPT_VERSION,
+  OPT_CAVITATION, OPT_CAVITY_PRESSURE, OPT_CAVITY_PRESSURE_SI, OPT_VERBOSE, OPT_HELP, OPT_VERSION,
   OPT_COUNT
 } cli_option_id;
 
@@ -112,11 +112,17 @@ static const cli_option options[OPT_COUNT] = {
                       "outlet condition: none: full Sommerfeld (p may be "
                       "negative); reynolds: Swift-Stieber, p >= -P with a "
                       "rupture where p' = 0 (graded grid; a solve, "
-                      "--convergence, --boundary-layer, --sweep)", "none"},
+                      "--convergence, --boundary-layer, --sweep, --sliding, "
+                      "physical units; --torque-curves takes a table's "
+                      "outlet, --constants computes its own)", "none"},
   [OPT_CAVITY_PRESSURE] = {"cavity-pressure", 0, "P",
                            "--cavitation reynolds: the bound p >= -P, P >= 0 "
                            "in units of p_max (ambient minus cavity "
                            "pressure)", "0"},
+  [OPT_CAVITY_PRESSURE_SI] = {"cavity-pressure-si", 0, "PA",
+                              "physical units, --cavitation reynolds: "
+                              "ambient minus cavity pressure [Pa], >= 0",
+                              "0"},
   [OPT_VERBOSE] = {"verbose", 'v', NULL,
                    "progress on stderr; twice: each Newton step", NULL},
   [OPT_HELP] = {"help", 'h', NULL, "print this help and exit", NULL},
@@ -497,6 +503,16 @@ static int set_cavity_pressure(const char *arg, cli_args *a)
   return 0;
 }
 
+static int set_cavity_pressure_si(const char *arg, cli_args *a)
+{
+  if (set_real(OPT_CAVITY_PRESSURE_SI, arg, &a->cavity_pressure_si))
+    return -1;
+  if (!(a->cavity_pressure_si >= 0))
+    return bad_value(OPT_CAVITY_PRESSURE_SI, arg, "must be >= 0");
+  a->cavity_pressure_si += 0.0; /* -0 prints as 0 */
+  return 0;
+}
+
 /* Apply one option with its argument (NULL for flags); 0 or -1. */
 static int set_option(int id, const char *arg, cli_args *a)
 {
@@ -555,6 +571,7 @@ static int set_option(int id, const char *arg, cli_args *a)
   case OPT_CONSTANTS: a->mode = CLI_MODE_CONSTANTS; return 0;
   case OPT_CAVITATION: return set_cavitation(arg, a);
   case OPT_CAVITY_PRESSURE: return set_cavity_pressure(arg, a);
+  case OPT_CAVITY_PRESSURE_SI: return set_cavity_pressure_si(arg, a);
   case OPT_VERBOSE: a->verbose++; return 0;
   case OPT_HELP: a->help = 1; return 0;
   case OPT_VERSION: a->version = 1; return 0;
@@ -667,15 +684,17 @@ static void report_getopt_error(int c, char **argv)
 #define SI_OPTIONS                                                           \
   (B(OPT_RADIUS) | B(OPT_LOAD) | B(OPT_SHEAR_MODULUS) |                      \
    B(OPT_YOUNGS_MODULUS) | B(OPT_POISSON) | B(OPT_VISCOSITY) |               \
-   B(OPT_SPEED) | B(OPT_TORQUE_SI) | B(OPT_THICKNESS))
+   B(OPT_SPEED) | B(OPT_TORQUE_SI) | B(OPT_THICKNESS) |                    \
+   B(OPT_CAVITY_PRESSURE_SI))
 /* the layer's parameters (check_layer: with --substrate layer alone) */
 #define LAYER_OPTIONS (B(OPT_THICKNESS) | B(OPT_POISSON) | B(OPT_BASE))
 
-/* cavitation: the modes of one graded grid per Lambda (its solve is
- * correct there; the continuations' uniform grid is refused: a solve,
- * --convergence, --boundary-layer, --sweep); a sweep's
- * file records the outlet and the rupture (cli_sweepfile.c), its
- * --torque-curves are refused in check_grid */
+/* cavitation: every mode that solves, on the graded grid (its solve is
+ * verified there; fill_options picks it for auto, check_grid refuses
+ * another); a sweep's file records the outlet and the rupture
+ * (cli_sweepfile.c), and the --table readers take the outlet from it
+ * (--torque-curves) or check it against the command line's (--sliding,
+ * physical units).  Physical units take P in Pa (--cavity-pressure-si). */
 #define CAVITATION (B(OPT_CAVITATION) | B(OPT_CAVITY_PRESSURE))
 
 typedef struct {
@@ -701,10 +720,11 @@ static const mode_rule modes[] = {
      {OPT_LAMBDA_RANGE, -1}, NULL},
     {CLI_MODE_SLIDING, "--sliding",
      COMMON | LAYER_OPTIONS | B(OPT_SLIDING) | B(OPT_TORQUE) |
-         B(OPT_LAMBDA_RANGE) | B(OPT_TABLE),
+         B(OPT_LAMBDA_RANGE) | B(OPT_TABLE) | CAVITATION,
      {-1}, NULL},
     {CLI_MODE_SI, "physical units",
-     COMMON | SI_OPTIONS | B(OPT_LAMBDA_RANGE) | B(OPT_TABLE),
+     COMMON | SI_OPTIONS | B(OPT_LAMBDA_RANGE) | B(OPT_TABLE) |
+         B(OPT_CAVITATION),
      {OPT_RADIUS, OPT_LOAD, OPT_POISSON, OPT_VISCOSITY, OPT_SPEED, -1}, NULL},
     {CLI_MODE_SWEEP, "--sweep",
      COMMON | LAYER_OPTIONS | B(OPT_SWEEP) | B(OPT_OUTPUT) | B(OPT_RESUME) |
@@ -738,6 +758,7 @@ static const struct {
   const char *instead;
 } instead[] = {
     {OPT_TORQUE, CLI_MODE_SI, "use --torque-si"},
+    {OPT_CAVITY_PRESSURE, CLI_MODE_SI, "use --cavity-pressure-si [Pa]"},
     {OPT_TORQUE, CLI_MODE_SWEEP, "use --torque-curves"},
     {OPT_TORQUE, CLI_MODE_CURVES, "use --torque-curves"},
     {OPT_LAMBDA, CLI_MODE_SLIDING, "Lambda is found, not given"},
@@ -997,14 +1018,13 @@ static int check_grid(const cli_args *a, const int *count)
               "solve is made correct on the graded grid only");
     return -1;
   }
-  if (a->cavitation != EHL_CAVITATION_NONE && count[OPT_TORQUE_CURVES]) {
-    cli_error("--torque-curves conflicts with --cavitation reynolds: the "
-              "curves are drawn from Sommerfeld sweeps only (write the "
-              "cavitating sweep alone)");
-    return -1;
-  }
   if (count[OPT_CAVITY_PRESSURE] && a->cavitation == EHL_CAVITATION_NONE) {
     cli_error("--cavity-pressure needs --cavitation reynolds");
+    return -1;
+  }
+  if (count[OPT_CAVITY_PRESSURE_SI] &&
+      a->cavitation == EHL_CAVITATION_NONE) {
+    cli_error("--cavity-pressure-si needs --cavitation reynolds");
     return -1;
   }
   if (count[OPT_TOL] && a->n != 0) {

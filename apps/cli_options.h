@@ -78,6 +78,7 @@ typedef struct {
   double torque_si;        /**< --torque-si [N m / m], default 0          */
   ehl_cavitation cavitation; /**< --cavitation, default none               */
   double cavity_pressure;  /**< --cavity-pressure P, default 0            */
+  double cavity_pressure_si; /**< --cavity-pressure-si [Pa], default 0    */
   double thickness;        /**< --thickness [m] (thin coating)            */
   double sweep_lo, sweep_hi; /**< --sweep LO:HI:N                         */
   size_t sweep_points;

@@ -69,6 +69,8 @@ static void fill_options(const cli_args *a, ehl_options *o)
     o->tuning.grid = (ehl_grid)a->grid;
   else if (a->substrate == EHL_LAYER) /* its contact and tails: graded */
     o->tuning.grid = EHL_GRID_GRADED;
+  else if (a->cavitation != EHL_CAVITATION_NONE) /* verified there only */
+    o->tuning.grid = EHL_GRID_GRADED;
   else
     o->tuning.grid =
         a->mode == CLI_MODE_SOLVE || a->mode == CLI_MODE_CONVERGENCE ||

@@ -105,10 +105,24 @@ bad "--cavity-pressure with --cavitation none" --cavity-pressure \
 bad "--cavitation 'jfo'" --cavitation --lambda 1 --cavitation jfo
 bad "--cavitation on the uniform grid" --cavitation --lambda 1 \
   --cavitation reynolds --grid uniform
-bad "--cavitation with --sliding" --cavitation --sliding 1 \
-  --cavitation reynolds
-bad "--cavitation with --sweep --torque-curves" --torque-curves \
-  --sweep 1:10:2 --output s.csv --cavitation reynolds --torque-curves 0
+bad "--cavitation with --sliding on the uniform grid" --cavitation \
+  --sliding 1 --cavitation reynolds --grid uniform
+bad "--cavitation with --layer-family" --cavitation --layer-family 1 \
+  --lambda-range 0.01:1:3 --output f.csv --cavitation reynolds
+# physical units: P in Pa
+si="--radius 0.01 --load 100 --shear-modulus 1e5 --poisson 0.3 --viscosity 1 --speed 1e-3"
+for v in -1 nan inf abc ""; do
+  bad "--cavity-pressure-si '$v'" --cavity-pressure-si $si \
+    --cavitation reynolds --cavity-pressure-si "$v"
+done
+bad "--cavity-pressure-si 1e20 (1e12 p_Hertz at most)" --cavity-pressure-si \
+  $si --cavitation reynolds --cavity-pressure-si 1e20
+bad "--cavity-pressure-si without --cavitation reynolds" \
+  --cavity-pressure-si $si --cavity-pressure-si 100
+bad "--cavity-pressure in physical units" --cavity-pressure-si $si \
+  --cavitation reynolds --cavity-pressure 0.1
+bad "--cavity-pressure-si with --sliding" --cavity-pressure-si \
+  --sliding 1 --cavitation reynolds --cavity-pressure-si 100
 
 # --n: a whole number, 0 or 16..2^24; absurd sizes refused by name.
 for v in 1 2 15 16777217 1099511627776 -5 3.5 "" 0x10 1e3 \

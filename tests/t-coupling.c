@@ -291,6 +291,92 @@ static void test_interpolation(void)
   ehl_table_interp_free(t);
 }
 
+/* The Reynolds outlet (doc/model.md sec. 8) in the sliding form: A and B
+ * integrate over the whole film, the cavity's full gap in B, and the
+ * torque balance is unchanged.  Round trips as above on fixed graded
+ * grids (a cavitating scan and root), and the rigid limit's torque-free
+ * rolling: the state at lambda_s ~ 7600 (Lambda ~ 1e4) rolls at the closed
+ * form's Omega/lambda (ehl_rigid_cavity_constants), within its bars and
+ * the deformation's correction (bounded by the change from Lambda / 10,
+ * the correction falling like Lambda^(-3/2) thin, 1/Lambda thick). */
+static void test_cavitating_sliding(ehl_substrate sub, size_t n,
+                                    const double *Ls, size_t nL)
+{
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  ehl_options o;
+  ehl_sliding_options so;
+  ehl_rigid_cavity rc;
+  ehl_states st;
+  ehl_result fwd, tenth;
+  double grid[8], L = 1e4, lam_s, v, tol;
+  size_t N = 6;
+  int src;
+  ehl_options_default(&o);
+  o.problem.substrate = sub;
+  o.problem.cavitation = EHL_CAVITATION_REYNOLDS;
+  o.tuning.grid = EHL_GRID_GRADED;
+  o.tuning.n = n;
+  ehl_sliding_options_default(&so);
+  so.Lambda_min = 0.1;
+  so.Lambda_max = 50;
+  for (size_t i = 0; i < N; i++)
+    grid[i] = so.Lambda_min *
+              pow(so.Lambda_max / so.Lambda_min, (double)i / (double)(N - 1));
+  {
+    ehl_result table[8];
+    ok(ehl_scan_table(&o, grid, N, table) == EHL_SUCCESS,
+       "%s cavitating: scan table of %zu points", name, N);
+    for (size_t i = 0; i < nL; i++) {
+      double best = INFINITY, err = 0;
+      int rc0 = ehl_compute(&o, Ls[i], 0.05, &fwd);
+      if (rc0 != EHL_SUCCESS || !isfinite(fwd.x_rupture.value)) {
+        ok(0, "%s cavitating: forward solve at Lambda = %g ruptures: %s",
+           name, Ls[i], fwd.message);
+        continue;
+      }
+      src = ehl_sliding_states(&o, &so, fwd.lambda.value, 0.05, table, N,
+                               &st);
+      for (size_t k = 0; k < st.count; k++)
+        if (fabs(st.state[k].Lambda.value - Ls[i]) < fabs(best)) {
+          best = st.state[k].Lambda.value - Ls[i];
+          err = st.state[k].Lambda.error;
+          v = st.state[k].result.x_rupture.value;
+        }
+      ok(src == EHL_SUCCESS && fabs(best) <= err + 1e-9 * Ls[i],
+         "%s cavitating T = 0.05 Lambda = %g: lambda_s = %.9g -> %zu "
+         "state(s), nearest off by %.2e <= its error bar %.2e + 1e-9 "
+         "Lambda", name, Ls[i], fwd.lambda.value, st.count, fabs(best), err);
+      ok(st.count > 0 && isfinite(v) && fabs(v - fwd.x_rupture.value) <=
+             fwd.x_rupture.error + 1e-9,
+         "%s cavitating Lambda = %g: the state's rupture %.8g is the forward "
+         "solve's %.8g +- %.2g", name, Ls[i], v, fwd.x_rupture.value,
+         fwd.x_rupture.error);
+    }
+  }
+  if (ehl_rigid_cavity_constants(&rc) != EHL_SUCCESS) {
+    ok(0, "ehl_rigid_cavity_constants");
+    return;
+  }
+  /* lambda_s of the rigid film at Lambda = 1e4 */
+  lam_s = L / (1 + rc.rolling_ratio);
+  so.Lambda_min = 2e3;
+  so.Lambda_max = 5e4;
+  so.points = 4;
+  src = ehl_sliding_states(&o, &so, lam_s, 0.0, NULL, 0, &st);
+  if (src != EHL_SUCCESS || st.count != 1 ||
+      ehl_compute(&o, L / 10, 0.0, &tenth) != EHL_SUCCESS) {
+    ok(0, "%s cavitating: one state at lambda_s = %.6g (status %d, %zu "
+       "states: %s)", name, lam_s, src, st.count, st.message);
+    return;
+  }
+  v = st.state[0].result.Omega.value / lam_s;
+  tol = st.state[0].result.Omega.error / lam_s +
+        fabs(v - tenth.Omega.value / tenth.lambda.value);
+  is_abs(v, rc.rolling_ratio, tol, "%s cavitating: torque-free Omega/lambda "
+         "at Lambda = %.6g (lambda_s = %.6g) against the rigid film's "
+         "(1 - r)/(1 + r)", name, st.state[0].Lambda.value, lam_s);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -301,5 +387,10 @@ int main(void)
   test_sliding_round_trip(EHL_THIN);
   test_fold();
   test_interpolation();
+  {
+    static const double thin_L[] = {0.5, 5}, thick_L[] = {2};
+    test_cavitating_sliding(EHL_THIN, 6400, thin_L, 2);
+    test_cavitating_sliding(EHL_THICK, 1600, thick_L, 1);
+  }
   return tap_done();
 }

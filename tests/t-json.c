@@ -397,5 +397,14 @@ int main(void)
              "--radius 0.01 --load 100 --shear-modulus 1e5 --poisson 0.3 "
              "--viscosity 1 --speed 0.01 --substrate thin --thickness 1e-4 "
              "--n 1024 --format json", 0, "substrate", "thin");
+  check_mode(prog, dir, "--sliding, thin, Reynolds outlet",
+             "--sliding 2 --torque 0.05 --substrate thin --n 1024 "
+             "--cavitation reynolds --lambda-range 0.3:30:6 --format json", 0,
+             "cavitation", "reynolds");
+  check_mode(prog, dir, "--sliding, SI units, thin, Reynolds outlet",
+             "--radius 0.01 --load 100 --shear-modulus 1e5 --poisson 0.3 "
+             "--viscosity 1 --speed 0.01 --substrate thin --thickness 1e-4 "
+             "--n 1024 --cavitation reynolds --cavity-pressure-si 1000 "
+             "--format json", 0, "cavitation", "reynolds");
   return tap_done();
 }
