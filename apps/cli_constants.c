@@ -26,7 +26,12 @@
  * small Lambda 1e-3..1e-10 (6 on the graded n = 3200, 3.0 s of the thick
  * run's 18.6 s on an idle machine: H_min_cavitating 0.30900 +- 1.7e-4,
  * outlet_offset_cavitating -0.0978 +- 1.0e-3, and their h0 limit 0.388114
- * +- 4.2e-5, H_star within the bars). */
+ * +- 4.2e-5, H_star within the bars), the Reynolds outlet's rigid limits
+ * (4 thick solves 1e2..1e5 on n = 1600 and 4 thin on n = 6400, each twice
+ * for the domain: rigid_h0_cavitating 0.129839 +- 3.8e-5 against 2K/pi =
+ * 0.1298431, and the rupture and rolling ratio beside X_r and
+ * (1 - r)/(1 + r)) and the thin coating's small Lambda with it (10 solves
+ * on n = 6400: thin_H_star_cavitating, thin_rolling_ratio_cavitating). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

@@ -650,7 +650,10 @@ static void sliding_print_text(const cli_args *a, const sliding_run *r)
     printf("  from SI: a = %.6g m, p_Hertz = %.6g Pa, film scale "
            "a^2/(2R) = %.6g m, speed scale %.6g m/s, torque scale L a = "
            "%.6g N\n", sc->a, sc->p_max, sc->film, sc->speed, sc->torque);
-  if (st->count == 0)
+  if (st->count == 0 && r->rc) /* a failed solve is not "no state" */
+    printf("  no state found: the search stopped at a failed solve "
+           "(message below)\n");
+  else if (st->count == 0)
     printf("  no state: no Lambda in [%g, %g] has Lambda - Omega(Lambda; "
            "T) = %.6g\n", so->Lambda_min, so->Lambda_max, lambda_s);
   else

@@ -753,7 +753,10 @@ int ehl_scan_table(const ehl_options *opts, const double *Lambda,
  * slope.  Roots closer together than the table spacing (at a fold of
  * lambda(Lambda)) can be missed; the table's local extrema of lambda are
  * refined (GSL Brent minimizer) so that a fold inside a table interval is
- * split into its two brackets.
+ * split into its two brackets.  With opts->problem.cavitation the solves
+ * have the Reynolds outlet (graded grid) and the torque balance its A and B
+ * (doc/model.md sec. 8); a given table must come from solves with the same
+ * outlet.
  * @param[in] table  NULL (build one), or count rows sorted by Lambda with
  *                   Lambda, A, B and converged set (e.g. from a sweep)
  * @return EHL_SUCCESS (out->count may be 0: no state in the range),

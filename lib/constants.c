@@ -1,9 +1,11 @@
 /* constants.c -- the numerical tools behind ehl-spectral --constants and
  * --boundary-layer: extrapolation of a sequence to a limit with an honest
  * error bar, the boundary layers' prefactors and their small-Lambda fits,
- * the zero of c(Lambda) by GSL's Brent method on ehl_compute() solves, and
- * the back-spin torque bound of the torque balance (doc/model.md sec. 3).
- * Nothing here is a typed-in constant: every number comes from solves. */
+ * the zero of c(Lambda) by GSL's Brent method on ehl_compute() solves, the
+ * back-spin torque bound of the torque balance (doc/model.md sec. 3), and
+ * the closed forms of the rigid film with the Reynolds outlet (sec. 8).
+ * Nothing here is a typed-in constant: every number comes from solves or,
+ * for the rigid film, from its antiderivatives and a root. */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
