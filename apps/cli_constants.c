@@ -598,7 +598,7 @@ static void rigid_cav_limits(constant *h0c, constant *xr, constant *roll,
 
 enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, OFIT, HMINCAV, OFFCAV, RH0CAV,
        RXRCAV, RROLLCAV, TLC0, THSTAR, TROLL, TK7, THSTARCAV, TROLLCAV,
-       TRH0CAV, TRXRCAV, TRROLLCAV, NC };
+       TRH0CAV, TRXRCAV, TRROLLCAV, TLC0CAV, NC };
 
 int cli_run_constants(const cli_args *a, const ehl_options *o)
 {
@@ -625,6 +625,7 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
     [TRXRCAV] = {"thin_rigid_rupture_cavitating", 0, {0, 0}, 0, 0, ""},
     [TRROLLCAV] = {"thin_rigid_rolling_ratio_cavitating", 0, {0, 0}, 0, 0,
                    ""},
+    [TLC0CAV] = {"thin_Lambda_c0_cavitating", 0, {0, 0}, 0, 0, ""},
   };
   static series small, mid, large, tsmall, tlarge, csmall, clarge, tcsmall,
       tclarge;
@@ -765,6 +766,21 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
         rigid_cav_limits(&c[TRH0CAV], &c[TRXRCAV], &c[TRROLLCAV], &tclarge,
                          1.5, "s = Lambda^(-3/2)", &rcav, 4.0 / 3,
                          CAV_THIN_N);
+      /* the zero of c with the outlet, on the same fixed grid (c's bar is
+       * its grid levels'; about 20 solves of 0.1 s) */
+      c_zero(&c[TLC0CAV], &oc);
+      if (c[TLC0CAV].have) {
+        char head[sizeof c[0].method];
+        size_t len;
+        memcpy(head, c[TLC0CAV].method, sizeof head);
+        snprintf(c[TLC0CAV].method, sizeof c[TLC0CAV].method,
+                 "Reynolds outlet, P = 0, graded n = %d: %.900s", CAV_THIN_N,
+                 head);
+        len = strlen(c[TLC0CAV].method);
+        if (c[TLC0].have && len + 1 < sizeof c[TLC0CAV].method)
+          snprintf(c[TLC0CAV].method + len, sizeof c[TLC0CAV].method - len,
+                   "; thin_Lambda_c0 (Sommerfeld) %.7g", c[TLC0].e.value);
+      }
     }
   }
   for (int i = 0; i < NC; i++) {

@@ -252,6 +252,24 @@ ok1=abs(a['value']-b['value'])<=a['error']+b['error']
 print('# thin_rolling_ratio_cavitating %.9g +- %.2g, Sommerfeld %.9g +- %.2g' % (a['value'],a['error'],b['value'],b['error']))
 sys.exit(0 if good and ok1 else 1)" && [ "$rc" -eq 0 ]
   ok $? "--constants --substrate thin (exit $rc): the cavitating constants at their closed forms within the bars"
+  # thin_Lambda_c0_cavitating (on n = 6400) against c on the adaptive grid
+  # (tol 1e-6, 25600 intervals): c changes sign across root +- its bar,
+  # beyond c's own bars
+  cp "$tmp/out" "$tmp/const.json"
+  set -- $(python3 -c "
+import json
+c=json.load(open('$tmp/const.json'))['thin_Lambda_c0_cavitating']
+print(repr(c['value']-c['error']), repr(c['value']+c['error']))")
+  run --lambda "$1" --substrate thin --cavitation reynolds --format json
+  cp "$tmp/out" "$tmp/lo.json"
+  run --lambda "$2" --substrate thin --cavitation reynolds --format json
+  python3 -c "
+import json,sys
+a=json.load(open('$tmp/lo.json')); b=json.load(open('$tmp/out'))
+ca,ea,cb,eb=a['c'],a['error_estimate']['c'],b['c'],b['error_estimate']['c']
+print('# c(root - bar) = %.3g +- %.2g, c(root + bar) = %.3g +- %.2g (n = %d, %d)' % (ca,ea,cb,eb,a['n'],b['n']))
+sys.exit(0 if ca > ea and cb < -eb else 1)"
+  ok $? "thin_Lambda_c0_cavitating: c changes sign across its bar on a finer grid"
 else
   count=$((count + 1)); echo "ok $count # SKIP python3 not installed"
 fi
