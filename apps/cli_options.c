@@ -759,6 +759,9 @@ static const struct {
 } instead[] = {
     {OPT_TORQUE, CLI_MODE_SI, "use --torque-si"},
     {OPT_CAVITY_PRESSURE, CLI_MODE_SI, "use --cavity-pressure-si [Pa]"},
+    {OPT_CAVITATION, CLI_MODE_CURVES, "the curves take the table's outlet"},
+    {OPT_CAVITY_PRESSURE, CLI_MODE_CURVES,
+     "the curves take the table's outlet"},
     {OPT_TORQUE, CLI_MODE_SWEEP, "use --torque-curves"},
     {OPT_TORQUE, CLI_MODE_CURVES, "use --torque-curves"},
     {OPT_LAMBDA, CLI_MODE_SLIDING, "Lambda is found, not given"},

@@ -123,6 +123,8 @@ bad "--cavity-pressure in physical units" --cavity-pressure-si $si \
   --cavitation reynolds --cavity-pressure 0.1
 bad "--cavity-pressure-si with --sliding" --cavity-pressure-si \
   --sliding 1 --cavitation reynolds --cavity-pressure-si 100
+bad "--cavitation with --torque-curves (the table's outlet)" \
+  "the table's outlet" --torque-curves 0 --table x.csv --cavitation reynolds
 
 # --n: a whole number, 0 or 16..2^24; absurd sizes refused by name.
 for v in 1 2 15 16777217 1099511627776 -5 3.5 "" 0x10 1e3 \
