@@ -390,7 +390,7 @@ int main(void)
   {
     static const double thin_L[] = {0.5, 5}, thick_L[] = {2};
     test_cavitating_sliding(EHL_THIN, 6400, thin_L, 2);
-    test_cavitating_sliding(EHL_THICK, 1600, thick_L, 1);
+    test_cavitating_sliding(EHL_THICK, 800, thick_L, 1);
   }
   return tap_done();
 }
