@@ -278,15 +278,22 @@ static void c_zero(constant *c, const ehl_options *o)
     if (ehl_compute(&cheap, L, 0, &r) != EHL_SUCCESS)
       return;
     if (k > 0 && clo * r.c.value < 0) {
+      char how[64];
       if (ehl_c_zero(o, lo, L, &c->e, &slope, &solves) != EHL_SUCCESS)
         return;
       c->have = 1;
+      /* on a fixed grid the tolerance does not choose the grid */
+      if (o->tuning.n > 0)
+        snprintf(how, sizeof how, "each on the fixed grid n = %d",
+                 o->tuning.n);
+      else
+        snprintf(how, sizeof how, "tol %g", o->driver.tol);
       snprintf(c->method, sizeof c->method,
                "zero of c(Lambda), T = 0: bracket [%g, %g] from a scan, GSL "
-               "Brent in ln Lambda on %d ehl_compute solves (tol %g); error "
+               "Brent in ln Lambda on %d ehl_compute solves (%s); error "
                "= c's error bar / |dc/dLambda| (dc/dLambda = %.6g) + root "
                "tolerance",
-               lo, L, solves, o->driver.tol, slope);
+               lo, L, solves, how, slope);
       return;
     }
     lo = L;
@@ -483,12 +490,17 @@ static void print_json(const constant *c, size_t n)
 
 static void print_text(const constant *c, size_t n, double wall)
 {
+  int width = 20;       /* the longest name sets the column */
+  for (size_t i = 0; i < n; i++)
+    if ((int)strlen(c[i].name) > width)
+      width = (int)strlen(c[i].name);
   for (size_t i = 0; i < n; i++) {
     if (!c[i].have) {
-      printf("%-20s (not computed)\n", c[i].name);
+      printf("%-*s (not computed)\n", width, c[i].name);
       continue;
     }
-    printf("%-20s %.10g ± %.2g", c[i].name, c[i].e.value, c[i].e.error);
+    printf("%-*s %.10g ± %.2g", width, c[i].name, c[i].e.value,
+           c[i].e.error);
     if (c[i].has_closed)
       printf("   (closed form %.10g)", c[i].closed);
     printf("\n    %s\n", c[i].method);
