@@ -80,7 +80,9 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
       0,
       0,
       0,
-      0};
+      0,
+      s->pin,
+      s->pin_N};
   int rc;
   if (!s->graded)
     return EHL_EINVAL;

@@ -159,10 +159,38 @@ static double richardson_free_boundary(const double *q, int levels,
   return order;
 }
 
-static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
+/* The rupture pinned on a node of every level (pin_rupture below): the
+ * pin's place x1, the first pin's x0, and one level (N) solved on both
+ * pins, probe on x0 and level on x1. */
+typedef struct {
+  double x0, x1;
+  ehl_result probe, level;
+} rupture_pin;
+
+/* The pin's own part of a bar.  A pin off the rupture by e leaves the
+ * rupture at the fraction e / dx of its cell, and the error's part that
+ * follows that fraction is even in it (the pressure meets -P with a
+ * double root): a bias g e^2 that does not shrink with n (thick Lambda =
+ * 1e-3, levels 200 .. 6400: pins 2.4e-5 and 9e-7 off moved A's
+ * extrapolation by 4.4e-10 and 6.2e-13, the ratio of e^2).  The probe's
+ * change between the pins, at least g (e0^2 - e1^2), scaled by (e1 /
+ * e0)^2 and doubled, bounds it at e1 = |x_rupture - x1| + its bar. */
+static double pin_bias(const rupture_pin *pin, const ehl_result *out,
+                       double probe, double level)
+{
+  double e1 = fabs(out->x_rupture.value - pin->x1) + out->x_rupture.error;
+  double e0 = fabs(out->x_rupture.value - pin->x0);
+  double r = e0 > e1 ? e1 / e0 : 1.0;
+  double b = 2 * fabs(probe - level) * r * r;
+  return isfinite(b) ? b : INFINITY;
+}
+
+static void combine_levels(ehl_result *lv, int levels,
+                           const rupture_pin *pin, ehl_result *out)
 {
   double q[LEVELS] = {0};
-  int cavity = isfinite(lv[0].x_rupture.value);
+  /* a free boundary that is no node (pin NULL): no extrapolation */
+  int cavity = isfinite(lv[0].x_rupture.value) && !pin;
 /* place: a place read between the nodes (place in richardson) */
 #define COMBINE(field, r_cap, place)                                         \
   do {                                                                       \
@@ -172,7 +200,14 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
       richardson_free_boundary(q, levels, &out->field);                      \
     else                                                                     \
       richardson(q, levels, r_cap, place, &out->field);                      \
+    if (pin) {                                                               \
+      double b_ = pin_bias(pin, out, pin->probe.field.value,                 \
+                           pin->level.field.value);                          \
+      out->field.discretization += b_;                                       \
+      out->field.error += b_;                                                \
+    }                                                                        \
   } while (0)
+  COMBINE(x_rupture, 4.0, 1); /* first: the others' pin_bias reads it */
   COMBINE(A, 8.0, 0);
   COMBINE(B, 8.0, 0);
   COMBINE(E, 8.0, 0);
@@ -186,13 +221,17 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
   COMBINE(x_p_max, 4.0, 1);
   COMBINE(outlet_offset, 4.0, 1);
   COMBINE(inlet_width, 4.0, 1);
-  COMBINE(x_rupture, 4.0, 1);
   COMBINE(cavitated_length, 4.0, 1);
 #undef COMBINE
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
   out->observed_order = cavity ? richardson_free_boundary(q, levels, &out->c)
                                : ehl_richardson(q, levels, &out->c);
+  if (pin) {
+    double b = pin_bias(pin, out, pin->probe.c.value, pin->level.c.value);
+    out->c.discretization += b;
+    out->c.error += b;
+  }
 }
 
 /* The error that tol bounds: relative to max(|q|, q_scale), with q_scale 1
@@ -382,6 +421,8 @@ typedef struct {
   int levels, steps, next_ok;
   size_t n, grid_ref_n; /* grid_ref_n: the clustered grids' node pattern */
   long budget;
+  size_t pin_N;     /* > 0: the rupture pinned on every level (pin_rupture) */
+  rupture_pin pin;
 } family;
 
 /* The public refinement family: one family's levels, kept after a call
@@ -415,6 +456,102 @@ static void family_free(family *f)
   }
 }
 
+/* A level's solver: on the pinned map if the rupture is pinned. */
+static int level_create(const family *f, const ehl_options *ok,
+                        ehl_solver **s)
+{
+  return f->pin_N ? ehl_solver_create_pinned(ok, f->Lambda, f->grid_ref_n,
+                                             f->pin.x1, f->pin_N, s)
+                  : ehl_solver_create_on(ok, f->Lambda, NULL, f->grid_ref_n,
+                                         s);
+}
+
+/* One level of N intervals for pin_rupture: from `from` (NULL: a cold
+ * start), on the map pinned at pin if pin_N.  EHL_SUCCESS or the status;
+ * *s the solver or NULL. */
+static int pin_level(family *f, size_t N, double pin, size_t pin_N,
+                     ehl_solver *from, ehl_solver **s, ehl_result *r)
+{
+  ehl_options ok = f->o;
+  int rc;
+  ok.tuning.n = N;
+  rc = pin_N ? ehl_solver_create_pinned(&ok, f->Lambda, f->grid_ref_n, pin,
+                                        pin_N, s)
+             : ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, s);
+  if (rc != EHL_SUCCESS) {
+    *s = NULL;
+    return rc;
+  }
+  (*s)->budget = &f->budget;
+  rc = solve_level(*s, from, f->Lambda, f->T, r);
+  f->steps += r->continuation_steps;
+  if (rc != EHL_SUCCESS) {
+    ehl_solver_free(*s);
+    *s = NULL;
+  }
+  return rc;
+}
+
+/* The free boundary on the nodes (doc/model.md sec. 8).  Where the
+ * rupture x_r falls in its cell changes from level to level, and with it
+ * the coefficient of the O(dx^2) error: A's and x_r's differences turn
+ * sign and no extrapolation holds.  With a node at x_r on every level
+ * (the graded map bent to put it there: ehl_grid_spec's pin) the error is
+ * regular again: thick Lambda = 1e-3, levels 200 .. 6400, the ratios of
+ * successive differences of A, E, h_min and x_r are 4.00 +- 0.01 from n =
+ * 800 on (unpinned: 1.46 .. 24.6), thin Lambda = 1, 200 .. 12800: 3.95 ..
+ * 4.02 (unpinned: -14.8 .. 41).  x_r is found by the coarsest levels:
+ * unpinned N and 2N (x0, the finer's), then N and 2N pinned at x0, whose
+ * Richardson value is the pin x1; the levels N .. n are pinned at x1.  The
+ * pin's own error leaves a bias even in its distance from x_r (pin_bias),
+ * whose probe is 2N on both pins.  A cavity that closes inside the domain
+ * (P > 0) has a second free boundary, its reformation, which is not
+ * pinned: such a family, or one without a cavity, keeps the plain map and
+ * the finest level's value (richardson_free_boundary).  Returns a status
+ * only for a spent budget; *seed: the state for the family's coarsest
+ * level (NULL: a cold start). */
+static int pin_rupture(family *f, ehl_solver **seed)
+{
+  size_t N = f->n >> (f->levels - 1);
+  ehl_solver *u1 = NULL, *u2 = NULL, *q1 = NULL, *q2 = NULL;
+  ehl_result r1, r2, p1, p2;
+  double x0, x1;
+  int rc;
+  *seed = NULL;
+  if (f->o.problem.cavitation != EHL_CAVITATION_REYNOLDS ||
+      f->o.problem.cavity_pressure != 0 || f->levels < 3)
+    return EHL_SUCCESS;
+  rc = pin_level(f, N, 0.0, 0, NULL, &u1, &r1);
+  if (rc == EHL_SUCCESS && isfinite(r1.x_rupture.value))
+    rc = pin_level(f, 2 * N, 0.0, 0, u1, &u2, &r2);
+  if (rc != EHL_SUCCESS || !isfinite(r1.x_rupture.value) ||
+      !isfinite(r2.x_rupture.value)) {
+    ehl_solver_free(u2);
+    *seed = u1; /* the coarsest level's state, or a cold start */
+    return u1 && u1->budget_hit ? EHL_ENOCONV : EHL_SUCCESS;
+  }
+  ehl_solver_free(u1);
+  x0 = r2.x_rupture.value;
+  rc = pin_level(f, N, x0, N, u2, &q1, &p1);
+  if (rc == EHL_SUCCESS)
+    rc = pin_level(f, 2 * N, x0, N, q1, &q2, &p2);
+  ehl_solver_free(q1);
+  if (rc != EHL_SUCCESS || !isfinite(p1.x_rupture.value) ||
+      !isfinite(p2.x_rupture.value)) {
+    ehl_solver_free(q2);
+    *seed = u2;
+    return f->budget <= 0 ? EHL_ENOCONV : EHL_SUCCESS;
+  }
+  ehl_solver_free(u2);
+  x1 = p2.x_rupture.value + (p2.x_rupture.value - p1.x_rupture.value) / 3;
+  f->pin_N = N;
+  f->pin.x0 = x0;
+  f->pin.x1 = x1;
+  f->pin.probe = p2;
+  *seed = q2;
+  return EHL_SUCCESS;
+}
+
 /* The first levels, coarsest first: each finer grid starts from the
  * coarser solution.  A coarse level that does not converge (too few points
  * for the boundary layers) is dropped with everything coarser; the
@@ -423,6 +560,7 @@ static void family_free(family *f)
 static int family_start(family *f, ehl_result *res)
 {
   const ehl_options *o = &f->o;
+  ehl_solver *seed = NULL;
   int rc = EHL_SUCCESS;
   /* n, n/2, n/4, each with >= 16 points; n/8 (below) only checks that the
    * Richardson values converge.  The graded grids are nested and their
@@ -434,16 +572,30 @@ static int family_start(family *f, ehl_result *res)
   /* one node pattern for the whole refinement, that of n/4 (coarsening it
    * to the n/8 level would put more nodes on every finer grid) */
   f->grid_ref_n = f->n >> (f->levels - 1);
+  if ((rc = pin_rupture(f, &seed)) != EHL_SUCCESS) {
+    ehl_solver_free(seed);
+    snprintf(res->message, sizeof res->message, "%s",
+             "the work budget was spent placing the rupture on a node");
+    return rc;
+  }
   for (int k = f->levels - 1; k >= 0; k--) {
     ehl_options ok = *o;
     ok.tuning.n = f->n >> k;
-    rc = ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, &f->s[k]);
-    if (rc != EHL_SUCCESS)
+    rc = level_create(f, &ok, &f->s[k]);
+    if (rc != EHL_SUCCESS) {
+      ehl_solver_free(seed);
       return rc;
+    }
     f->s[k]->budget = &f->budget;
-    rc = solve_level(f->s[k], k + 1 < f->levels ? f->s[k + 1] : NULL,
+    rc = solve_level(f->s[k], k + 1 < f->levels ? f->s[k + 1] : seed,
                      f->Lambda, f->T, &f->lv[k]);
     f->steps += f->lv[k].continuation_steps;
+    if (k + 1 == f->levels) {
+      ehl_solver_free(seed);
+      seed = NULL;
+    }
+    if (f->pin_N && k + 2 == f->levels)
+      f->pin.level = f->lv[k]; /* 2N on the pin x1: pin_bias's probe */
     if (rc != EHL_SUCCESS && k > 0 && rc < 0 && !f->s[k]->budget_hit) {
       for (int j = k; j < f->levels; j++) {
         ehl_solver_free(f->s[j]);
@@ -499,7 +651,7 @@ static void family_step_effect(family *f)
 static void family_estimate(family *f, ehl_result *res)
 {
   *res = f->lv[0];
-  combine_levels(f->lv, f->levels, res);
+  combine_levels(f->lv, f->levels, f->pin_N ? &f->pin : NULL, res);
   res->error_levels = f->levels;
   ehl_apply_torque(res, f->T); /* Omega, lambda, D and their discretization */
   ehl_budget_domain(res, &f->dom_base, &f->dom_ext[0], &f->dom_ext[1]);
@@ -538,7 +690,7 @@ static int family_refine(family *f, ehl_result *res)
   ehl_result lv_next;
   int rc;
   ok.tuning.n = 2 * f->n;
-  rc = ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, &next);
+  rc = level_create(f, &ok, &next);
   if (rc != EHL_SUCCESS)
     return rc;
   next->budget = &f->budget;

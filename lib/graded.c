@@ -214,6 +214,7 @@ double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
 
 typedef struct {
   double L, d, alpha, b, target;
+  double bend, bend_at, bend_width; /* the pin's bend (pin_map); 0: none */
 } map_params;
 
 static double map_F(double x, void *data)
@@ -222,7 +223,47 @@ static double map_F(double x, void *data)
   double F = asinh(x / m->L);
   if (m->alpha > 0)
     F += m->alpha * (asinh((x - m->b) / m->d) + asinh((x + m->b) / m->d));
+  if (m->bend != 0) {
+    double z = (F - m->bend_at) / m->bend_width;
+    F += m->bend * exp(-z * z);
+  }
   return F - m->target;
+}
+
+/* The pin (ehl_grid_spec): F + s exp(-((F - F(pin)) / W)^2), a bend of
+ * the map in its own variable, with W = PIN_WIDTH steps of the grid of
+ * pin_N intervals and s (at most half a step) such that pin is node j of
+ * that grid, j the nearest.  |s| / W <= 1 / (2 PIN_WIDTH), so the bent
+ * map stays monotone (its slope is F' (1 + s dB/dF), |dB/dF| <= 0.86 / W)
+ * and, a fixed smooth map, keeps every level nested and the refinement
+ * regular; the pinned node is pin to rounding on every grid of N a multiple
+ * of pin_N.  The ends keep their places (the targets are taken from the
+ * bent map there). */
+#define PIN_WIDTH 16.0
+
+static void pin_map(const ehl_grid_spec *g, map_params *mp)
+{
+  double a, b, Fp, t, Ba, Bb, za, zb;
+  long j;
+  mp->bend = 0.0;
+  if (g->pin_N == 0 || !(g->pin > g->x_min && g->pin < g->x_max))
+    return;
+  mp->target = 0.0;
+  a = map_F(g->x_min, mp);
+  b = map_F(g->x_max, mp);
+  Fp = map_F(g->pin, mp);
+  j = lround((Fp - a) / (b - a) * (double)g->pin_N);
+  if (j <= 0 || j >= (long)g->pin_N)
+    return;
+  t = (double)j / (double)g->pin_N;
+  mp->bend_at = Fp;
+  mp->bend_width = PIN_WIDTH * (b - a) / (double)g->pin_N;
+  za = (a - Fp) / mp->bend_width;
+  zb = (b - Fp) / mp->bend_width;
+  Ba = exp(-za * za);
+  Bb = exp(-zb * zb);
+  /* Fp + s - (a + s Ba) = t (b + s Bb - a - s Ba) */
+  mp->bend = (t * (b - a) - (Fp - a)) / (1 - Ba - t * (Bb - Ba));
 }
 
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
@@ -245,7 +286,7 @@ void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
 
 double ehl_graded_range(const ehl_grid_spec *g)
 {
-  map_params mp;
+  map_params mp = {0};
   ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
   mp.target = 0.0;
   return map_F(g->x_max, &mp) - map_F(g->x_min, &mp);
@@ -272,10 +313,11 @@ static double map_inverse(gsl_root_fsolver *solver, map_params *mp,
 int ehl_graded_extend(const ehl_grid_spec *g, double factor, int refine,
                       ehl_grid_spec *out)
 {
-  map_params mp;
+  map_params mp = {0};
   double step, ends[2] = {g->x_min, g->x_max};
   size_t add[2] = {0, 0};
   ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
+  pin_map(g, &mp);
   mp.target = 0.0;
   step = (map_F(g->x_max, &mp) - map_F(g->x_min, &mp)) / (double)g->N;
   /* each end moves out by whole steps of F, at least to factor times its
@@ -302,7 +344,7 @@ size_t ehl_graded_intervals(const ehl_grid_spec *g)
 
 int ehl_grid_graded(const ehl_grid_spec *g, double *x)
 {
-  map_params mp;
+  map_params mp = {0};
   double F0, F1, step, lo, hi;
   gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   size_t N = ehl_graded_intervals(g), half, r = (size_t)g->ext_refine;
@@ -313,6 +355,7 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
   if (r < 1)
     r = 1;
   ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
+  pin_map(g, &mp);
   mp.target = 0.0;
   F0 = map_F(g->x_min, &mp);
   F1 = map_F(g->x_max, &mp);
@@ -328,7 +371,8 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
                      8 * g->x_max * (double)(g->ext_right + 1));
   /* a symmetric domain gets mirror-image nodes (the map is odd), solved
    * for the left half: the kernel matrix is then centrosymmetric */
-  symmetric = g->x_min == -g->x_max && g->ext_left == g->ext_right;
+  symmetric = g->x_min == -g->x_max && g->ext_left == g->ext_right &&
+              mp.bend == 0; /* a pin bends one side only */
   if (symmetric)
     lo = -hi;
   x[0] = lo;

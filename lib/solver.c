@@ -318,6 +318,8 @@ static int choose_grid(ehl_solver *s, double Lambda_hint, int *dense_pc_out)
                        0,
                        0,
                        0,
+                       0,
+                       0.0,
                        0};
     if (kernel && o.tuning.precond_band >= 0 && Lambda_hint < 0.5) {
       /* A coarse contact, with the whole Jacobian as preconditioner, when
@@ -386,9 +388,17 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
                        0,
                        0,
                        0,
+                       0,
+                       0.0,
                        0};
     if (nodes) /* a domain's extension (budget.c): its ends are the map's */
       g = *nodes;
+    else {
+      g.pin = s->pin;
+      g.pin_N = s->pin_N;
+    }
+    s->pin = g.pin;
+    s->pin_N = g.pin_N;
     CHECK(ehl_graded_intervals(&g) == o.tuning.n, EHL_EINVAL,
           "graded nodes for %zu intervals, not %zu", ehl_graded_intervals(&g),
           o.tuning.n);
@@ -547,9 +557,27 @@ fail:
   return rc;
 }
 
+static int solver_create(const ehl_options *opts, double Lambda_hint,
+                         const ehl_grid_spec *nodes, size_t grid_ref_n,
+                         double pin, size_t pin_N, ehl_solver **out);
+
 int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
                          ehl_solver **out)
+{
+  return solver_create(opts, Lambda_hint, nodes, grid_ref_n, 0.0, 0, out);
+}
+
+int ehl_solver_create_pinned(const ehl_options *opts, double Lambda_hint,
+                             size_t grid_ref_n, double pin, size_t pin_N,
+                             ehl_solver **out)
+{
+  return solver_create(opts, Lambda_hint, NULL, grid_ref_n, pin, pin_N, out);
+}
+
+static int solver_create(const ehl_options *opts, double Lambda_hint,
+                         const ehl_grid_spec *nodes, size_t grid_ref_n,
+                         double pin, size_t pin_N, ehl_solver **out)
 {
   ehl_options o;
   ehl_solver *s = NULL;
@@ -584,6 +612,10 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
     return EHL_ENOMEM;
   s->opt = o;
   s->grid_ref_n = grid_ref_n;
+  if (o.tuning.grid == EHL_GRID_GRADED) {
+    s->pin = pin;
+    s->pin_N = pin_N;
+  }
   s->model = ehl_model_of(o.problem.substrate);
   if (s->model->create &&
       (rc = s->model->create(&o, &s->model_data)) != EHL_SUCCESS) {

@@ -97,6 +97,8 @@ struct ehl_solver {
                         * the grid (dense or FFT); 0: local, banded     */
   int graded;          /* EHL_GRID_GRADED: nodes of graded.c, no FFT   */
   double grid_Lambda;  /* the Lambda the nodes were placed for         */
+  double pin;          /* graded: the node pinned (ehl_grid_spec) ...   */
+  size_t pin_N;        /* ... on the grid of pin_N intervals (0: none)  */
   ehl_conv *conv;      /* FFT convolution: uniform and clustered thick */
   double *kmat;        /* clustered with a coarse contact: every K(m, j)
                           (ehl_kernel_entry), n x n row major, for the
@@ -280,6 +282,11 @@ typedef struct {
    * x_min and x_max, each cut into ext_refine intervals (0: none) */
   size_t ext_left, ext_right;
   int ext_refine;
+  /* graded only: pin_N > 0 bends the map smoothly so that the point pin
+   * is a node of the grid of pin_N intervals, hence of every grid whose N
+   * is a multiple of it (a free boundary's place, doc/model.md sec. 8) */
+  double pin;
+  size_t pin_N;
 } ehl_grid_spec;
 size_t ehl_grid_cluster(const ehl_grid_spec *g, size_t *iu);
 /* graded.c: the N + 1 graded nodes x[0..N] of g (EHL_SUCCESS, EHL_ENOMEM,
@@ -317,6 +324,12 @@ double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
 int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
                          ehl_solver **out);
+/* solver.c: ehl_solver_create_on without nodes, on the graded grid whose
+ * map is bent to put pin on a node of the grid of pin_N intervals (and of
+ * every multiple: ehl_grid_spec's pin). */
+int ehl_solver_create_pinned(const ehl_options *opts, double Lambda_hint,
+                             size_t grid_ref_n, double pin, size_t pin_N,
+                             ehl_solver **out);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 /* delta = K p at the nodes (thick): the FFT convolution, through the exact
