@@ -167,7 +167,12 @@ typedef struct {
   ehl_result probe, level;
 } rupture_pin;
 
-/* The pin's own part of a bar.  A pin off the rupture by e leaves the
+/* A pinned family's Richardson values converge at no steady ratio (thick
+ * Lambda = 1, B on levels 200 .. 6400: e2/e1 = 7.4, 4.4, 6.8, and the cap
+ * 8 left R(1600) 1.33x beyond its bar): every quantity takes the cap 4
+ * there, R's second-order convergence alone (combine_levels).
+ *
+ * The pin's own part of a bar.  A pin off the rupture by e leaves the
  * rupture at the fraction e / dx of its cell, and the error's part that
  * follows that fraction is even in it (the pressure meets -P with a
  * double root): a bias g e^2 that does not shrink with n (thick Lambda =
@@ -199,7 +204,7 @@ static void combine_levels(ehl_result *lv, int levels,
     if (cavity)                                                              \
       richardson_free_boundary(q, levels, &out->field);                      \
     else                                                                     \
-      richardson(q, levels, r_cap, place, &out->field);                      \
+      richardson(q, levels, pin ? 4.0 : r_cap, place, &out->field);          \
     if (pin) {                                                               \
       double b_ = pin_bias(pin, out, pin->probe.field.value,                 \
                            pin->level.field.value);                          \
@@ -225,8 +230,9 @@ static void combine_levels(ehl_result *lv, int levels,
 #undef COMBINE
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
-  out->observed_order = cavity ? richardson_free_boundary(q, levels, &out->c)
-                               : ehl_richardson(q, levels, &out->c);
+  out->observed_order =
+      cavity ? richardson_free_boundary(q, levels, &out->c)
+             : ehl_richardson_capped(q, levels, pin ? 4.0 : 8.0, &out->c);
   if (pin) {
     double b = pin_bias(pin, out, pin->probe.c.value, pin->level.c.value);
     out->c.discretization += b;

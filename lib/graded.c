@@ -383,6 +383,10 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
       x[i] = map_inverse(solver, &mp,
                          F0 - (double)(l - i) * step / (double)r, lo,
                          g->x_min);
+    else if (mp.bend != 0 && (i == l || i - l == g->N))
+      x[i] = i == l ? g->x_min : g->x_max; /* a pinned map's domain ends
+                                              (its target there may round
+                                              past them) */
     else if (i - l <= g->N) /* the same bracket for every node and every
                                N: nested bit for bit */
       x[i] = map_inverse(

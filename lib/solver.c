@@ -158,6 +158,14 @@ double ehl_domain_halfwidth(const ehl_options *o, double Lambda)
     if (o->problem.substrate == EHL_LAYER)
       return fmax((Lambda < 0.5 ? 16 : 128) * fmax(1.0, L),
                   8 * o->problem.thickness);
+    /* A cavitated outlet leaves the inlet's far field alone, and with no
+     * suction tail to cancel it the thick truncation grows like Lambda:
+     * c moved by 1.6e-6, 4.3e-6 and 6.1e-6 from 16 L to 64 L at Lambda =
+     * 0.1, 0.3 and 0.45 (2.2e-7 at 0.01), and by 1.6e-8 from 64 L to 256 L
+     * at 0.1 */
+    if (o->problem.cavitation == EHL_CAVITATION_REYNOLDS &&
+        o->problem.substrate == EHL_THICK && Lambda >= 0.01 && Lambda < 0.5)
+      return 64 * L;
     return (Lambda < 0.5 ? 16 : 128) * L;
   }
   double f = o->problem.domain_factor > 0 ? o->problem.domain_factor

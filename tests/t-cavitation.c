@@ -4,9 +4,12 @@
  * finding), the complementarity at a solution (from the profile, by the
  * midpoint scheme's own fluxes), continuity with the Sommerfeld solution as
  * the cavity pressure grows, the observed order of A, h0 and the
- * rupture point on nested graded grids, and the near-dry contact (h0 set
- * by the inlet, h_min and its place moved by the outlet). */
+ * rupture point on nested graded grids (plain, and with the rupture pinned
+ * on a node of every level), the default-tolerance run and its bars against
+ * a finer-grid reference, and the near-dry contact (h0 set by the inlet,
+ * h_min and its place moved by the outlet). */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,6 +18,7 @@
 #include <gsl/gsl_roots.h>
 
 #include "ehl.h"
+#include "solver_impl.h" /* ehl_solver_create_pinned */
 #include "tap.h"
 
 /* ---- the classical solution ------------------------------------------
@@ -355,6 +359,151 @@ static void refusals(void)
  * Sommerfeld film's is after it (1.0651, 1.00091): both apart beyond
  * both bars.  (So --constants has H_min_cavitating and no
  * H_star_cavitating: the cavitating h0's limit is H_star within bars.) */
+/* ---- the rupture pinned on a node ---------------------------------- */
+
+/* Graded solves on n = 400 .. 3200 whose map puts the rupture of an
+ * unpinned n = 1600 solve on a node of every level (estimate.c's
+ * pin_rupture pins its own levels so): the error is regular again, and the
+ * observed orders of A and x_rupture from both triples are near 2, where
+ * the plain grids' differences turn sign (convergence above). */
+static void pinned_order(ehl_substrate sub, double Lambda)
+{
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  size_t N[4] = {400, 800, 1600, 3200};
+  double A[4], xr[4], pin;
+  ehl_result r;
+  ehl_solver *s = solve_fixed(sub, Lambda, 0.0, 1, 1600, &r), *prev = NULL;
+  int good = s != NULL && isfinite(r.x_rupture.value);
+  pin = good ? r.x_rupture.value : NAN;
+  ehl_solver_free(s);
+  for (int k = 0; k < 4 && good; k++) {
+    ehl_options o;
+    cavitation_options(&o, sub, 0.0);
+    o.tuning.n = N[k];
+    o.driver.max_n = N[3];
+    good = ehl_solver_create_pinned(&o, Lambda, 0, pin, N[0], &s) ==
+           EHL_SUCCESS;
+    if (good)
+      good = (prev ? ehl_solver_guess_from(s, prev) == EHL_SUCCESS &&
+                         ehl_solve(s, Lambda, 0.0, &r) == EHL_SUCCESS
+                   : ehl_solve_continuation(s, Lambda, 0.0, &r) ==
+                         EHL_SUCCESS) &&
+             isfinite(r.x_rupture.value);
+    if (good && k == 0) {
+      /* the pinned node: pin itself on the map of N[0] */
+      size_t n = ehl_solver_size(s);
+      double *x = malloc(n * sizeof *x), best = INFINITY;
+      ehl_solver_profile(s, x, NULL, NULL, NULL);
+      for (size_t i = 0; i < n; i++)
+        best = fmin(best, fabs(x[i] - pin));
+      free(x);
+      ok(best <= 1e-12 * fabs(pin),
+         "%s Lambda = %g: a node of the pinned n = %zu at the pin %.12g "
+         "(off by %.1e)", name, Lambda, N[0], pin, best);
+    }
+    A[k] = good ? r.A.value : NAN;
+    xr[k] = good ? r.x_rupture.value : NAN;
+    ehl_solver_free(prev);
+    prev = s;
+  }
+  ehl_solver_free(prev);
+  ok(good, "%s Lambda = %g: pinned graded n = 400 .. 3200 converge", name,
+     Lambda);
+  if (!good)
+    return;
+  for (int k = 0; k < 2; k++) {
+    double oA = log2((A[k] - A[k + 1]) / (A[k + 1] - A[k + 2]));
+    double ox = log2((xr[k] - xr[k + 1]) / (xr[k + 1] - xr[k + 2]));
+    ok(oA > 1.85 && oA < 2.15 && ox > 1.85 && ox < 2.3,
+       "%s Lambda = %g, pinned n = %zu, %zu, %zu: observed order of A "
+       "%.3f, of x_rupture %.3f (2 +- 0.15; x_r +0.3: its dx^3 term)", name,
+       Lambda, N[k], N[k + 1], N[k + 2], oA, ox);
+  }
+}
+
+/* The default run (tol 1e-6) meets tol on the graded grid's first n, its
+ * levels pinned and extrapolated (four levels, an observed order near 2). */
+static void default_tol(ehl_substrate sub, double Lambda)
+{
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  ehl_options o;
+  ehl_result r;
+  int rc;
+  double worst;
+  cavitation_options(&o, sub, 0.0);
+  rc = ehl_compute(&o, Lambda, 0.0, &r);
+  worst = fmax(r.c.error / fmax(fabs(r.c.value), 1.0),
+               fmax(r.A.error / fabs(r.A.value), r.B.error / fabs(r.B.value)));
+  ok(rc == EHL_SUCCESS && r.converged && worst <= o.driver.tol &&
+         r.error_levels == 4 && r.observed_order > 1.8 &&
+         r.observed_order < 2.4 && isfinite(r.x_rupture.value),
+     "%s Lambda = %g, default tol %g: status %d (%s), worst relative bar "
+     "%.2e, n = %zu, %d levels, observed order %.2f, x_rupture %.10g +- "
+     "%.1e", name, Lambda, o.driver.tol, rc, r.message, worst, r.n,
+     r.error_levels, r.observed_order, r.x_rupture.value, r.x_rupture.error);
+}
+
+/* Every bar of the default run covers its distance from a reference on
+ * the same domain (so the distance is discretization alone) whose grid is
+ * n_ref (4x to 16x finer: its own bar at most a third of the run's, or the
+ * quantity is only reported). */
+static void bar_coverage(ehl_substrate sub, double Lambda, size_t n_ref)
+{
+  static const struct {
+    const char *name;
+    size_t off;
+  } q[] = {{"c", offsetof(ehl_result, c)},
+           {"A", offsetof(ehl_result, A)},
+           {"B", offsetof(ehl_result, B)},
+           {"E", offsetof(ehl_result, E)},
+           {"h_min", offsetof(ehl_result, h_min)},
+           {"x_h_min", offsetof(ehl_result, x_h_min)},
+           {"h0", offsetof(ehl_result, h0)},
+           {"p_max", offsetof(ehl_result, p_max)},
+           {"x_p_max", offsetof(ehl_result, x_p_max)},
+           {"inlet_width", offsetof(ehl_result, inlet_width)},
+           {"x_rupture", offsetof(ehl_result, x_rupture)},
+           {"cavitated_length", offsetof(ehl_result, cavitated_length)},
+           {"Omega", offsetof(ehl_result, Omega)},
+           {"lambda", offsetof(ehl_result, lambda)},
+           {"D", offsetof(ehl_result, D)}};
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  ehl_options o;
+  ehl_result e, r;
+  int rce, rcr, checked = 0, covered = 0;
+  double worst = 0;
+  cavitation_options(&o, sub, 0.0);
+  rce = ehl_compute(&o, Lambda, 0.3, &e);
+  o.tuning.n = n_ref;
+  rcr = ehl_compute(&o, Lambda, 0.3, &r);
+  if (!ok(rce == EHL_SUCCESS && rcr == EHL_SUCCESS && r.x_max == e.x_max,
+          "%s Lambda = %g, T = 0.3: the default run (n = %zu) and the "
+          "reference n = %zu on one domain: %d, %d", name, Lambda, e.n,
+          n_ref, rce, rcr))
+    return;
+  for (size_t k = 0; k < sizeof q / sizeof *q; k++) {
+    const ehl_estimate *a = (const ehl_estimate *)((const char *)&e + q[k].off);
+    const ehl_estimate *b = (const ehl_estimate *)((const char *)&r + q[k].off);
+    double d = fabs(a->value - b->value);
+    if (!(b->discretization <= a->discretization / 3)) {
+      diag("%s Lambda = %g: %s %.12g +- %.1e, reference %.12g +- %.1e: "
+           "the reference is not finer, not checked", name, Lambda, q[k].name,
+           a->value, a->error, b->value, b->discretization);
+      continue;
+    }
+    checked++;
+    covered += d <= a->error;
+    worst = fmax(worst, d / a->error);
+    if (d > a->error || d > 0.5 * a->error)
+      diag("%s Lambda = %g: %s %.12g +- %.2e against %.12g: %.2e (%.2f "
+           "of the bar)", name, Lambda, q[k].name, a->value, a->error,
+           b->value, d, d / a->error);
+  }
+  ok(checked >= 12 && covered == checked,
+     "%s Lambda = %g: %d of %d bars cover the reference on n = %zu (worst "
+     "%.2f of its bar)", name, Lambda, covered, checked, n_ref, worst);
+}
+
 static void near_dry(void)
 {
   static const double Lambda[] = {1e-1, 1e-2, 1e-3, 1e-4, 1e-6};
@@ -417,6 +566,13 @@ int main(void)
   continuity(EHL_THIN, 1.0);
   convergence(EHL_THICK, 1.0);
   convergence(EHL_THIN, 1.0);
+  pinned_order(EHL_THICK, 1e-3);
+  pinned_order(EHL_THIN, 1.0);
+  default_tol(EHL_THICK, 1e-3);
+  default_tol(EHL_THICK, 0.1);
+  default_tol(EHL_THIN, 1e-2);
+  bar_coverage(EHL_THICK, 1.0, 6400);
+  bar_coverage(EHL_THIN, 1.0, 25600);
   near_dry();
   return tap_done();
 }
