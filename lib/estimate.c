@@ -77,12 +77,12 @@ double ehl_richardson(const double *q, int levels, ehl_estimate *out)
 }
 
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, ehl_estimate *out);
+                         int place, int steady, ehl_estimate *out);
 
 double ehl_richardson_capped(const double *q, int levels, double r_cap,
                              ehl_estimate *out)
 {
-  return richardson(q, levels, r_cap, 0, out);
+  return richardson(q, levels, r_cap, 0, 1, out);
 }
 
 /* place = 1: a place read between the nodes (x_h_min, x_p_max,
@@ -94,7 +94,7 @@ double ehl_richardson_capped(const double *q, int levels, double r_cap,
  * plain cap (with the floor h_min's bars were 2e-4 relative at 1e-3 to
  * 1e-5, 20x their differences). */
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, ehl_estimate *out)
+                         int place, int steady, ehl_estimate *out)
 {
   double d01 = q[0] - q[1], order = 0.0;
   if (levels >= 3) {
@@ -113,6 +113,10 @@ static double richardson(const double *q, int levels, double r_cap,
       out->discretization =
           1.25 * (isfinite(r) ? fabs(e1) / (fmin(r, r_cap) - 1)
                               : fmax(fabs(e1), fabs(e2) / r_cap));
+      /* steady = 0 (a pinned family, combine_levels): no steady ratio is
+       * assumed, only that R(n) is at least 4x nearer than R(n/2) */
+      if (!steady)
+        out->discretization = fmax(out->discretization, 1.25 * fabs(e2) / 4);
       out->error = out->discretization + 1e-13 * fabs(q[0]);
       return order;
     }
@@ -169,8 +173,12 @@ typedef struct {
 
 /* A pinned family's Richardson values converge at no steady ratio (thick
  * Lambda = 1, B on levels 200 .. 6400: e2/e1 = 7.4, 4.4, 6.8, and the cap
- * 8 left R(1600) 1.33x beyond its bar): every quantity takes the cap 4
- * there, R's second-order convergence alone (combine_levels).
+ * 8 left R(1600) 1.33x beyond its bar; Lambda = 0.3, h_min: R(400),
+ * R(800), R(1600) off by 7.2e-8, -2.7e-8, -9.0e-9; Lambda = 0.03, h_min:
+ * 5.1e-8, -4.0e-9, -3.8e-9, a plateau that the ratio rule took for
+ * convergence, bar 2.4e-10 against 3.8e-9): there every quantity takes the
+ * cap 4, and its bar is at least 1.25 |e2| / 4, R's second-order
+ * convergence from R(n/2) alone (richardson's steady = 0).
  *
  * The pin's own part of a bar.  A pin off the rupture by e leaves the
  * rupture at the fraction e / dx of its cell, and the error's part that
@@ -179,11 +187,15 @@ typedef struct {
  * 1e-3, levels 200 .. 6400: pins 2.4e-5 and 9e-7 off moved A's
  * extrapolation by 4.4e-10 and 6.2e-13, the ratio of e^2).  The probe's
  * change between the pins, at least g (e0^2 - e1^2), scaled by (e1 /
- * e0)^2 and doubled, bounds it at e1 = |x_rupture - x1| + its bar. */
+ * e0)^2 and doubled, bounds it at e1 = |x_rupture - x1| + its
+ * discretization bar. */
 static double pin_bias(const rupture_pin *pin, const ehl_result *out,
                        double probe, double level)
 {
-  double e1 = fabs(out->x_rupture.value - pin->x1) + out->x_rupture.error;
+  double e1 = fabs(out->x_rupture.value - pin->x1) +
+              out->x_rupture.discretization; /* the domain's part moves the
+                                                discrete rupture and the
+                                                pin's reference alike */
   double e0 = fabs(out->x_rupture.value - pin->x0);
   double r = e0 > e1 ? e1 / e0 : 1.0;
   double b = 2 * fabs(probe - level) * r * r;
@@ -204,7 +216,8 @@ static void combine_levels(ehl_result *lv, int levels,
     if (cavity)                                                              \
       richardson_free_boundary(q, levels, &out->field);                      \
     else                                                                     \
-      richardson(q, levels, pin ? 4.0 : r_cap, place, &out->field);          \
+      richardson(q, levels, pin ? 4.0 : r_cap, place, pin == NULL,           \
+                 &out->field);                                               \
     if (pin) {                                                               \
       double b_ = pin_bias(pin, out, pin->probe.field.value,                 \
                            pin->level.field.value);                          \
@@ -232,7 +245,7 @@ static void combine_levels(ehl_result *lv, int levels,
     q[k] = lv[k].c.value;
   out->observed_order =
       cavity ? richardson_free_boundary(q, levels, &out->c)
-             : ehl_richardson_capped(q, levels, pin ? 4.0 : 8.0, &out->c);
+             : richardson(q, levels, pin ? 4.0 : 8.0, 0, pin == NULL, &out->c);
   if (pin) {
     double b = pin_bias(pin, out, pin->probe.c.value, pin->level.c.value);
     out->c.discretization += b;
@@ -510,7 +523,10 @@ static int pin_level(family *f, size_t N, double pin, size_t pin_N,
  * unpinned N and 2N (x0, the finer's), then N and 2N pinned at x0, whose
  * Richardson value is the pin x1; the levels N .. n are pinned at x1.  The
  * pin's own error leaves a bias even in its distance from x_r (pin_bias),
- * whose probe is 2N on both pins.  A cavity that closes inside the domain
+ * whose probe is 2N on both pins.  (Found on N/2 and N instead, the pin
+ * search costs half, but N/2 = 100 is short of the asymptotic range near
+ * dry: at Lambda = 1e-4 x1 was off enough for h0 to move by 3.6e-5
+ * relative, its pin_bias bar 5.6e-5; from N and 2N, 1.4e-7.)  A cavity that closes inside the domain
  * (P > 0) has a second free boundary, its reformation, which is not
  * pinned: such a family, or one without a cavity, keeps the plain map and
  * the finest level's value (richardson_free_boundary).  Returns a status
@@ -518,7 +534,7 @@ static int pin_level(family *f, size_t N, double pin, size_t pin_N,
  * level (NULL: a cold start). */
 static int pin_rupture(family *f, ehl_solver **seed)
 {
-  size_t N = f->n >> (f->levels - 1);
+  size_t N = f->n >> (f->levels - 1); /* the family's coarsest */
   ehl_solver *u1 = NULL, *u2 = NULL, *q1 = NULL, *q2 = NULL;
   ehl_result r1, r2, p1, p2;
   double x0, x1;

@@ -348,10 +348,10 @@ static void refusals(void)
 
 /* Near dry (thick, P = 0, graded n = 1600 for both outlets, so that
  * the two share their grid): h0 is the inlet's, and the outlet moves it
- * little: |h0_cav / h0 - 1| = 4.6e-3 at Lambda = 0.1, 8.5e-4, 1.5e-4 at
- * 1e-3, and from 1e-4 on it is zero within the cavitating bar (8.6e-5 at
- * 1e-4, 1.3e-4 at 1e-6: measured, ~5.5x per decade while it is above
- * them); each step shrinks it beyond both bars, or it is within its bar.
+ * little: |h0_cav / h0 - 1| = 4.6e-3 at Lambda = 0.1, 8.6e-4, 1.6e-4 at
+ * 1e-3, 2.8e-5 +- 1.4e-7 at 1e-4 (~5.6x per decade), and at 1e-6 zero
+ * within the bars (2.9e-7 +- 2.1e-6); each step shrinks it beyond both
+ * bars, or it is within its bar.
  * h_min is not the inlet's: with the Reynolds outlet the constriction is
  * shallower by 5 % (h_min_cav / h_min = 1.0596 at 0.1, 1.0503 at 1e-6;
  * the constants H_min_cavitating / H_min = 1.0503) and it sits before the
