@@ -24,12 +24,12 @@
  * domain truncation error, which the grid-refinement bar does not see),
  * about 12 solves per Brent root of c, and the Reynolds outlet's thick
  * small Lambda 1e-3..1e-10 (6 on the graded n = 3200, 3.0 s of the thick
- * run's 18.6 s on an idle machine: H_min_cavitating 0.30900 +- 1.7e-4,
- * outlet_offset_cavitating -0.0978 +- 1.0e-3, and their h0 limit 0.388114
- * +- 4.2e-5, H_star within the bars), the Reynolds outlet's rigid limits
+ * run's 18.6 s on an idle machine: H_min_cavitating 0.309017 +- 2.6e-5,
+ * outlet_offset_cavitating -0.0979 +- 9.6e-4, and their h0 limit 0.3881178
+ * +- 2.8e-6, H_star within the bars; the rupture pinned on a node), the Reynolds outlet's rigid limits
  * (4 thick solves 1e2..1e5 on n = 1600 and 4 thin on n = 6400, each twice
- * for the domain: rigid_h0_cavitating 0.129839 +- 3.8e-5 against 2K/pi =
- * 0.1298431, and the rupture and rolling ratio beside X_r and
+ * for the domain: rigid_h0_cavitating 0.12984306 +- 8e-6 against 2K/pi =
+ * 0.12984307, and the rupture and rolling ratio beside X_r and
  * (1 - r)/(1 + r)) and the thin coating's small Lambda with it (10 solves
  * on n = 6400: thin_H_star_cavitating, thin_rolling_ratio_cavitating). */
 #include <math.h>
@@ -510,11 +510,10 @@ static void print_text(const constant *c, size_t n, double wall)
 
 /* H_min_cavitating (thick): h_min / Lambda^(3/5) as Lambda -> 0 with the
  * Reynolds outlet at P = 0 (doc/model.md sec. 8), from CAV_POINTS solves
- * Lambda = 1e-3..1e-10 on the fixed graded grid n = CAV_N (the cavitating
- * bars do not extrapolate across the rupture, so a tol would drive them
- * to the largest grid: at tol 1e-4, Lambda = 1e-6 took n = 6400 and 2.3 s;
- * n = 3200 takes 0.5-0.8 s a solve with bars of 1e-4 to 3e-4 on
- * h_min / Lambda^(3/5)).  The same solves' h0 limit is printed beside it:
+ * Lambda = 1e-3..1e-10 on the fixed graded grid n = CAV_N (chosen when
+ * cavitating bars did not extrapolate; with the rupture pinned on a node
+ * of every level they do (doc/model.md sec. 8), and the fit's bar fell
+ * from 1.7e-4 to 2.6e-5).  The same solves' h0 limit is printed beside it:
  * it is H_star within the bars (the inlet sets h0), so there is no
  * H_star_cavitating. */
 #define CAV_POINTS 6
