@@ -209,6 +209,7 @@ check_PROGRAMS = \
 	tests/t-threads \
 	tests/t-stress \
 	tests/t-coupling \
+	tests/t-interp-bars \
 	tests/t-constants \
 	tests/t-json \
 	tests/t-hodlr \
@@ -240,6 +241,8 @@ tests_t_coarse_SOURCES = tests/t-coarse.c
 tests_t_sweep_SOURCES = tests/t-sweep.c
 # Issue 5 (coupling): units, the sliding-speed form, table interpolation.
 tests_t_coupling_SOURCES = tests/t-coupling.c
+# The bars of a table's interpolation (--torque-curves) cover its error.
+tests_t_interp_bars_SOURCES = tests/t-interp-bars.c
 # --constants: extrapolation, the zero of c, the back-spin torque bound.
 tests_t_constants_SOURCES = tests/t-constants.c
 # Every JSON mode of the CLI parses, with quotes, backslashes and control

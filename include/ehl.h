@@ -777,10 +777,13 @@ int ehl_table_interp_create(const ehl_result *rows, size_t count,
                             ehl_table_interp **out);
 
 /** @brief The interpolated result at Lambda inside the table's range: c, A,
- * B, E, h_min, h0, p_max with errors (the table's, interpolated; the
- * interpolation error itself is not included: see ehl-spectral(1),
- * ACCURACY), then Omega, lambda, D for torque T (ehl_apply_torque()).
- * Other fields are zero; converged = 1.
+ * B, E, h_min, h0, p_max with errors: the rows' own, interpolated
+ * linearly, plus the interpolation error, bounded by 4 w (1 - w) times the
+ * largest leave-one-out error of the interval's four nearest rows (each
+ * row's value against the interpolant through the others: the error of a
+ * table twice as coarse; w the place in the interval), then Omega, lambda,
+ * D for torque T (ehl_apply_torque()).  Other fields are zero; converged
+ * = 1.
  * @return EHL_SUCCESS or EHL_EINVAL (Lambda outside the table). */
 int ehl_table_interp_eval(const ehl_table_interp *t, double Lambda, double T,
                           ehl_result *r);

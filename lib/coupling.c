@@ -560,6 +560,8 @@ struct ehl_table_interp {
   size_t m;
   double *u;                   /* ln Lambda */
   double *y[IC_COUNT], *e[IC_COUNT];
+  double *loo[IC_COUNT];       /* interpolation error at each row: see
+                                  leave_one_out() */
   gsl_interp *ip[IC_COUNT];
   gsl_interp_accel *acc;       /* not thread-safe: one table per thread */
 };
@@ -572,10 +574,55 @@ void ehl_table_interp_free(ehl_table_interp *t)
     gsl_interp_free(t->ip[k]);
     free(t->y[k]);
     free(t->e[k]);
+    free(t->loo[k]);
   }
   gsl_interp_accel_free(t->acc);
   free(t->u);
   free(t);
+}
+
+/* The interpolation error of column y at each row j: |y_j - I_j(u_j)|,
+ * I_j the same interpolant through the other rows (Akima; the natural
+ * cubic spline where 4 rows are left).  That is the error of a table
+ * twice as coarse at the middle of its interval, where it is largest, so
+ * it bounds the error of the whole table around row j (by 2^p for an
+ * interpolant of order p).  An end row, whose removal would extrapolate,
+ * takes its neighbour's.  One such error can vanish by chance (the coarse
+ * table's error changes sign between rows): ehl_table_interp_eval takes
+ * the largest of the four rows nearest its interval (with two, analytic
+ * tables had errors 9x their bars; with four, at most 0.45x).  Without this term the bars of --torque-curves
+ * were the rows' own, 20 to 2000 times below the interpolation error
+ * between the rows (thick, 2 and 5 rows per decade, doc/audit.md). */
+static int leave_one_out(const double *u, const double *y, size_t m,
+                         double *loo)
+{
+  double *uu = malloc((m - 1) * sizeof *uu), *yy = malloc((m - 1) * sizeof *yy);
+  const gsl_interp_type *type = m - 1 >= 5 ? gsl_interp_akima : gsl_interp_cspline;
+  gsl_interp *ip = gsl_interp_alloc(type, m - 1);
+  int rc = EHL_SUCCESS;
+  if (!uu || !yy || !ip) {
+    rc = EHL_ENOMEM;
+    goto done;
+  }
+  for (size_t j = 1; j + 1 < m; j++) {
+    for (size_t i = 0, k = 0; i < m; i++)
+      if (i != j) {
+        uu[k] = u[i];
+        yy[k++] = y[i];
+      }
+    if (gsl_interp_init(ip, uu, yy, m - 1) != 0) {
+      rc = EHL_ENOMEM;
+      goto done;
+    }
+    loo[j] = fabs(y[j] - gsl_interp_eval(ip, uu, yy, u[j], NULL));
+  }
+  loo[0] = loo[1];
+  loo[m - 1] = loo[m - 2];
+done:
+  gsl_interp_free(ip);
+  free(uu);
+  free(yy);
+  return rc;
 }
 
 int ehl_table_interp_create(const ehl_result *rows, size_t count,
@@ -635,7 +682,10 @@ int ehl_table_interp_create(const ehl_result *rows, size_t count,
   }
   for (int k = 0; k < IC_COUNT; k++) {
     t->ip[k] = gsl_interp_alloc(gsl_interp_akima, m);
-    if (!t->ip[k] || gsl_interp_init(t->ip[k], t->u, t->y[k], m) != 0) {
+    t->loo[k] = malloc(m * sizeof(double));
+    if (!t->ip[k] || !t->loo[k] ||
+        gsl_interp_init(t->ip[k], t->u, t->y[k], m) != 0 ||
+        leave_one_out(t->u, t->y[k], m, t->loo[k]) != EHL_SUCCESS) {
       ehl_table_interp_free(t);
       return EHL_ENOMEM;
     }
@@ -677,8 +727,14 @@ int ehl_table_interp_eval(const ehl_table_interp *t, double Lambda, double T,
   for (int k = 0; k < IC_COUNT; k++) {
     ehl_estimate *q = (ehl_estimate *)((char *)r + ic_off[k]);
     double y = gsl_interp_eval(t->ip[k], t->u, t->y[k], u, t->acc);
+    /* the interpolation error: zero at the rows, at most the larger of
+     * its two rows' leave-one-out errors (above) inside */
+    double dy = 4 * w * (1 - w) * fmax(fmax(t->loo[k][i], t->loo[k][i + 1]),
+                                       fmax(t->loo[k][i > 0 ? i - 1 : 0],
+                                            t->loo[k][i + 2 < t->m ? i + 2 : i + 1]));
     q->value = ic_log[k] ? exp(y) : y;
     q->error = (1 - w) * t->e[k][i] + w * t->e[k][i + 1];
+    q->error += ic_log[k] ? q->value * expm1(dy) : dy;
   }
   r->substrate = t->substrate;
   r->Lambda = Lambda;
