@@ -64,8 +64,8 @@ def audit(name, cargs, rargs, ns, dom):
         j['x_min'], j['x_max'] = d['_x']
     else:
         j, rc = cli(cargs)
-    if j is None:
-        print('%s: cli failed rc %d' % (name, rc))
+    if j is None or j.get('x_min') is None:
+        print('== %s: cli rc %d, no solution (%s)' % (name, rc, j.get('message') if j else ''))
         return []
     x0, x1 = j['x_min'], j['x_max']
     big = ['xmin=%r' % (dom * x0), 'xmax=%r' % (dom * x1)]
