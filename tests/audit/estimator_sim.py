@@ -9,6 +9,10 @@ of raw solves 4x..32x finer, as audit.py), and compares rule variants:
   sign  : cur, but the geometric branch only when e1 and e2 have the same
           sign (R(n) converging monotonically); otherwise 1.25 max(|e1|,
           |e2| / cap)
+  floor : sign, and for the values and places read at a discrete
+          extremum or crossing (the cap-4 quantities) no less than
+          1.25 |e1| in the four-grid branch (their R(n) need not keep
+          the ratio the coarser levels showed)
 
 usage: estimator_sim.py [--ns ...] 'name|ref args|n|xmin|xmax' ...
 """
@@ -37,7 +41,7 @@ def asym(d, dc):
     return 1.6 < o < 3.5
 
 
-def est(q, cap, place, sign_rule):
+def est(q, cap, place, sign_rule, floor=False):
     d01 = q[0] - q[1]; d12 = q[1] - q[2]; d23 = q[2] - q[3]
     order = math.log2(abs(d12 / d01)) if d01 and d12 and d01 * d12 > 0 else 0
     if asym(d01, d12) and asym(d12, d23):
@@ -45,6 +49,8 @@ def est(q, cap, place, sign_rule):
         if abs(e2) >= 4 * abs(e1) and not (sign_rule and e1 * e2 < 0):
             r = abs(e2 / e1) if e1 != 0 and abs(e2) <= 16 * abs(e1) else math.inf
             bar = 1.25 * (abs(e1) / (min(r, cap) - 1) if math.isfinite(r) else max(abs(e1), abs(e2) / cap))
+            if floor:
+                bar = max(bar, 1.25 * abs(e1))
             return q[0] + d01 / 3, bar
         if sign_rule and abs(e2) >= 4 * abs(e1):
             return q[0] + d01 / 3, 1.25 * max(abs(e1), abs(e2) / cap)
@@ -61,8 +67,8 @@ def main():
     ns = [8192, 16384, 32768, 65536]
     if a and a[0] == '--ns':
         ns = [int(x) for x in a[1].split(',')]; a = a[2:]
-    tot = {'cur': [0, 0], 'sign': [0, 0]}
-    ratios = {'cur': [], 'sign': []}
+    tot = {'cur': [0, 0], 'sign': [0, 0], 'floor': [0, 0]}
+    ratios = {'cur': [], 'sign': [], 'floor': []}
     for c in a:
         name, rargs, n, x0, x1 = c.split('|')
         rargs = rargs.split(); n = int(n)
@@ -76,10 +82,11 @@ def main():
             if None in q or None in f or any(math.isnan(x) for x in q + f):
                 continue
             ref = f[1] + (f[1] - f[0]) / 3
-            acc = abs(f[1] - f[0]) / 3
+            acc = abs(f[1] - f[0]) / 21  # R(fine)'s change / 7 (ratio 8)
             line = '%-14s' % qn
-            for rule in ('cur', 'sign'):
-                v, b = est(q, 4.0 if qn in CAP4 else 8.0, qn in PLACES, rule == 'sign')
+            for rule in ('cur', 'sign', 'floor'):
+                v, b = est(q, 4.0 if qn in CAP4 else 8.0, qn in PLACES, rule != 'cur',
+                           rule == 'floor' and qn in CAP4)
                 b += 1e-13 * abs(q[0])
                 err = abs(v - ref)
                 if err > acc:
