@@ -284,7 +284,7 @@ static void c_zero(constant *c, const ehl_options *o)
       c->have = 1;
       /* on a fixed grid the tolerance does not choose the grid */
       if (o->tuning.n > 0)
-        snprintf(how, sizeof how, "each on the fixed grid n = %d",
+        snprintf(how, sizeof how, "each on the fixed grid n = %zu",
                  o->tuning.n);
       else
         snprintf(how, sizeof how, "tol %g", o->driver.tol);

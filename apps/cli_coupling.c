@@ -114,6 +114,13 @@ static int sweep_commit(size_t k, void *data)
   if (rc != EHL_SUCCESS) {
     r->converged = 0;
     j->failed++;
+    if (rc != EHL_EACCURACY) { /* nothing computed: nan, never 0 */
+      ehl_estimate *q[] = {&r->c, &r->A, &r->B, &r->E, &r->h_min,
+                           &r->x_h_min, &r->h0, &r->p_max, &r->x_rupture,
+                           &r->cavitated_length};
+      for (size_t m = 0; m < sizeof q / sizeof q[0]; m++)
+        q[m]->value = q[m]->error = NAN;
+    }
     if (isatty(STDERR_FILENO))
       fputc('\n', stderr);
     cli_error("sweep: Lambda = %g: %s: %s", L, ehl_strerror(rc), r->message);
@@ -320,9 +327,13 @@ static void print_state_text(const ehl_state *s, const ehl_scales *sc,
              "p = -P)\n", r->x_rupture.value, r->x_rupture.error);
     else
       printf("  x_rupt  = %-19s   %-8s  no cavity\n", "none", "");
-    printf("  cavity  = %-19.10g " PLUS_MINUS " %-8.2g  cavitated length "
-           "inside the domain\n", r->cavitated_length.value,
-           r->cavitated_length.error);
+    if (isinf(r->cavitated_length.value))
+      printf("  cavity  = %-19s   %-8s  unbounded: the cavity reaches the "
+             "far field\n", "unbounded", "");
+    else
+      printf("  cavity  = %-19.10g " PLUS_MINUS " %-8.2g  cavitated length "
+             "(rupture to reformation)\n", r->cavitated_length.value,
+             r->cavitated_length.error);
   }
   printf("  branch  %s (d lambda / d Lambda = %.4g), %d Brent iterations, "
          "n = %zu\n", s->slope > 0 ? "rising" : "falling", s->slope,

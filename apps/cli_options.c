@@ -394,7 +394,8 @@ static int set_poisson(const char *arg, cli_args *a)
   if (set_real(OPT_POISSON, arg, &a->poisson))
     return -1;
   if (!(a->poisson > -1 && a->poisson <= 0.5))
-    return bad_value(OPT_POISSON, arg, "must be in (-1, 1/2]");
+    return bad_value(OPT_POISSON, arg, "must be in (-1, 1/2] (in [0, 1/2] for "
+                     "--substrate layer)");
   return 0;
 }
 

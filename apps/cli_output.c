@@ -220,9 +220,14 @@ void cli_print_text(FILE *out, const ehl_result *res, int status,
   text_located(out, "p_max", &r->p_max, &r->x_p_max);
   text_line(out, "outlet", &r->outlet_offset, "offset x_hmin - 1 of the constriction");
   text_line(out, "inlet", &r->inlet_width, "inlet width -1 - x where p(x) = p(-1)/2");
-  if (isfinite(res->cavitated_length.value)) { /* --cavitation reynolds */
+  if (!isnan(res->cavitated_length.value)) { /* --cavitation reynolds */
     text_line(out, "rupture", &r->x_rupture, "x where p first reaches -P (film rupture)");
-    text_line(out, "cavity", &r->cavitated_length, "cavitated length inside the domain");
+    if (isinf(res->cavitated_length.value))
+      fprintf(out, "  %-7s = %-19s   %-8s  the cavity does not close: it "
+              "reaches the far field (null in JSON)\n", "cavity",
+              "unbounded", "");
+    else
+      text_line(out, "cavity", &r->cavitated_length, "cavitated length (rupture to reformation)");
   }
   text_line(out, "Omega", &r->Omega, "rotation rate at torque T");
   text_line(out, "lambda", &r->lambda, "sliding speed Lambda - Omega");

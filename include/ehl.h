@@ -331,11 +331,15 @@ typedef struct {
                                 the full region's h_s (p' = 0), on the
                                 film's local cubic between nodes; NAN
                                 without cavitation or without a cavity.
-                                Its bar, like every bar of a cavitating
-                                result, is not extrapolated (estimate.c) */
-  ehl_estimate cavitated_length; /**< the cavity's length inside the
-                                domain (rupture to reformation, or to
-                                x_max); NAN without cavitation            */
+                                With P = 0 every level has a node at the
+                                rupture, and the bars extrapolate
+                                (doc/model.md sec. 8)                   */
+  ehl_estimate cavitated_length; /**< the cavity's length, rupture to
+                                reformation; INFINITY (its bar too) where the
+                                cavity reaches the domain's end and never
+                                closes (P = 0 always: downstream the film
+                                stays at the cavity pressure); NAN without
+                                cavitation                                */
   ehl_estimate Omega;      /**< rotation rate for torque T               */
   ehl_estimate lambda;     /**< sliding speed Lambda - Omega             */
   ehl_estimate D;          /**< drag D R / (L a) = k_E E + T             */

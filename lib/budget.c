@@ -232,11 +232,15 @@ void ehl_budget_domain(ehl_result *res, const ehl_result *base,
     if (isnan(a) && isnan(d1 + d2))
       q->domain = 0; /* undefined on all (thin outlet_offset) */
   }
-  /* a cavity to the domain's end (P = 0): its length x_max - x_rupture
-   * is the domain's by definition, x_max exact; the longer domain moves
-   * only the rupture point */
-  if (base->cavitated_length.value == base->x_max - base->x_rupture.value)
-    res->cavitated_length.domain = res->x_rupture.domain;
+  /* a cavity to the domain's end (P = 0): the film downstream stays at
+   * the cavity pressure, which is the ambient, and never reforms, so the
+   * cavity's length is unbounded (x_max - x_rupture would be the domain's
+   * length, not the cavity's) */
+  if (base->cavitated_length.value == base->x_max - base->x_rupture.value) {
+    ehl_estimate *q = &res->cavitated_length;
+    q->value = INFINITY;
+    q->discretization = q->domain = q->solver = 0;
+  }
 }
 
 void ehl_budget_total(ehl_result *res)

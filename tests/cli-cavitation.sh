@@ -194,7 +194,7 @@ fi
 
 # the thick substrate, P = 0: the cavity runs to x_max
 run --sweep 1:10:2 --n 800 --cavitation reynolds --output k.csv
-awk -F, 'NR > 3 { if (!($3 == 1 && $22 > 1 && $24 > 0)) bad = 1; n++ }
+awk -F, 'NR > 3 { if (!($3 == 1 && $22 > 1 && $24 == "inf")) bad = 1; n++ }
          END { exit bad || n != 2 }' "$tmp/k.csv"
 ok $? "thick sweep 1:10:2 (exit $rc): 2 converged rows with a rupture past x = 1"
 
@@ -252,17 +252,19 @@ ok1=abs(a['value']-b['value'])<=a['error']+b['error']
 print('# thin_rolling_ratio_cavitating %.9g +- %.2g, Sommerfeld %.9g +- %.2g' % (a['value'],a['error'],b['value'],b['error']))
 sys.exit(0 if good and ok1 else 1)" && [ "$rc" -eq 0 ]
   ok $? "--constants --substrate thin (exit $rc): the cavitating constants at their closed forms within the bars"
-  # thin_Lambda_c0_cavitating (on n = 6400) against c on the adaptive grid
-  # (tol 1e-6, 25600 intervals): c changes sign across root +- its bar,
-  # beyond c's own bars
+  # thin_Lambda_c0_cavitating (on n = 6400) against c on the finer fixed
+  # grid n = 12800 (c's bars 2e-9, against 6e-8 at the default tol): c
+  # changes sign across root +- its bar, beyond c's own bars
   cp "$tmp/out" "$tmp/const.json"
   set -- $(python3 -c "
 import json
 c=json.load(open('$tmp/const.json'))['thin_Lambda_c0_cavitating']
 print(repr(c['value']-c['error']), repr(c['value']+c['error']))")
-  run --lambda "$1" --substrate thin --cavitation reynolds --format json
+  run --lambda "$1" --substrate thin --cavitation reynolds --n 12800 \
+    --format json
   cp "$tmp/out" "$tmp/lo.json"
-  run --lambda "$2" --substrate thin --cavitation reynolds --format json
+  run --lambda "$2" --substrate thin --cavitation reynolds --n 12800 \
+    --format json
   python3 -c "
 import json,sys
 a=json.load(open('$tmp/lo.json')); b=json.load(open('$tmp/out'))

@@ -340,4 +340,12 @@ EOF2
   ok $? "--constants thin: the small-Lambda half within the bars, bars at most 10x the halves' spread"
 fi
 
+# a sweep point that fails writes nan, never 0 (the uniform grid of 201
+# points cannot follow the continuation to Lambda = 1e-12)
+run failsweep --sweep 1e-12:1e-11:2 --grid uniform --n 201 --output fs.csv
+awk -F, 'NR > 3 { n++; if ($3 != 0) bad = 1
+                  for (k = 5; k <= 20; k++) if ($k != "nan") bad = 1 }
+         END { exit bad || n != 2 }' "$tmp/fs.csv" && [ "$rc" -eq 3 ]
+ok $? "a failed sweep point (exit $rc): converged 0 and every value and bar nan"
+
 echo "1..$count"

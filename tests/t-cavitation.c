@@ -111,11 +111,11 @@ static int rigid_point_at(ehl_substrate sub, double Lambda, double tol,
   pt->x = r.x_rupture.value / sq;
   pt->bar_h = r.h0.error / r.h0.value;
   pt->bar_x = r.x_rupture.error / r.x_rupture.value + 0.5 * pt->bar_h;
-  ok(r.cavitated_length.value > 0 &&
-         fabs(r.cavitated_length.value - (r.x_max - r.x_rupture.value)) <=
-             1e-12 * r.x_max,
-     "P = 0: the cavity runs from x_rupture to x_max (length %.6g)",
-     r.cavitated_length.value);
+  ok(isinf(r.cavitated_length.value) && r.cavitated_length.value > 0 &&
+         !(r.cavitated_length.error < INFINITY) && r.x_rupture.value < r.x_max,
+     "P = 0: the cavity runs from x_rupture past x_max, never closing "
+     "(length %g, bar %g)", r.cavitated_length.value,
+     r.cavitated_length.error);
   return rc;
 }
 
@@ -485,6 +485,11 @@ static void bar_coverage(ehl_substrate sub, double Lambda, size_t n_ref)
     const ehl_estimate *a = (const ehl_estimate *)((const char *)&e + q[k].off);
     const ehl_estimate *b = (const ehl_estimate *)((const char *)&r + q[k].off);
     double d = fabs(a->value - b->value);
+    if (isinf(a->value) && a->value == b->value) { /* an unbounded cavity */
+      checked++;
+      covered++;
+      continue;
+    }
     if (!(b->discretization <= a->discretization / 3)) {
       diag("%s Lambda = %g: %s %.12g +- %.1e, reference %.12g +- %.1e: "
            "the reference is not finer, not checked", name, Lambda, q[k].name,
