@@ -268,6 +268,26 @@ static void bl_solve(const cli_args *a, const ehl_options *o, bl_study *b)
   }
 }
 
+/* The variable of the power laws' corrections: the boundary layer's
+ * relative size, Lambda^(1/5) thick (the edge pressure scale; the
+ * constants' fits use it too), Lambda^(1/3) thin (the inlet fold's) */
+static double bl_correction_exponent(const ehl_options *o)
+{
+  return o->problem.substrate == EHL_THIN ? 1.0 / 3 : 0.2;
+}
+
+/* the fit of q = C Lambda^k (1 + q1 s + q2 s^2): over 1e-12..1e-2 the pure
+ * power law's exponents missed the theory by 1.3 to 1.4 times their
+ * scatter intervals (h0 0.60062 +- 4.6e-4), the corrections' trend; with
+ * them h0 gives 0.59999 */
+#define BL_CORRECTIONS 2
+static int bl_power(const ehl_options *o, size_t k, const double *x,
+                    const double *y, ehl_fit *f)
+{
+  return ehl_fit_power_corrected(k, x, y, bl_correction_exponent(o),
+                                 BL_CORRECTIONS, f);
+}
+
 /* the fits of the usable points, in the work arrays x and y */
 static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
 {
@@ -282,7 +302,7 @@ static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
         x[k] = res[j].Lambda;
         y[k++] = bl_value(&res[j], q)->value;
       }
-    b->fit_ok[q] = k >= 3 && ehl_fit_power(k, x, y, &b->fits[q]) == EHL_SUCCESS;
+    b->fit_ok[q] = k >= 3 && bl_power(o, k, x, y, &b->fits[q]) == EHL_SUCCESS;
     /* a quantity negative throughout (the Reynolds outlet's constriction
      * before the dry edge: outlet_offset < 0) is fitted as -q, and its
      * prefactor reported negative */
@@ -294,7 +314,7 @@ static void bl_fit(const ehl_options *o, bl_study *b, double *x, double *y)
           y[k++] = -bl_value(&res[j], q)->value;
         }
       b->fit_ok[q] =
-          k >= 3 && ehl_fit_power(k, x, y, &b->fits[q]) == EHL_SUCCESS;
+          k >= 3 && bl_power(o, k, x, y, &b->fits[q]) == EHL_SUCCESS;
       if (b->fit_ok[q])
         b->fits[q].prefactor = -b->fits[q].prefactor;
     }
@@ -368,6 +388,8 @@ static void bl_print_json(FILE *out, const cli_args *a, const ehl_options *o,
     cli_json_num(out, "prefactor", fit_ok[q] ? fits[q].prefactor : NAN, 1);
     cli_json_num(out, "prefactor_ci", fit_ok[q] ? fits[q].prefactor_ci : NAN, 1);
     cli_json_num(out, "theory_exponent", bl_theory(o, q), 1);
+    fprintf(out, "\"corrections\": %d, ", fit_ok[q] ? fits[q].corrections : 0);
+    cli_json_num(out, "correction_exponent", bl_correction_exponent(o), 1);
     fprintf(out, "\"points\": %zu}", fit_ok[q] ? fits[q].points : 0);
   }
   fprintf(out, "\n], \"prefactor_limits\": [");
@@ -428,8 +450,11 @@ static void bl_print_text(FILE *out, const cli_args *a, const ehl_options *o,
   }
   fprintf(out, "# *: short of --tol with an error bar above %g of the "
                "value: left out of the fits\n", BL_FIT_REL);
-  fprintf(out, "\n# power-law fits q = prefactor Lambda^exponent (95%% "
-               "intervals), over the converged points\n");
+  fprintf(out, "\n# power-law fits q = prefactor Lambda^exponent (1 + q1 s "
+               "+ q2 s^2), s = Lambda^%.4g, over the converged points; "
+               "intervals: 95%% of the fit plus the change from one "
+               "correction less (at most points - 4 corrections: a pure "
+               "power law below 5 points)\n", bl_correction_exponent(o));
   fprintf(out, "%-14s %22s %24s %8s %7s\n", "quantity", "exponent",
           "prefactor", "theory", "points");
   for (size_t q = 0; q < BL_N; q++) {

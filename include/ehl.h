@@ -597,11 +597,29 @@ typedef struct {
   double prefactor, prefactor_ci;
   double rms_log_residual;  /**< scatter of ln y about the fitted line     */
   size_t points;
+  int corrections;          /**< ehl_fit_power_corrected(): the correction
+                                 terms fitted (0 for ehl_fit_power())    */
+  double correction_exponent; /**< their variable s = x^this (0: none)     */
 } ehl_fit;
 
 /** @brief Fit y = C x^k to m points with x > 0, y > 0 (m >= 3).
  * @return EHL_SUCCESS or EHL_EINVAL. */
 int ehl_fit_power(size_t m, const double *x, const double *y, ehl_fit *fit);
+
+/** @brief Fit y = C x^k (1 + q1 s + q2 s^2 + ...) as x -> 0, s = x^sp:
+ * ln y = ln C + k ln x + sum_j b_j s^j, least squares (GSL
+ * gsl_multifit_linear), with up to max_corrections terms, as many as
+ * leave 2 degrees of freedom (m - 4 for two).  A power law whose first
+ * corrections are left out biases k by their trend over the range, which
+ * no scatter interval sees; so the _ci fields are the 95% intervals of
+ * the fit (Student's t) plus the change of k and C from the fit with one
+ * correction less, a bound on what the next term moves.  C and k are the
+ * limit's (s -> 0).  With no room for a correction (m < 5) it is
+ * ehl_fit_power().  fit->corrections says how many were fitted.
+ * @return EHL_SUCCESS, EHL_EINVAL (m < 3, x or y not > 0, sp <= 0) or
+ * EHL_ENOMEM. */
+int ehl_fit_power_corrected(size_t m, const double *x, const double *y,
+                            double sp, int max_corrections, ehl_fit *fit);
 
 
 

@@ -7,6 +7,7 @@
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_multifit.h>
 
 #include "solver_impl.h"
 
@@ -84,5 +85,84 @@ int ehl_fit_power(size_t m, const double *x, const double *y, ehl_fit *fit)
       fit->prefactor * t * sqrt(cov00 + mean * mean * cov11 - 2 * mean * cov01);
   fit->rms_log_residual = sqrt(sumsq / (double)m);
   fit->points = m;
+  fit->corrections = 0;
+  fit->correction_exponent = 0;
+  return EHL_SUCCESS;
+}
+
+/* ln y = b0 + k (ln x - mean) + sum_{j=1..K} b_{j+1} x^(j sp): k, ln C =
+ * b0 - k mean and their 95% half-widths */
+static int fit_corrected(size_t m, const double *x, const double *y,
+                         double sp, int K, double mean, double *k,
+                         double *k_ci, double *lnC, double *lnC_ci,
+                         double *rms)
+{
+  size_t p = (size_t)K + 2;
+  gsl_matrix *X = gsl_matrix_alloc(m, p), *cov = gsl_matrix_alloc(p, p);
+  gsl_vector *v = gsl_vector_alloc(m), *c = gsl_vector_alloc(p);
+  gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(m, p);
+  int rc = EHL_ENOMEM;
+  double chisq, t, var;
+  if (!X || !cov || !v || !c || !w)
+    goto done;
+  for (size_t i = 0; i < m; i++) {
+    gsl_matrix_set(X, i, 0, 1.0);
+    gsl_matrix_set(X, i, 1, log(x[i]) - mean);
+    for (int j = 1; j <= K; j++)
+      gsl_matrix_set(X, i, (size_t)j + 1, pow(x[i], j * sp));
+    gsl_vector_set(v, i, log(y[i]));
+  }
+  if (gsl_multifit_linear(X, v, c, cov, &chisq, w) != 0) {
+    rc = EHL_EINVAL;
+    goto done;
+  }
+  /* gsl_multifit_linear's cov is (X^T X)^-1: scale by the residual variance */
+  var = chisq / (double)(m - p);
+  t = gsl_cdf_tdist_Pinv(0.975, (double)(m - p));
+  *k = gsl_vector_get(c, 1);
+  *k_ci = t * sqrt(var * gsl_matrix_get(cov, 1, 1));
+  *lnC = gsl_vector_get(c, 0) - *k * mean;
+  *lnC_ci = t * sqrt(var * (gsl_matrix_get(cov, 0, 0) +
+                            mean * mean * gsl_matrix_get(cov, 1, 1) -
+                            2 * mean * gsl_matrix_get(cov, 0, 1)));
+  *rms = sqrt(chisq / (double)m);
+  rc = EHL_SUCCESS;
+done:
+  gsl_multifit_linear_free(w);
+  gsl_vector_free(c);
+  gsl_vector_free(v);
+  gsl_matrix_free(cov);
+  gsl_matrix_free(X);
+  return rc;
+}
+
+int ehl_fit_power_corrected(size_t m, const double *x, const double *y,
+                            double sp, int max_corrections, ehl_fit *fit)
+{
+  double mean = 0, k[2], kci[2], lnC[2], lnCci[2], rms[2];
+  int K, rc;
+  if (!fit || !x || !y || m < 3 || !(sp > 0) || max_corrections < 0)
+    return EHL_EINVAL;
+  for (size_t i = 0; i < m; i++)
+    if (!(x[i] > 0) || !(y[i] > 0) || !isfinite(x[i]) || !isfinite(y[i]))
+      return EHL_EINVAL;
+  /* K terms and 2 degrees of freedom: K <= m - 4 */
+  K = m >= 4 ? (int)fmin((double)max_corrections, (double)(m - 4)) : 0;
+  if (K < 1)
+    return ehl_fit_power(m, x, y, fit);
+  for (size_t i = 0; i < m; i++)
+    mean += log(x[i]) / (double)m;
+  for (int j = 0; j < 2; j++)
+    if ((rc = fit_corrected(m, x, y, sp, K - j, mean, &k[j], &kci[j],
+                            &lnC[j], &lnCci[j], &rms[j])) != EHL_SUCCESS)
+      return rc;
+  fit->exponent = k[0];
+  fit->exponent_ci = kci[0] + fabs(k[0] - k[1]);
+  fit->prefactor = exp(lnC[0]);
+  fit->prefactor_ci = fit->prefactor * (lnCci[0] + fabs(lnC[0] - lnC[1]));
+  fit->rms_log_residual = rms[0];
+  fit->points = m;
+  fit->corrections = K;
+  fit->correction_exponent = sp;
   return EHL_SUCCESS;
 }

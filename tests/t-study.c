@@ -76,6 +76,45 @@ static void fit_closed_form(void)
   ok(ehl_fit_power(6, x, y, &f) == EHL_EINVAL, "a negative value: EINVAL");
 }
 
+/* y = C x^k (1 + a s + b s^2 + c s^3), s = x^(1/5), over 1e-12..1e-2 (the
+ * boundary-layer study's range and its correction variable): the pure
+ * power law's interval misses k, the corrected fit's covers k and C and
+ * is narrower than the pure fit's error */
+static void fit_corrected(void)
+{
+  double x[11], y[11], yc[11];
+  const double C = 0.3881, k = 0.6;
+  ehl_fit f, g;
+  int rc;
+  for (int i = 0; i < 11; i++) {
+    double s;
+    x[i] = pow(10.0, -12 + i);
+    s = pow(x[i], 0.2);
+    y[i] = C * pow(x[i], k) * (1 + 0.05 * s + 0.08 * s * s + 0.1 * s * s * s);
+    yc[i] = C * pow(x[i], k) * exp(0.05 * s - 0.02 * s * s);
+  }
+  ehl_fit_power(11, x, y, &g);
+  ok(fabs(g.exponent - k) > g.exponent_ci,
+     "pure power law of a corrected one: exponent %.5f +- %.1e misses %g "
+     "(the bias the corrections remove)", g.exponent, g.exponent_ci, k);
+  rc = ehl_fit_power_corrected(11, x, y, 0.2, 2, &f);
+  ok(rc == EHL_SUCCESS && f.corrections == 2 && fabs(f.exponent - k) <= f.exponent_ci &&
+         fabs(f.prefactor - C) <= f.prefactor_ci &&
+         f.exponent_ci < fabs(g.exponent - k),
+     "corrected fit (2 terms, a third in the data): exponent %.6f +- %.1e, "
+     "prefactor %.6f +- %.1e cover %g and %g", f.exponent, f.exponent_ci,
+     f.prefactor, f.prefactor_ci, k, C);
+  ehl_fit_power_corrected(11, x, yc, 0.2, 2, &f);
+  ok(fabs(f.exponent - k) < 1e-12 && fabs(f.prefactor / C - 1) < 1e-12,
+     "corrected fit of an exact ln y = ln C + k ln x + b1 s + b2 s^2: "
+     "exponent %.15f, prefactor %.15f", f.exponent, f.prefactor);
+  ehl_fit_power_corrected(4, x, y, 0.2, 2, &f);
+  ok(f.corrections == 0, "4 points leave no room for a correction: %d",
+     f.corrections);
+  ok(ehl_fit_power_corrected(11, x, y, 0, 2, &f) == EHL_EINVAL,
+     "correction exponent 0: EINVAL");
+}
+
 /* Film thicknesses follow Lambda^(3/5) already at 1e-4..1e-3; the widths and
  * A carry O(Lambda^(1/5)) relative corrections there, so their local slopes
  * must move toward the theory as Lambda falls. */
@@ -116,6 +155,7 @@ static void layer_exponents(void)
 int main(void)
 {
   fit_closed_form();
+  fit_corrected();
   refinement_order();
   near_dry_state();
   layer_exponents();
