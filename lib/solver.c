@@ -456,6 +456,13 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
       s->wcell[i] = s->dx;
   ehl_tail_shape(n, s->x, s->x_min, s->x_max, !ehl_right_cavity(s),
                  s->tail_shape);
+  /* the tails' deflection is the half-space's log kernel (far_log = 1); a
+   * layer's kernel has died out a few D from the tails (its domain
+   * reaches 8 D), and a coating's is local: nothing reaches the nodes.
+   * The layer used to take the log's, which a cavitated outlet leaves
+   * uncancelled: c off by 3.5e-5 at D = 1, Lambda = 1 (X = 128) */
+  for (size_t i = 0; i < n; i++)
+    s->tail_shape[i] *= s->model->far_log;
 
   return EHL_SUCCESS;
 fail:

@@ -227,12 +227,45 @@ static void cavitating_deep_layer(void)
      r[1].x_rupture.value, dev, r[0].x_rupture.value);
 }
 
+/* The far field of a cavitating layer: one tail, the inlet's, whose load
+ * lies beyond the domain and whose deflection a layer confines to a few D
+ * around it.  D = 1, Lambda = 1, P = 0: the default run (X = 128) meets
+ * tol 1e-6, and a domain 4x longer gives the same c, A, h0 within the
+ * bars (taking the half-space's log deflection of the tail, the default
+ * run's c was 3.5e-5 off and missed tol) */
+static void cavitating_layer_domain(void)
+{
+  ehl_result r[2];
+  int rc[2];
+  for (int k = 0; k < 2; k++) {
+    ehl_options o;
+    ehl_options_default(&o);
+    o.tuning.grid = EHL_GRID_GRADED;
+    o.problem.cavitation = EHL_CAVITATION_REYNOLDS;
+    o.problem.substrate = EHL_LAYER;
+    o.problem.thickness = 1;
+    o.problem.poisson = 0.3;
+    o.problem.domain_factor = k ? 512 : 0;
+    memset(&r[k], 0, sizeof r[k]);
+    rc[k] = ehl_compute(&o, 1.0, 0.0, &r[k]);
+  }
+  ok(rc[0] == EHL_SUCCESS && r[1].x_max >= 4 * r[0].x_max &&
+         fabs(r[0].c.value - r[1].c.value) <= r[0].c.error + r[1].c.error &&
+         fabs(r[0].A.value - r[1].A.value) <= r[0].A.error + r[1].A.error &&
+         fabs(r[0].h0.value - r[1].h0.value) <= r[0].h0.error + r[1].h0.error,
+     "cavitating layer D = 1, Lambda = 1: status %d on [-%g, %g], c = "
+     "%.10f +- %.1e; on [-%g, %g] (status %d) %.10f +- %.1e", rc[0],
+     r[0].x_max, r[0].x_max, r[0].c.value, r[0].c.error, r[1].x_max,
+     r[1].x_max, rc[1], r[1].c.value, r[1].c.error);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
   refusals();
   grids_agree();
   cavitating_deep_layer();
+  cavitating_layer_domain();
   thick_limit();
   thin_limit();
   return tap_done();
