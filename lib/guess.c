@@ -59,31 +59,46 @@ void ehl_initial_guess(ehl_solver *s, double Lambda, double *u)
  * nodes, and between them the kinks of p bend the deflection by more than
  * the film itself (dx^2 p'' / 8 against h ~ Lambda^(3/5)), often below zero.
  * Where that happens the start is built from the film instead: h at the
- * new nodes is interpolated linearly from its neighbours (positive, as
- * they are), and p and c solve the bordered kernel system
+ * new nodes is interpolated from the coarser grid's (monotone, so positive
+ * as they are: target_film), and p and c solve the bordered kernel system
  *
  *     sum_j K(i, j) p_j + c = x_i^2 - h_i - Lambda tail_i,  sum_j w_j p_j = load - tail load,
  *
  * (eqs. E and L) for i in the thin film, the other p kept.  The flux rows
  * are then the only ones off. */
 
-/* the target film: the source's nodal films, linear in x between them;
- * 0 if one is not positive (no film to aim at) */
+/* the target film: the source's nodal films, interpolated in x by
+ * Steffen's monotone cubic (between two positive films it stays between
+ * them, so positive); 0 if one is not positive (no film to aim at), or on
+ * a failed allocation.  Linear interpolation of h, the first choice, put
+ * the new nodes of the edge layers, where h curves on the scale of the
+ * spacing, far off the finer grid's film, and Newton took up to 15 steps
+ * from it (Lambda = 1e-12, n = 801; with Steffen's 6, and 3201 nodes 7 ->
+ * 4: doc/performance-graded.md, design notes). */
 static int target_film(ehl_solver *s, const ehl_solver *src, double *film)
 {
+  gsl_interp *it;
+  gsl_interp_accel *acc;
+  int ok = 1;
   ehl_film((ehl_solver *)src, N_VGetArrayPointer(src->u),
            N_VGetArrayPointer(src->u)[src->n], src->delta, src->h);
-  for (size_t i = 0, k = 0; i < s->n; i++) {
-    double x = s->x[i], t;
-    while (k + 2 < src->n && src->x[k + 1] < x)
-      k++;
-    t = (x - src->x[k]) / (src->x[k + 1] - src->x[k]);
-    t = fmin(fmax(t, 0.0), 1.0);
-    film[i] = (1 - t) * src->h[k] + t * src->h[k + 1];
-    if (!(film[i] > 0))
+  for (size_t k = 0; k < src->n; k++)
+    if (!(src->h[k] > 0))
       return 0;
+  it = gsl_interp_alloc(gsl_interp_steffen, src->n);
+  acc = gsl_interp_accel_alloc();
+  if (!it || !acc || gsl_interp_init(it, src->x, src->h, src->n) != GSL_SUCCESS)
+    ok = 0;
+  for (size_t i = 0; ok && i < s->n; i++) {
+    double x = fmin(fmax(s->x[i], src->x_min), src->x_max);
+    if (gsl_interp_eval_e(it, src->x, src->h, x, acc, &film[i]) !=
+            GSL_SUCCESS ||
+        !(film[i] > 0))
+      ok = 0;
   }
-  return 1;
+  gsl_interp_free(it);
+  gsl_interp_accel_free(acc);
+  return ok;
 }
 
 /* From this many thin-film nodes the system is factored by HODLR
