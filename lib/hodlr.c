@@ -21,8 +21,8 @@
  *
  * The leaves (at most LEAF rows) are LU-factorized by dgetrf.  Each block
  * is compressed by a randomized range finder (a Gaussian-like sketch,
- * QR, and the SVD of the projected block), its rank doubled until the
- * sketch holds OVERSAMPLE singular values below tol times the largest.
+ * QR, and the SVD of the projected block), the sketch grown until it
+ * holds OVERSAMPLE singular values below tol times the largest.
  * Cost: O(n^2 r) to compress (each off-diagonal entry is read a few
  * times) and O(n r^2 log^2 n) to factor, against 2/3 n^3 for dgetrf; a
  * solve is O(n r log n).  The sketch's random numbers come from a fixed
@@ -38,7 +38,7 @@
 #include "hodlr.h"
 #include "solver_impl.h"
 
-enum { LEAF = 96, FIRST_RANK = 34, OVERSAMPLE = 6 };
+enum { LEAF = 96, FIRST_RANK = 16, OVERSAMPLE = 6 };
 
 typedef struct node {
   size_t lo, m;              /* rows lo .. lo + m - 1                 */
@@ -87,54 +87,88 @@ static double next_uniform(uint64_t *state)
   return (double)(x >> 11) * 0x1p-52 - 1.0;
 }
 
-/* One scratch block for the sketches, grown as needed (ehl_grow_buffer):
- * malloc'ing them afresh on every call went to mmap beyond 128 KB, and the
- * kernel's zeroing of those pages (clear_page) was 12% of a solve at 3201
- * nodes. */
+/* Scratch for the sketches, grown as needed (ehl_grow_buffer): malloc'ing
+ * them afresh on every call went to mmap beyond 128 KB, and the kernel's
+ * zeroing of those pages (clear_page) was 12% of a solve at 3201 nodes.
+ * q holds the sketch's orthonormal blocks one after the other, b the
+ * rows of B = Q^T C: both only grow at their ends, so a realloc keeps
+ * what a larger sketch builds on; buf is each round's work. */
 typedef struct {
-  double *buf;
-  size_t cap;
+  double *buf, *q, *b;
+  size_t cap, qcap, bcap;
 } scratch;
 
 /* The block C of op at (i0, j0), m x k, = U V^T with U m x r and V
  * k x r, r the numerical rank at tol.  *U and *V are malloc'ed (NULL when
- * r = 0).  Returns 0, or -1 on failure. */
+ * r = 0).  Returns 0, or -1 on failure.
+ *
+ * The sketch starts at FIRST_RANK + OVERSAMPLE columns and, while it
+ * holds fewer than OVERSAMPLE singular values below tol, grows by as many
+ * again: the new columns are orthogonalized against the old (two passes
+ * of block Gram-Schmidt, then QR), and only they are applied (C om, Q^T
+ * C).  Restarting from scratch with twice the columns, as before, spent
+ * the first sketch; and a first sketch large enough for the largest ranks
+ * (40 columns) was two to four times the typical rank of the Jacobian's
+ * blocks (7 to 18 at 3201 nodes, Lambda = 1e-10), in the two products and
+ * more so in the SVD of B, whose cost goes as the sketch's square. */
 static int compress(const ehl_hodlr_op *op, size_t i0, size_t m, size_t j0,
                     size_t k, double tol, uint64_t *seed, scratch *w,
                     double **U, double **V, int *rank)
 {
-  size_t full = m < k ? m : k, s = FIRST_RANK + OVERSAMPLE;
+  size_t full = m < k ? m : k, s0 = 0, s = FIRST_RANK + OVERSAMPLE;
   *U = *V = NULL;
   *rank = 0;
   for (;;) {
-    size_t r = 0;
-    double *om, *Q, *B, *sv, *Ub, *Vt, *tau;
+    size_t r = 0, ds;
+    double *om, *Qn, *Bn, *Bc, *sv, *Ub, *Vt, *tau, *T;
     if (s > full)
       s = full;
-    om = ehl_grow_buffer(&w->buf, &w->cap,
-                         k * s + m * s + 2 * s * k + s * s + 2 * s);
-    if (!om)
+    ds = s - s0;
+    /* the new block of Q and of B's rows, then this round's work */
+    if (!ehl_grow_buffer(&w->q, &w->qcap, m * s) ||
+        !ehl_grow_buffer(&w->b, &w->bcap, s * k) ||
+        !(om = ehl_grow_buffer(&w->buf, &w->cap,
+                               k * ds + s * ds + s * k + s * k + s * s +
+                                   2 * s)))
       return -1;
-    Q = om + k * s;
-    B = Q + m * s;
-    Vt = B + s * k;
+    Qn = w->q + m * s0;
+    Bn = w->b + s0 * k;
+    T = om + k * ds;  /* s0 x ds: the projections on the old blocks */
+    Bc = T + s * ds;  /* s x k: B, which dgesdd overwrites */
+    Vt = Bc + s * k;
     Ub = Vt + s * k;
     sv = Ub + s * s;
     tau = sv + s;
-    for (size_t i = 0; i < k * s; i++)
+    for (size_t i = 0; i < k * ds; i++)
       om[i] = next_uniform(seed);
-    /* Q = orth(C om), B = Q^T C */
-    op->apply(op->ctx, i0, m, j0, k, om, s, Q);
-    if (LAPACKE_dgeqrf(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)s, Q,
-                       (lapack_int)s, tau) != 0 ||
-        LAPACKE_dorgqr(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)s,
-                       (lapack_int)s, Q, (lapack_int)s, tau) != 0)
+    /* Qn = orth((I - Q Q^T) C om), Bn = Qn^T C */
+    op->apply(op->ctx, i0, m, j0, k, om, ds, Qn);
+    for (int pass = 0; pass < 2 && s0 > 0; pass++)
+      for (size_t b0 = 0, bs = FIRST_RANK + OVERSAMPLE; b0 < s0;
+           b0 += bs, bs = b0) {
+        /* the old blocks: sizes FIRST_RANK + OVERSAMPLE, then each the
+         * sum of those before it (the sketch doubles) */
+        const double *Qb = w->q + m * b0;
+        if (bs > s0 - b0)
+          bs = s0 - b0;
+        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)bs,
+                    (int)ds, (int)m, 1.0, Qb, (int)bs, Qn, (int)ds, 0.0, T,
+                    (int)ds);
+        cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)m,
+                    (int)ds, (int)bs, -1.0, Qb, (int)bs, T, (int)ds, 1.0, Qn,
+                    (int)ds);
+      }
+    if (LAPACKE_dgeqrf(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)ds, Qn,
+                       (lapack_int)ds, tau) != 0 ||
+        LAPACKE_dorgqr(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)ds,
+                       (lapack_int)ds, Qn, (lapack_int)ds, tau) != 0)
       return -1;
-    op->apply_t(op->ctx, i0, m, j0, k, Q, s, B);
+    op->apply_t(op->ctx, i0, m, j0, k, Qn, ds, Bn);
     /* B = Ub diag(sv) Vt: the singular values of C, to the sketch's
      * accuracy */
+    memcpy(Bc, w->b, s * k * sizeof *Bc);
     if (LAPACKE_dgesdd(LAPACK_ROW_MAJOR, 'S', (lapack_int)s, (lapack_int)k,
-                       B, (lapack_int)k, sv, Ub, (lapack_int)s, Vt,
+                       Bc, (lapack_int)k, sv, Ub, (lapack_int)s, Vt,
                        (lapack_int)k) != 0)
       return -1;
     while (r < s && sv[r] > tol * sv[0])
@@ -149,13 +183,19 @@ static int compress(const ehl_hodlr_op *op, size_t i0, size_t m, size_t j0,
           *U = *V = NULL;
           return -1;
         }
-        /* U = Q Ub(:, 1..r) diag(sv), V = Vt(1..r, :)^T */
+        /* U = Q Ub(:, 1..r) diag(sv), block by block of Q; V = Vt(1..r,
+         * :)^T */
         for (size_t j = 0; j < r; j++)
           for (size_t i = 0; i < s; i++)
             Ub[i * s + j] *= sv[j];
-        cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)m,
-                    (int)r, (int)s, 1.0, Q, (int)s, Ub, (int)s, 0.0, *U,
-                    (int)r);
+        for (size_t b0 = 0, bs = FIRST_RANK + OVERSAMPLE; b0 < s;
+             b0 += bs, bs = b0) {
+          if (bs > s - b0)
+            bs = s - b0;
+          cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)m,
+                      (int)r, (int)bs, 1.0, w->q + m * b0, (int)bs,
+                      Ub + b0 * s, (int)s, b0 ? 1.0 : 0.0, *U, (int)r);
+        }
         for (size_t i = 0; i < k; i++)
           for (size_t j = 0; j < r; j++)
             (*V)[i * r + j] = Vt[j * k + i];
@@ -163,7 +203,8 @@ static int compress(const ehl_hodlr_op *op, size_t i0, size_t m, size_t j0,
       *rank = (int)r;
       return 0;
     }
-    s *= 2; /* the sketch was too small for the rank */
+    s0 = s;
+    s *= 2; /* the sketch was too small for the rank: as many again */
   }
 }
 
@@ -287,13 +328,15 @@ fail:
 ehl_hodlr *ehl_hodlr_factor_op(size_t n, const ehl_hodlr_op *op, double tol)
 {
   uint64_t seed = 0x9e3779b97f4a7c15ULL;
-  scratch w = {NULL, 0};
+  scratch w = {NULL, NULL, NULL, 0, 0, 0};
   ehl_hodlr *h = calloc(1, sizeof *h);
   if (!h || n == 0)
     goto fail;
   h->n = n;
   h->root = node_factor(h, op, 0, n, tol, &seed, &w);
   free(w.buf);
+  free(w.q);
+  free(w.b);
   if (!h->root)
     goto fail;
   return h;
