@@ -248,10 +248,17 @@ static int options_valid(const ehl_options *o)
  * linear solve).  The LU is 2/3 n^3 flops against n^2 per use: Lambda =
  * 1e-6 at the default tol, 7.5 s -> 4.7 s; 1e-8, 2.4 s -> 2.0 s.  On small
  * grids the stale LU only adds Newton steps (t-reynolds, a few hundred
- * nodes: 32 -> 47).  The band's setup is cheap enough to renew every step:
- * reusing it made cold continuations slower (n = 65536: 1.6 s -> 13 s). */
+ * nodes: 32 -> 47), and on the graded grid's coarse continuations (201
+ * nodes, Lambda = 0.1 to 1e-12) a stale LU made a step fail.  From 500
+ * nodes (the graded levels of 801 and the truncation pair's) a level
+ * renewed the LU (802 unknowns: 10 to 16 ms on one thread) 4 to 6 times,
+ * reused it is once, for a few Krylov iterations more: CPU time, min of 4
+ * side by side, Lambda = 1e-4 0.26 -> 0.22 s, 1e-10 0.66 -> 0.59 s, 1e-12
+ * 2.04 -> 1.88 s (1e-8 equal; 1000 nodes before).  The band's setup is
+ * cheap enough to renew every step: reusing it made cold continuations
+ * slower (n = 65536: 1.6 s -> 13 s). */
 #define DENSE_PC_REUSE 10
-#define DENSE_PC_REUSE_NODES 1000
+#define DENSE_PC_REUSE_NODES 500
 /* Coarse hats of the two-level preconditioner (coarse.c) on the uniform
  * grid.  Warm 5% step at Lambda = 1e-2, n = 2^18: 84 Krylov iterations
  * with the band alone, 22 with 32 hats, 14 with 64, 8 to 12 with 128 (whose
