@@ -35,6 +35,16 @@ static double now_s(void)
  * dense LU costs nothing (n = 800 at 1e-4: 46 LU on 801 nodes, 0.55 s;
  * from 100 intervals, 0.05 s) */
 #define GRADED_START_N ((size_t)128)
+/* The coarsest of those grids (128 to 255 intervals) resolves the thick
+ * substrate's edge layers too coarsely below this Lambda for Newton on the
+ * next grid to start from its solution: at 1e-12 and 3e-12 the hand-over
+ * from 200 to 400 intervals failed (KINSOL, then the dense Newton), and
+ * ehl_handover's retries at 10 and 100 times Lambda re-solved the coarse
+ * grid and then the finer one twice.  Handing over at 1e-10 and continuing
+ * on 401 nodes reaches the 401-node level at 1e-12 in 0.24 s instead of
+ * 0.50 s (3e-12: 0.15 s against 0.35 s; 1e-11, where the hand-over
+ * worked: 0.22 s against 0.19 s; wall, min of 3 on a loaded machine). */
+#define COARSE_HANDOVER_LAMBDA 1e-10
 
 int ehl_handover(ehl_solver *s, ehl_solver *coarse, double Lambda, double T,
                  ehl_result *res)
@@ -76,10 +86,17 @@ static int cold_start_from_coarse(ehl_solver *s, double Lambda, double T,
   o.problem.x_max = s->x_max;
   rc = ehl_solver_create(&o, s->graded ? s->grid_Lambda : Lambda, &coarse);
   if (rc == EHL_SUCCESS) {
+    /* the coarsest graded grid hands over at COARSE_HANDOVER_LAMBDA at
+     * most, the finer one continues from there */
+    double at = s->graded && s->kernel && o.tuning.n < 2 * GRADED_START_N
+                    ? fmax(Lambda, COARSE_HANDOVER_LAMBDA)
+                    : Lambda;
     coarse->budget = s->budget; /* one budget for the call */
-    rc = ehl_solve_continuation(coarse, Lambda, T, res);
+    rc = ehl_solve_continuation(coarse, at, T, res);
     if (rc == EHL_SUCCESS)
-      rc = ehl_handover(s, coarse, Lambda, T, res);
+      rc = ehl_handover(s, coarse, at, T, res);
+    if (rc == EHL_SUCCESS && at != Lambda)
+      rc = ehl_solve_continuation(s, Lambda, T, res);
     s->budget_hit |= coarse->budget_hit;
   }
   ehl_solver_free(coarse);
