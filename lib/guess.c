@@ -110,15 +110,15 @@ static int target_film(ehl_solver *s, const ehl_solver *src, double *film)
 #define MAX_REFINE 10
 
 /* d = [A 1; w 0]^{-1} r by the Schur complement: z = A^{-1} 1 and wz =
- * w . z given (A by its HODLR factors h, w the last row of a) */
-static int bordered_solve(const ehl_hodlr *h, const double *a, size_t m,
+ * w . z given (A by its HODLR factors h) */
+static int bordered_solve(const ehl_hodlr *h, const double *w, size_t m,
                           const double *z, double wz, double *d)
 {
   double wy = 0.0, dc;
   if (ehl_hodlr_solve(h, d) != 0)
     return -1;
   for (size_t q = 0; q < m; q++)
-    wy += a[m * (m + 1) + q] * d[q];
+    wy += w[q] * d[q];
   dc = (wy - d[m]) / wz;
   for (size_t q = 0; q < m; q++)
     d[q] -= dc * z[q];
@@ -126,27 +126,35 @@ static int bordered_solve(const ehl_hodlr *h, const double *a, size_t m,
   return 0;
 }
 
-/* r = b - [A 1; w 0] x; returns max |r| */
-static double bordered_residual(const double *a, size_t m, const double *b,
-                                const double *x, double *r)
+/* r = b - [A 1; w 0] x, A m x m row major (rows lda apart); returns
+ * max |r| */
+static double bordered_residual(const double *A, size_t lda, const double *w,
+                                size_t m, const double *b, const double *x,
+                                double *r)
 {
-  size_t M = m + 1;
-  double big = 0.0;
-  memcpy(r, b, M * sizeof *r);
-  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)M, (int)M, -1.0, a, (int)M,
+  double big = 0.0, wx = 0.0;
+  memcpy(r, b, (m + 1) * sizeof *r);
+  cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)m, (int)m, -1.0, A, (int)lda,
               x, 1, 1.0, r, 1);
-  for (size_t q = 0; q < M; q++)
+  for (size_t q = 0; q < m; q++) {
+    r[q] -= x[m];
+    wx += w[q] * x[q];
+  }
+  r[m] -= wx;
+  for (size_t q = 0; q <= m; q++)
     big = fmax(big, fabs(r[q]));
   return big;
 }
 
-/* b <- the solution, by HODLR and iterative refinement until the
- * residual stops falling (a factor 2 a step) or is at round-off (eps of
- * b); 0 on success */
-static int thin_solve_hodlr(const double *a, size_t m, double *b)
+/* b <- the solution of [A 1; w 0] x = b (A m x m row major, rows lda
+ * apart), by HODLR and iterative refinement until the residual stops
+ * falling (a factor 2 a step) or is at round-off (eps of b); 0 on
+ * success */
+static int thin_solve_hodlr(const double *A, size_t lda, const double *w,
+                            size_t m, double *b)
 {
   size_t M = m + 1;
-  ehl_hodlr *h = ehl_hodlr_factor(m, a, M, THIN_HODLR_TOL);
+  ehl_hodlr *h = ehl_hodlr_factor(m, A, lda, THIN_HODLR_TOL);
   double *z = malloc(3 * M * sizeof *z), *x = z + M, *r = x + M;
   double wz = 0.0, last = INFINITY, bmax = 0.0, res;
   int rc = -1;
@@ -157,7 +165,7 @@ static int thin_solve_hodlr(const double *a, size_t m, double *b)
   if (ehl_hodlr_solve(h, z) != 0)
     goto done;
   for (size_t q = 0; q < m; q++)
-    wz += a[m * M + q] * z[q];
+    wz += w[q] * z[q];
   if (!(wz != 0) || !isfinite(wz))
     goto done;
   for (size_t q = 0; q < M; q++)
@@ -165,11 +173,11 @@ static int thin_solve_hodlr(const double *a, size_t m, double *b)
   memset(x, 0, M * sizeof *x);
   memcpy(r, b, M * sizeof *r);
   for (int it = 0; it < MAX_REFINE; it++) {
-    if (bordered_solve(h, a, m, z, wz, r) != 0)
+    if (bordered_solve(h, w, m, z, wz, r) != 0)
       goto done;
     for (size_t q = 0; q < M; q++)
       x[q] += r[q];
-    res = bordered_residual(a, m, b, x, r);
+    res = bordered_residual(A, lda, w, m, b, x, r);
     if (!isfinite(res))
       goto done;
     if (res <= 4 * DBL_EPSILON * bmax || res > 0.5 * last)
@@ -182,6 +190,15 @@ done:
   ehl_hodlr_free(h);
   free(z);
   return rc;
+}
+
+/* The right-hand side's row of node i: x_i^2 - c_ref - film - K_iN p_N
+ * (the far tails' deflection too), where sum_N is K_iN p_N */
+static double thin_rhs(const ehl_solver *s, size_t i, const double *film,
+                       double sum_N)
+{
+  return s->x2[i] - s->c_ref - film[i] - sum_N -
+         (s->opt.problem.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
 }
 
 /* The system on the thin-film nodes T alone (the rows of the others were
@@ -210,18 +227,46 @@ static int thin_system(ehl_solver *s, const size_t *T, size_t m,
     a[r * M + m] = 1.0;
     a[m * M + r] = s->wload[i];
     g += s->wload[i] * u[i];
-    b[r] = s->x2[i] - s->c_ref - film[i] - sum -
-           (s->opt.problem.farfield ? s->Lambda * s->tail_shape[i] : 0.0);
+    b[r] = thin_rhs(s, i, film, sum);
   }
   a[m * M + m] = 0.0;
   b[m] = g;
-  if (m >= THIN_HODLR_FROM && thin_solve_hodlr(a, m, b) == 0)
+  if (m >= THIN_HODLR_FROM && thin_solve_hodlr(a, M, a + m * M, m, b) == 0)
     return 0;
   return LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)M, (lapack_int)M,
                              a, (lapack_int)M, s->pc.ipiv) != 0 ||
          LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)M, 1, a,
                              (lapack_int)M, s->pc.ipiv, b,
                              (lapack_int)M) != 0;
+}
+
+/* The same where T is the nodes i0 .. i0 + m - 1 and HODLR factors it
+ * (m >= THIN_HODLR_FROM): K_TT is then a block of the kernel matrix
+ * itself, factored and applied in place, and K_TN p_N sums over the
+ * nodes outside it alone.  Copying K_TT into the bordered matrix wrote
+ * (m + 1)^2 values to fresh pages on every hand-over (m = 2211 at Lambda
+ * = 1e-12, n = 3201: 39 MB), and its right-hand side read the whole row
+ * of every thin-film node. */
+static int thin_system_block(ehl_solver *s, size_t i0, size_t m,
+                             const double *film, const double *u, double *b)
+{
+  size_t n = s->n, i1 = i0 + m;
+  double g = s->load - ehl_tail_load(s, s->Lambda);
+  for (size_t j = 0; j < n; j++)
+    if (j < i0 || j >= i1)
+      g -= s->wload[j] * u[j];
+  for (size_t r = 0; r < m; r++) {
+    size_t i = i0 + r;
+    const double *K = s->kmat + i * n;
+    double sum = 0.0;
+    for (size_t j = 0; j < i0; j++)
+      sum += K[j] * u[j];
+    for (size_t j = i1; j < n; j++)
+      sum += K[j] * u[j];
+    b[r] = thin_rhs(s, i, film, sum);
+  }
+  b[m] = g;
+  return thin_solve_hodlr(s->kmat + i0 * n + i0, n, s->wload + i0, m, b);
 }
 
 static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
@@ -251,10 +296,19 @@ static void film_guess(ehl_solver *s, const ehl_solver *src, double *u)
   for (size_t i = 1; i + 1 < n; i++)
     if (film[i] < THIN_FILM)
       T[m++] = i;
+  b = malloc((m + 1) * sizeof *b);
+  if (b && m >= THIN_HODLR_FROM && T[m - 1] - T[0] + 1 == m &&
+      thin_system_block(s, T[0], m, film, u, b) == 0) {
+    for (size_t r = 0; r < m; r++)
+      u[T[r]] = b[r];
+    u[n] = b[m];
+    free(b);
+    free(T);
+    return;
+  }
   /* the dense preconditioner's storage if it has some (its next setup
    * overwrites it), else a buffer of this solve's */
   a = s->pc.a ? s->pc.a : ehl_big_alloc((m + 1) * (m + 1) * sizeof *a);
-  b = malloc((m + 1) * sizeof *b);
   s->pc.factored = s->pc.a ? 0 : s->pc.factored;
   if (a && b && thin_system(s, T, m, film, u, a, b) == 0) {
     for (size_t r = 0; r < m; r++)
