@@ -141,28 +141,34 @@ static int compress(const ehl_hodlr_op *op, size_t i0, size_t m, size_t j0,
     tau = sv + s;
     for (size_t i = 0; i < k * ds; i++)
       om[i] = next_uniform(seed);
-    /* Qn = orth((I - Q Q^T) C om), Bn = Qn^T C */
+    /* Qn = orth((I - Q Q^T) C om), Bn = Qn^T C.  Where C's range is
+     * exhausted, columns of the projection are round-off, and the QR
+     * completes them with directions of its own, not orthogonal to the
+     * old blocks (rank 60 on 62 rows: Q^T Q off I by 0.35, the block off
+     * by 0.1): so projection and QR twice */
     op->apply(op->ctx, i0, m, j0, k, om, ds, Qn);
-    for (int pass = 0; pass < 2 && s0 > 0; pass++)
-      for (size_t b0 = 0, bs = FIRST_RANK + OVERSAMPLE; b0 < s0;
-           b0 += bs, bs = b0) {
-        /* the old blocks: sizes FIRST_RANK + OVERSAMPLE, then each the
-         * sum of those before it (the sketch doubles) */
-        const double *Qb = w->q + m * b0;
-        if (bs > s0 - b0)
-          bs = s0 - b0;
-        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)bs,
-                    (int)ds, (int)m, 1.0, Qb, (int)bs, Qn, (int)ds, 0.0, T,
-                    (int)ds);
-        cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)m,
-                    (int)ds, (int)bs, -1.0, Qb, (int)bs, T, (int)ds, 1.0, Qn,
-                    (int)ds);
-      }
-    if (LAPACKE_dgeqrf(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)ds, Qn,
-                       (lapack_int)ds, tau) != 0 ||
-        LAPACKE_dorgqr(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)ds,
-                       (lapack_int)ds, Qn, (lapack_int)ds, tau) != 0)
-      return -1;
+    for (int rep = 0; rep < (s0 > 0 ? 2 : 1); rep++) {
+      for (int pass = 0; pass < 2 && s0 > 0; pass++)
+        for (size_t b0 = 0, bs = FIRST_RANK + OVERSAMPLE; b0 < s0;
+             b0 += bs, bs = b0) {
+          /* the old blocks: sizes FIRST_RANK + OVERSAMPLE, then each the
+           * sum of those before it (the sketch doubles) */
+          const double *Qb = w->q + m * b0;
+          if (bs > s0 - b0)
+            bs = s0 - b0;
+          cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)bs,
+                      (int)ds, (int)m, 1.0, Qb, (int)bs, Qn, (int)ds, 0.0, T,
+                      (int)ds);
+          cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)m,
+                      (int)ds, (int)bs, -1.0, Qb, (int)bs, T, (int)ds, 1.0,
+                      Qn, (int)ds);
+        }
+      if (LAPACKE_dgeqrf(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)ds, Qn,
+                         (lapack_int)ds, tau) != 0 ||
+          LAPACKE_dorgqr(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)ds,
+                         (lapack_int)ds, Qn, (lapack_int)ds, tau) != 0)
+        return -1;
+    }
     op->apply_t(op->ctx, i0, m, j0, k, Qn, ds, Bn);
     /* B = Ub diag(sv) Vt: the singular values of C, to the sketch's
      * accuracy */

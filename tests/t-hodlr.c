@@ -16,7 +16,12 @@
  *  (d) ehl_compute at Lambda = 1e-8, n = 2400, with the HODLR and with the
  *      LU preconditioner (precond_hodlr = 0): c, A and B agree within a
  *      tenth of their bars (both solve the same discrete system to the
- *      Newton tolerance). */
+ *      Newton tolerance).
+ *  (e) n I + U V^T with U, V n x 60 of uniform random entries: every
+ *      block off the diagonal at least 60 wide has rank exactly 60, more
+ *      than the first sketch (22 columns) holds, so the sketch must grow
+ *      twice (22, 44, then capped by the block); HODLR must find rank 60
+ *      and solve as dgesv does, to round-off. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -82,6 +87,46 @@ static void semiseparable(void)
      "against dgesv %.1e < 1e-12 (round-off)", n, rank, d);
   free(a);
   free(x);
+}
+
+/* uniform in [-1, 1) from a 64-bit LCG: reproducible test data */
+static double lcg(unsigned long long *state)
+{
+  *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(*state >> 11) * 0x1p-52 - 1.0;
+}
+
+static void growing_sketch(void)
+{
+  enum { R = 60 };
+  size_t n = 1000;
+  double *a = calloc(n * n, sizeof *a), *U = malloc(n * R * sizeof *U),
+         *V = malloc(n * R * sizeof *V), d = INFINITY;
+  unsigned long long seed = 12345;
+  int rank = -1;
+  if (a && U && V) {
+    for (size_t i = 0; i < n * R; i++) {
+      U[i] = lcg(&seed);
+      V[i] = lcg(&seed);
+    }
+    for (size_t i = 0; i < n; i++) {
+      for (size_t j = 0; j < n; j++) {
+        double sum = 0.0;
+        for (int k = 0; k < R; k++)
+          sum += U[i * R + k] * V[j * R + k];
+        a[i * n + j] = sum;
+      }
+      a[i * n + i] += (double)n;
+    }
+    d = against_dgesv(n, a, 1e-13, &rank);
+  }
+  ok(rank == R && d < 1e-12,
+     "n I + U V^T, n = %zu, U and V %d columns: off-diagonal rank %d "
+     "(exactly %d, past the first sketch of 22), HODLR against dgesv "
+     "%.1e < 1e-12 (round-off)", n, R, rank, R, d);
+  free(a);
+  free(U);
+  free(V);
 }
 
 static void log_kernel(void)
@@ -208,6 +253,7 @@ static void same_solution(void)
 int main(void)
 {
   semiseparable();
+  growing_sketch();
   log_kernel();
   jacobian(1e-4);
   jacobian(1e-8);
