@@ -105,8 +105,8 @@ typedef struct {
  * The sketch starts at FIRST_RANK + OVERSAMPLE columns and, while it
  * holds fewer than OVERSAMPLE singular values below tol, grows by as many
  * again: the new columns are orthogonalized against the old (two passes
- * of block Gram-Schmidt, then QR), and only they are applied (C om, Q^T
- * C).  Restarting from scratch with twice the columns, as before, spent
+ * of block Gram-Schmidt and a QR, twice), and only they are applied (C
+ * om, Q^T C).  Restarting from scratch with twice the columns, as before, spent
  * the first sketch; and a first sketch large enough for the largest ranks
  * (40 columns) was two to four times the typical rank of the Jacobian's
  * blocks (7 to 18 at 3201 nodes, Lambda = 1e-10), in the two products and
