@@ -205,6 +205,34 @@ static ehl_estimate *budgeted(ehl_result *r, int k)
   return k < (int)(sizeof q / sizeof q[0]) ? q[k] : NULL;
 }
 
+/* The rounding of a quantity that is not relative to its value: a
+ * position is read from the nodal values near an extremum or a crossing,
+ * to a rounding of the pressure or film over its slope, whatever its
+ * distance from 0; E and D are moments that cancel between the contact's
+ * halves, to a rounding of their halves, O(1) in the contact's units.
+ * Near dry these quantities are small (x_p_max 1.3e-10, E -4.1e-10 at
+ * Lambda = 1e-12) and their bars relative to themselves fell below that
+ * rounding: x_p_max +- 7.9e-15 (thin, 1e-10) scattered by 1.2e-13 over
+ * finer grids, and E at 1e-13 (thick) by 3e-16, 4 to 7 times its bar,
+ * between solver paths (doc/audit.md, finding 8).  The floors below are 8
+ * and 20 times those scatters, in units of the contact's half-width. */
+#define ROUNDING_POSITION 1e-12
+#define ROUNDING_MOMENT 1e-14
+
+static double rounding_floor(const ehl_result *r, int k)
+{
+  double b = r->contact_halfwidth > 1 ? r->contact_halfwidth : 1;
+  switch (k) {
+  case 5: case 8: case 9: case 10: case 11: /* x_h_min, x_p_max, outlet,
+                                               inlet, x_rupture */
+    return ROUNDING_POSITION * b;
+  case 3: case 15: /* E, D */
+    return ROUNDING_MOMENT * b;
+  default:
+    return 0;
+  }
+}
+
 void ehl_budget_solver(ehl_result *res, const ehl_result *state,
                        const ehl_result *next)
 {
@@ -212,7 +240,8 @@ void ehl_budget_solver(ehl_result *res, const ehl_result *state,
   for (int k = 0; (q = budgeted(res, k)) != NULL; k++) {
     double step = fabs(budgeted((ehl_result *)next, k)->value -
                        budgeted((ehl_result *)state, k)->value);
-    q->solver = isfinite(step) ? STEP_SAFETY * step + ROUNDING * fabs(q->value)
+    q->solver = isfinite(step) ? STEP_SAFETY * step + ROUNDING * fabs(q->value) +
+                                     rounding_floor(res, k)
                                : NAN;
   }
 }

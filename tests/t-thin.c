@@ -398,8 +398,39 @@ static void balances(void)
   }
 }
 
+/* Near dry the position of p's maximum and the moment E are small, and a
+ * bar relative to them falls below the rounding they are read to: at
+ * Lambda = 1e-10 the default run's x_p_max (-2.0e-7) and E (-3.5e-7) had
+ * bars of 7.9e-15 and 1.3e-16 and were 1.3e-14 and 6e-16 from the fixed
+ * n = 25600 and 51200 runs.  The bars now hold a rounding floor in the
+ * contact's units (budget.c); every finer run is within them. */
+static void near_dry_rounding(void)
+{
+  ehl_options o;
+  ehl_result r, f;
+  size_t nf[] = {12800, 25600, 51200};
+  int rc;
+  ehl_options_default(&o);
+  o.problem.substrate = EHL_THIN;
+  o.tuning.grid = EHL_GRID_GRADED;
+  rc = ehl_compute(&o, 1e-10, 0.0, &r);
+  ok(rc == EHL_SUCCESS, "thin Lambda = 1e-10: default run, status %d", rc);
+  for (size_t k = 0; k < sizeof nf / sizeof nf[0]; k++) {
+    o.tuning.n = nf[k];
+    rc = ehl_compute(&o, 1e-10, 0.0, &f);
+    ok(rc == EHL_SUCCESS &&
+           fabs(r.x_p_max.value - f.x_p_max.value) <= r.x_p_max.error &&
+           fabs(r.E.value - f.E.value) <= r.E.error,
+       "thin Lambda = 1e-10 on n = %zu (status %d): x_p_max %.12e and E "
+       "%.12e within the default run's bars (%.12e +- %.1e, %.12e +- %.1e)",
+       nf[k], rc, f.x_p_max.value, f.E.value, r.x_p_max.value,
+       r.x_p_max.error, r.E.value, r.E.error);
+  }
+}
+
 int main(void)
 {
+  near_dry_rounding();
   small_lambda();
   large_lambda();
   grid_order();
