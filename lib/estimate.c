@@ -39,6 +39,12 @@ static int asymptotic_pair(double d, double d_coarse)
   return order > 1.6 && order < 3.5;
 }
 
+/* The largest ratio e2 / e1 of successive Richardson differences (below)
+ * read as steady convergence rather than a cancellation in e1: on the
+ * graded grid, and on the others (uniform and clustered). */
+#define R_STEADY_GRADED 32.0
+#define R_STEADY_OTHER 16.0
+
 /* Combine a quantity from grids n (q[0]), n/2 (q[1]), n/4 (q[2]) and, when
  * there are four levels, n/8 (q[3]).  A second-order scheme has error
  * C2 dx^2 + C3 dx^3 + ...: the Richardson value R(n) = q0 + (q0 - q1)/3
@@ -46,18 +52,34 @@ static int asymptotic_pair(double d, double d_coarse)
  *
  * Four levels give three Richardson values R(n), R(n/2), R(n/4), with
  * differences e1 = R(n) - R(n/2) and e2 = R(n/2) - R(n/4).  When the raw
- * differences are in the asymptotic range and the R converge geometrically
- * at a plausible rate, 4 <= r = |e2 / e1| <= 16, the limit lies within
- * |e1| / (r - 1) of R(n), r capped at 8 (the dx^3 term Richardson leaves
- * behind).  A larger ratio is a chance cancellation in e1, not fast
- * convergence (Lambda = 100, A at n = 8192: e1 = 6e-6 and e2 = 4e-4, while
- * the true error is 4.8e-5): the error is then the next difference if the
- * ratio were 8, |e2| / 8.  The factor 1.25 is the usual safety factor of
- * three-grid estimates.  Measured against the Richardson limits of grids
- * 4x to 16x finer (c, A and B at 123 grids: thick and thin, clustered and
- * uniform, Lambda = 1e-8 to 100), this error is a median 1.6x the true one
- * and 0.98x at the least; the three-level rule below, alone, was a median
- * 8x above the true error and 7.4x below it at worst.
+ * differences are in the asymptotic range and the R converge steadily, e1
+ * and e2 of one sign at a ratio 4 <= r = e2 / e1 <= r_steady (16), the
+ * limit lies within |e1| / (r - 1) of R(n), r capped at 8 (the dx^3 term
+ * Richardson leaves behind).  Otherwise e1 may be a chance cancellation
+ * (Lambda = 100, A at n = 8192: e1 = 6e-6 and e2 = 4e-4, while the true
+ * error is 4.8e-5): the error is then the next difference if the ratio were
+ * 8, |e2| / 8.  The factor 1.25 is the usual safety factor of three-grid
+ * estimates.  Measured against the Richardson limits of grids 4x to 16x
+ * finer (c, A and B at 123 grids: thick and thin, clustered and uniform,
+ * Lambda = 1e-8 to 100), this error is a median 1.6x the true one and
+ * 0.98x at the least; the three-level rule below, alone, was a median 8x
+ * above the true error and 7.4x below it at worst.
+ *
+ * Ratios from 16 to R_STEADY_GRADED (32) are steady convergence, not
+ * cancellation, on the graded grid (its nodes a smooth map of i / N):
+ * its R(n) converge like dx^4 (ratio 16) on the thin coating, and near
+ * dry (thick) at 20 to 60 before they settle at 8 (B at Lambda = 1e-12,
+ * R(800) .. R(6400): 58, 29, 18).  Read as cancellations
+ * (the cap was 16), their bars were 25 to 200 times the true error
+ * (B at 1e-12 on n = 3200: 1.5e-5 relative against 1.9e-7, which sent the
+ * default refinement to 6400 nodes); as steady convergence capped at 8
+ * they are 1.8x to 10.6x the true error in all 25 such cases measured (graded
+ * thick, Lambda = 1e-12 .. 100, and thin, 1e-10 .. 1e6, n = 1600 and
+ * 3200 against R of grids 4x finer; doc/performance-graded.md).  And
+ * e1, e2 of opposite signs are no geometric convergence at any ratio:
+ * thick, Lambda = 3e-11, A on n = 1600 had e2 / e1 = -15.8, the R(n)
+ * crossing the limit, and the bar of ratio 8 was 0.76 of the true error;
+ * as a cancellation it is 10x.
  *
  * Otherwise, with an observed order near 2, R(n) is reported and its error
  * bar is |R(n) - R(n/2)|; else q0 with the full difference.  Returns the
@@ -77,12 +99,18 @@ double ehl_richardson(const double *q, int levels, ehl_estimate *out)
 }
 
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, ehl_estimate *out);
+                         int place, int graded, ehl_estimate *out);
 
 double ehl_richardson_capped(const double *q, int levels, double r_cap,
                              ehl_estimate *out)
 {
-  return richardson(q, levels, r_cap, 0, out);
+  return richardson(q, levels, r_cap, 0, 0, out);
+}
+
+double ehl_richardson_graded(const double *q, int levels, double r_cap,
+                             ehl_estimate *out)
+{
+  return richardson(q, levels, r_cap, 0, 1, out);
 }
 
 /* place = 1: a place read between the nodes (x_h_min, x_p_max,
@@ -94,7 +122,7 @@ double ehl_richardson_capped(const double *q, int levels, double r_cap,
  * plain cap (with the floor h_min's bars were 2e-4 relative at 1e-3 to
  * 1e-5, 20x their differences). */
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, ehl_estimate *out)
+                         int place, int graded, ehl_estimate *out)
 {
   double d01 = q[0] - q[1], order = 0.0;
   if (levels >= 3) {
@@ -107,8 +135,11 @@ static double richardson(const double *q, int levels, double r_cap,
     double e1 = (4 * d01 - (q[1] - q[2])) / 3;           /* R(n) - R(n/2) */
     double e2 = (4 * (q[1] - q[2]) - (q[2] - q[3])) / 3; /* R(n/2) - R(n/4) */
     if (fabs(e2) >= 4 * fabs(e1)) {
-      double r = e1 != 0 && fabs(e2) <= 16 * fabs(e1) ? fabs(e2 / e1)
-                                                      : INFINITY;
+      /* graded: e1 and e2 of one sign, up to R_STEADY_GRADED (above) */
+      double r_max = graded ? R_STEADY_GRADED : R_STEADY_OTHER;
+      int steady = graded ? e1 * e2 > 0 : e1 != 0;
+      double r = steady && fabs(e2) <= r_max * fabs(e1) ? fabs(e2 / e1)
+                                                        : INFINITY;
       out->value = q[0] + d01 / 3;
       out->discretization =
           1.25 * (isfinite(r) ? fabs(e1) / (fmin(r, r_cap) - 1)
@@ -159,7 +190,8 @@ static double richardson_free_boundary(const double *q, int levels,
   return order;
 }
 
-static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
+static void combine_levels(ehl_result *lv, int levels, int graded,
+                           ehl_result *out)
 {
   double q[LEVELS] = {0};
   int cavity = isfinite(lv[0].x_rupture.value);
@@ -171,7 +203,7 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
     if (cavity)                                                              \
       richardson_free_boundary(q, levels, &out->field);                      \
     else                                                                     \
-      richardson(q, levels, r_cap, place, &out->field);                      \
+      richardson(q, levels, r_cap, place, graded, &out->field);              \
   } while (0)
   COMBINE(A, 8.0, 0);
   COMBINE(B, 8.0, 0);
@@ -192,7 +224,8 @@ static void combine_levels(ehl_result *lv, int levels, ehl_result *out)
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
   out->observed_order = cavity ? richardson_free_boundary(q, levels, &out->c)
-                               : ehl_richardson(q, levels, &out->c);
+                               : richardson(q, levels, 8.0, 0, graded,
+                                            &out->c);
 }
 
 /* The error that tol bounds: relative to max(|q|, q_scale), with q_scale 1
@@ -499,7 +532,8 @@ static void family_step_effect(family *f)
 static void family_estimate(family *f, ehl_result *res)
 {
   *res = f->lv[0];
-  combine_levels(f->lv, f->levels, res);
+  combine_levels(f->lv, f->levels, f->o.tuning.grid == EHL_GRID_GRADED,
+                 res);
   res->error_levels = f->levels;
   ehl_apply_torque(res, f->T); /* Omega, lambda, D and their discretization */
   ehl_budget_domain(res, &f->dom_base, &f->dom_ext[0], &f->dom_ext[1]);

@@ -256,6 +256,10 @@ void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res);
 double ehl_richardson(const double *q, int levels, ehl_estimate *out);
 double ehl_richardson_capped(const double *q, int levels, double r_cap,
                              ehl_estimate *out);
+/* The same as the graded grid's levels read it (its steady ratios reach
+ * 32; opposite signs are no steady convergence). */
+double ehl_richardson_graded(const double *q, int levels, double r_cap,
+                             ehl_estimate *out);
 
 /* Tests only: F_i -= source[i] in the flux rows (manufactured solutions:
  * source[i] = Q'(x_i) / Lambda of the exact solution).  NULL removes it;

@@ -364,7 +364,64 @@ static void nesting(double Lambda, int thin, double x_min, double x_max)
   free(c);
 }
 
-/* ---- 6. solves through the public API --------------------------------- */
+/* ---- 6. the graded grid's reading of the Richardson values ------------ */
+
+/* q_l = a + h_l^2 + D_l on grids h_l = 2^l h, l = 0..3, with D_l chosen
+ * so that the Richardson values R(h_l) = q_l + (q_l - q_(l+1)) / 3 lie at
+ * a + rho[l], l = 0..2: R - a = (4 D_l - D_(l+1)) / 3, D_3 = 0 */
+static void richardson_sequence(double a, double h, const double *rho,
+                                double *q)
+{
+  double D[4] = {0, 0, 0, 0};
+  for (int l = 2; l >= 0; l--)
+    D[l] = (3 * rho[l] + D[l + 1]) / 4;
+  for (int l = 0; l < 4; l++) {
+    double hl = h * (double)(1 << l);
+    q[l] = a + hl * hl + D[l];
+  }
+}
+
+static void graded_bar_rule(void)
+{
+  const double a = 1.25, h = 1.0 / 256, h4 = h * h * h * h;
+  double q[4], truth;
+  ehl_estimate g, plain;
+  /* steady super-convergence: R - a = h^4 + h^5 / (2 h) (dx^4 and dx^5 of
+   * one sign), so e1 = R(h) - R(2h) = -30.5 h^4, e2 = -736 h^4: a ratio
+   * of 24, as the near-dry R(n) show (B at Lambda = 1e-12: 58, 29, 18);
+   * the graded reading, ratio capped at 8, is 1.25 |e1| / 7 = 3.6 times
+   * the true error, the plain one (a cancellation above 16) 77 times */
+  {
+    double rho[3] = {1.5 * h4, 32 * h4, 768 * h4};
+    richardson_sequence(a, h, rho, q);
+    ehl_richardson_graded(q, 4, 8.0, &g);
+    ehl_richardson(q, 4, &plain);
+    truth = fabs(g.value - a);
+    ok(g.error >= truth && g.error <= 4 * truth && plain.error > 40 * truth,
+       "graded reading, steady ratio 24: bar %.2e = %.2f x the true error "
+       "%.2e (covering, at most 4x); the uniform grids' reading %.2e (%.0fx)",
+       g.error, g.error / truth, truth, plain.error, plain.error / truth);
+  }
+  /* R(n) crossing the limit (thick, Lambda = 3e-11, A on n = 1600,
+   * relative: R(400), R(800), R(1600) - limit = -35e-6, 3.0e-6, 0.57e-6):
+   * e2 / e1 = -15.6, of opposite signs.  Read as steady convergence at
+   * ratio 8 (the uniform grids' rule) the bar is 0.76 of the true error;
+   * the graded reading takes it for a cancellation and covers it */
+  {
+    double rho[3] = {0.57e-8, 3.0e-8, -35e-8};
+    richardson_sequence(a, h, rho, q);
+    ehl_richardson_graded(q, 4, 8.0, &g);
+    ehl_richardson(q, 4, &plain);
+    truth = fabs(g.value - a);
+    ok(g.error >= truth && plain.error < truth,
+       "graded reading, R(n) crossing the limit (e2/e1 = %.1f): bar %.2e "
+       "covers the true error %.2e (%.1fx), where the ratio-8 reading %.2e "
+       "does not (%.2fx)", (rho[1] - rho[2]) / (rho[0] - rho[1]), g.error,
+       truth, g.error / truth, plain.error, plain.error / truth);
+  }
+}
+
+/* ---- 7. solves through the public API --------------------------------- */
 
 static int compute(ehl_substrate sub, ehl_grid grid, size_t n, double Lambda,
                    ehl_result *r)
@@ -577,6 +634,13 @@ static void near_dry_default(void)
      "%.2f s), finest residual %.1e <= rtol %.0e%s%s",
      rc, r.n, r.wall_s, r.residual, o.tuning.rtol, rc ? ": " : "",
      rc ? r.message : "");
+  /* the target of at most 4000 nodes: the graded reading of the
+   * Richardson values (estimate.c) ends the refinement on n = 3200, where
+   * the cap 16 had read B's steady ratios (58, 29) as cancellations and
+   * refined to 6400 */
+  ok(rc == EHL_SUCCESS && r.nodes <= 4000,
+     "Lambda = 1e-12, default options: %zu nodes on the finest level <= "
+     "4000", r.nodes);
   o.tuning.n = 8192;
   rf = ehl_compute(&o, 1e-12, 0.0, &f);
 #define COVERS(q)                                                            \
@@ -620,6 +684,7 @@ int main(void)
     nesting(1e-12, thin, -8, 8);
   }
   nesting(1e-8, 0, -6, 10);
+  graded_bar_rule();
   diag("closed forms, kernel matrices and nodes: %.2f s", now_s() - t0);
 
   t = now_s();
