@@ -520,18 +520,29 @@ static void flat_error(void)
   /* the same share of nodes in each boundary layer at every Lambda: the
    * error at fixed N must not grow as the layers thin (factor 3 of slack
    * for the Lambda-dependence of the error constant); the reference's bar
-   * must be at most a tenth of the error it measures.  Not met yet: the
-   * map's range grows like ln(1/d) (37 at 1e-4, 66 at 1e-12), so each layer
-   * holds 1.8x fewer of the N nodes at 1e-12 and A's error is 5.2x larger
+   * must be at most a tenth of the error it measures.  Not met: the
+   * map's range grows like ln(1/d) (41 at 1e-4, 70 at 1e-12), so each layer
+   * holds 1.7x fewer of the N nodes at 1e-12 and A's error is 5.2x larger
    * (B 2.8x, h_min 3.3x, c 1.4x; from 1e-8 to 1e-12 A grows 1.7x, the
    * share's square: 1e-4 is pre-asymptotic, its layers span half the
    * contact); two Lorentzian cores (weight 3, widths 4d and 24d) brought
    * A, B and h_min within 2.2 to 4.4x but c to 5.7x; edge densities that
    * fall off faster than 1/|x -+ 1| (tried: asinh(asinh(s/d)/k), k = 1, 2,
    * 4) bound the range
-   * but move A's error from the layer to its flanks (ratio 4.1 to 4.4) */
-  ok_todo(all && hi <= 3 * lo, "log grading: the layer's share of N falls "
-     "like 1/ln(1/Lambda)",
+   * but move A's error from the layer to its flanks (ratio 4.1 to 4.4).
+   * Where the errors live (one more node bump of mass 2 at u = asinh(s/d)
+   * = u0, s the distance to an edge, at 1e-12): A's error falls most with
+   * u0 = 4 (7.0e-4 -> 3.9e-4), B's with 2, h_min's with 0, c's with the
+   * bump at s ~ 0.1 .. 1 whatever Lambda.  Maps with a fixed budget in
+   * each zone (edge density saturating beyond u = 8 .. 10, a bump at u =
+   * 4, an outer asinh(s/0.05) or power law s^(-3/4), s^(-3/5)) lower A's
+   * error at 1e-12 to 3.0e-4 .. 4.6e-4 but at 1e-4 more (to 2e-5 ..
+   * 1e-4), where the zones overlap: max/min 4 to 20.  With the layer's
+   * share fixed (range 46 .. 53), A's error still grows 5.8x from 1e-4 to
+   * 1e-12: its error constant at fixed share grows about 4x while the
+   * layers are wide (doc/performance-graded.md, design notes) */
+  ok_todo(all && hi <= 3 * lo, "A's error per layer node grows 4x from "
+     "Lambda = 1e-4 (wide layers) to 1e-8, whatever the grading",
      "graded thick n=800: relative error of A %.2e, %.2e, %.2e at Lambda = "
      "1e-4, 1e-8, 1e-12 (against n=3200, bars <= 1/10 of them): max/min "
      "%.2f <= 3 (flat in Lambda)", err[0], err[1], err[2], hi / lo);
