@@ -39,9 +39,9 @@ static int asymptotic_pair(double d, double d_coarse)
   return order > 1.6 && order < 3.5;
 }
 
-/* The largest ratio e2 / e1 of successive Richardson differences (below)
- * read as steady convergence rather than a cancellation in e1: on the
- * graded grid, and on the others (uniform and clustered). */
+/* The largest ratio |e2 / e1| of successive Richardson differences
+ * (below) read as steady convergence rather than a cancellation in e1: on
+ * the graded grid, and on the others (uniform and clustered). */
 #define R_STEADY_GRADED 32.0
 #define R_STEADY_OTHER 16.0
 
@@ -52,10 +52,10 @@ static int asymptotic_pair(double d, double d_coarse)
  *
  * Four levels give three Richardson values R(n), R(n/2), R(n/4), with
  * differences e1 = R(n) - R(n/2) and e2 = R(n/2) - R(n/4).  When the raw
- * differences are in the asymptotic range and the R converge steadily, e1
- * and e2 of one sign at a ratio 4 <= r = e2 / e1 <= r_steady (16), the
+ * differences are in the asymptotic range and the R converge geometrically
+ * at a plausible rate, 4 <= r = |e2 / e1| <= R_STEADY_OTHER (16), the
  * limit lies within |e1| / (r - 1) of R(n), r capped at 8 (the dx^3 term
- * Richardson leaves behind).  Otherwise e1 may be a chance cancellation
+ * Richardson leaves behind).  A larger ratio may be a chance cancellation
  * (Lambda = 100, A at n = 8192: e1 = 6e-6 and e2 = 4e-4, while the true
  * error is 4.8e-5): the error is then the next difference if the ratio were
  * 8, |e2| / 8.  The factor 1.25 is the usual safety factor of three-grid
@@ -65,21 +65,23 @@ static int asymptotic_pair(double d, double d_coarse)
  * 0.98x at the least; the three-level rule below, alone, was a median 8x
  * above the true error and 7.4x below it at worst.
  *
- * Ratios from 16 to R_STEADY_GRADED (32) are steady convergence, not
- * cancellation, on the graded grid (its nodes a smooth map of i / N):
- * its R(n) converge like dx^4 (ratio 16) on the thin coating, and near
- * dry (thick) at 20 to 60 before they settle at 8 (B at Lambda = 1e-12,
- * R(800) .. R(6400): 58, 29, 18).  Read as cancellations
- * (the cap was 16), their bars were 25 to 200 times the true error
- * (B at 1e-12 on n = 3200: 1.5e-5 relative against 1.9e-7, which sent the
- * default refinement to 6400 nodes); as steady convergence capped at 8
- * they are 1.8x to 10.6x the true error in all 25 such cases measured (graded
- * thick, Lambda = 1e-12 .. 100, and thin, 1e-10 .. 1e6, n = 1600 and
- * 3200 against R of grids 4x finer; doc/performance-graded.md).  And
- * e1, e2 of opposite signs are no geometric convergence at any ratio:
- * thick, Lambda = 3e-11, A on n = 1600 had e2 / e1 = -15.8, the R(n)
- * crossing the limit, and the bar of ratio 8 was 0.76 of the true error;
- * as a cancellation it is 10x.
+ * On the graded grid (its nodes a smooth map of i / N) ratios from 16 to
+ * R_STEADY_GRADED (32) of one sign are steady convergence: its R(n)
+ * converge like dx^4 (ratio 16) on the thin coating, and near dry
+ * (thick) at 20 to 60 before they settle at 8 (B at Lambda = 1e-12,
+ * R(800) .. R(6400): 58, 29, 18).  Read as cancellations, their bars were
+ * 25 to 200 times the true error (B at 1e-12 on n = 3200: 1.5e-5 relative
+ * against 1.9e-7, which sent the default refinement to 6400 nodes); as
+ * steady convergence capped at 8 they were 1.8x to 10.6x the true error in
+ * all 25 such cases measured (thick, Lambda = 1e-12 .. 100 on n = 1600,
+ * thin, 1e-10 .. 1e6 on n = 1600 .. 12800, against R of grids 4x finer;
+ * doc/performance-graded.md).  There e1 and e2 of opposite signs are no
+ * geometric convergence at any ratio: thick, Lambda = 3e-11, A on n = 1600
+ * had e2 / e1 = -15.8, the R(n) crossing the limit, and the bar of ratio 8
+ * was 0.76 of the true error; as a cancellation it is 10x.  The uniform
+ * and clustered grids keep 16, sign or not: with 32 there, t-estimate's
+ * clustered A at Lambda = 1 and 0.01 had bars of 0.90 and 0.96 of the
+ * difference to grids 8x finer.
  *
  * Otherwise, with an observed order near 2, R(n) is reported and its error
  * bar is |R(n) - R(n/2)|; else q0 with the full difference.  Returns the
