@@ -77,7 +77,67 @@ static const char DESIGN_NOTES[] =
     "best of d = delta/32 .. delta and weights 0.5 .. 3 for A and B at "
     "fixed n; edge densities that fall off faster (asinh(asinh(s/d)/k)) "
     "bound the map's range but did not make A's error flat in Lambda "
-    "(ratio 4.1 to 4.4 from 1e-4 to 1e-12, against 5.8).\n";
+    "(ratio 4.1 to 4.4 from 1e-4 to 1e-12, against 5.8).\n"
+    "- Why the error at a fixed node count is not flat (thick, one solve "
+    "on n = 800 against ehl_compute on n = 6400, bars below 1e-7 "
+    "relative). With the log map, A's error is 1.34e-4, 2.74e-4, 4.17e-4, "
+    "5.58e-4, 7.02e-4 at Lambda = 1e-4, 1e-6, .., 1e-12, the square of the "
+    "map's range (41.1, 55.8, 70.5 at 1e-4, 1e-8, 1e-12) from 1e-8 on "
+    "(error / range^2 = 1.3e-7, 1.4e-7, 1.4e-7; 8e-8 at 1e-4). Where the "
+    "errors live, from one more node bump of mass 2 at u = asinh(s/d) = "
+    "u0 on each side of each edge (s the distance to it, N fixed, "
+    "1e-12): A's error falls most with u0 = 4, s ~ 27 d (7.0e-4 -> "
+    "3.9e-4), B's with u0 = 2 (1.9e-4 -> 1.0e-4), h_min's with u0 = 0 "
+    "(3.4e-3 -> 1.6e-3), c's with the bump at s ~ 0.1 .. 1 whatever "
+    "Lambda (u0 = 12 at 1e-12, 8 to 10 at 1e-8: 2.4e-7 -> 1.2e-7). So the "
+    "layer quantities are made within about 100 d of the edges and c in "
+    "the outer region, as the hypothesis of a fixed budget per zone has "
+    "it. Maps with such budgets (the edge density saturating beyond u = "
+    "3 .. 12 by k tanh(u/k) or u / (1 + (u/U)^4)^(1/4), with or without "
+    "the bump at u = 4, plus an outer asinh(s/e), e = 0.02 .. 0.1, or "
+    "the power law s^(p-1), p = 1/4 or 2/5, of the hypothesis; 30 "
+    "variants) cut the errors at 1e-12 (A to 3.0e-4 .. 4.6e-4, B to "
+    "0.9e-4 .. 1.3e-4, h_min to 1.3e-3 .. 2.6e-3) but those at 1e-4 more "
+    "(A to 2e-5 .. 1e-4), where the layer overlaps the outer region and "
+    "its nodes serve both; and c traded against A (c's error at 1e-12 "
+    "rose to 0.5e-6 .. 1.9e-6 where the outer zone lost nodes). The best "
+    "max/min over c, A, B and h_min was 4.1 (log map: 5.25). With the "
+    "layer's share of N held fixed (range 46 at 1e-4, 53 at 1e-12), A's "
+    "error still grew 5.8x (5.1e-5 -> 3.0e-4): its error constant per "
+    "layer node grows about 4x from 1e-4 (layers 0.025 wide, half the "
+    "contact) to 1e-8, so the factor 3 from 1e-4 is out of reach of the "
+    "grading alone, and the log map was kept. The issue's numpy code "
+    "(A 1.1e-4 at 1e-4, 1.7e-4 at 1e-12 on 1600 intervals) does not "
+    "contradict this: on 1600 intervals this code has 3.3e-5 and 1.75e-4, "
+    "the same at 1e-12 and 3.3x smaller at 1e-4.\n"
+    "- Error bar near dry: the four-level rule read every ratio of "
+    "successive Richardson differences above 16 as a cancellation; the "
+    "graded grid's R(n) converge at ratios 20 to 60 near dry before they "
+    "settle at 8 (B at 1e-12: 58, 29, 18) and at 16 (dx^4) on the thin "
+    "coating, so those bars were 25x to 200x the true error (B at 1e-12 "
+    "on n = 3200: 1.5e-5 against 1.9e-7) and 1e-12 refined to 6400 "
+    "nodes. Ratios up to 32 of one sign are now steady convergence "
+    "capped at 8, and differences of opposite signs a cancellation (at "
+    "3e-11, A on n = 1600, e2/e1 = -15.8 and the ratio-8 bar was 0.76 of "
+    "the true error). Coverage against R of grids 4x finer, discretization "
+    "bar over true error (cases above 1e-9 relative): thick (1e-12 .. "
+    "100, 18 Lambda, n = 1600) 34 steady ratios <= 16: 1.26 .. 2.4, 5 "
+    "ratios 16 .. 32: 1.84 .. 4.3, 5 cancellations: 10.5 .. 114, 9 "
+    "three-level: 1.5 .. 27 (before: least 0.76); thin (1e-10 .. 1e6, "
+    "17 Lambda, n = 1600 .. 12800) 12: 2.6 .. 10, 20: 1.93 .. 10.6, 11: "
+    "5.5 .. 1100. The uniform and clustered grids keep the old rule (the "
+    "ratio 32 there left t-estimate's clustered A at Lambda = 1 and 0.01 "
+    "0.90x and 0.96x). Default command line, thick, every half decade "
+    "from 1e-12 to 1e-2 (21 Lambda), main against this rule side by side "
+    "at load 7: exit 0 at all; finest level 6401 -> 3201 nodes at 1e-12, "
+    "3.16e-12, 1e-11 and 3.16e-11 (wall 5.2, 6.1, 6.7, 9.5 s -> 2.5, 3.1, "
+    "1.5, 3.0 s), every other Lambda the same nodes and bars (3201 at "
+    "1e-10, 2401 from 3.16e-10 to 1e-7, 1601 above); at 1e-12, the "
+    "least of three alternating calls: 2.86 s (6401 nodes) against 1.10 "
+    "s (3201). `--boundary-layer --lambda-range 1e-12:1e-2:11`: every "
+    "point meets tol, 1e-12 and 1e-11 on 3200 intervals instead of 6400, "
+    "15.4 s against 10.5 s (load 6 to 8). Lambda = 5e-13 still ends on "
+    "6401 and 1e-13 on 8193.\n";
 
 static double worst_bar(const ehl_result *r)
 {
@@ -523,6 +583,70 @@ static void section(const char *title, const char *text)
     fprintf(md, "## %s\n\n%s\n\n", title, text);
 }
 
+/* The bars of ehl_compute on n = 1600 and 3200 against a family of
+ * graded grids at least 2.5x finer and nested in neither (thick 8192, thin
+ * 25600): their relative difference, the bar and its discretization part
+ * relative to the same, and the reference's own bar. */
+static void coverage_table(void)
+{
+  static const char *cols[] = {"substrate", "Lambda", "n", "q", "diff",
+                               "bar", "disc/diff", "ref_bar", "covers"};
+  const double thick_l[] = {1e-12, 3e-11, 1e-10, 1e-8, 1e-4};
+  const double thin_l[] = {1e-8, 1e-5, 1e-3, 1};
+  const size_t ns[2] = {1600, 3200};
+  double worst = INFINITY;
+  int rows = 0, covered = 0;
+  bench_table t;
+  table_begin(&t, NULL, NULL, md, 9, cols);
+  for (int sb = 0; sb < 2; sb++) {
+    ehl_substrate sub = sb ? EHL_THIN : EHL_THICK;
+    const double *ls = sb ? thin_l : thick_l;
+    int m = sb ? 4 : 5;
+    for (int i = 0; i < m; i++) {
+      ehl_result ref;
+      if (compute(sub, EHL_GRID_GRADED, sb ? 25600 : 8192, ls[i], &ref))
+        continue;
+      for (int k = 0; k < 2; k++) {
+        ehl_result r;
+        if (compute(sub, EHL_GRID_GRADED, ns[k], ls[i], &r))
+          continue;
+        for (int q = 0; q < 3; q++) {
+          const ehl_estimate *a = q == 0 ? &r.c : q == 1 ? &r.A : &r.B;
+          const ehl_estimate *b = q == 0   ? &ref.c
+                                  : q == 1 ? &ref.A
+                                           : &ref.B;
+          double scale = q == 0 ? fmax(fabs(b->value), 1.0) : fabs(b->value);
+          double diff = fabs(a->value - b->value);
+          int cov = diff <= a->error + b->error;
+          table_cell(&t, "%s", sb ? "thin" : "thick");
+          table_cell(&t, "%g", ls[i]);
+          table_cell(&t, "%zu", ns[k]);
+          table_cell(&t, "%s", q == 0 ? "c" : q == 1 ? "A" : "B");
+          table_cell(&t, "%.1e", diff / scale);
+          table_cell(&t, "%.1e", a->error / scale);
+          table_cell(&t, "%.2f", a->discretization / diff);
+          table_cell(&t, "%.1e", b->error / scale);
+          table_cell(&t, "%s", cov ? "yes" : "NO");
+          table_end_row(&t);
+          rows++;
+          covered += cov;
+          /* where the difference is well above the reference's bar */
+          if (diff > 10 * b->error)
+            worst = fmin(worst, a->discretization / diff);
+        }
+      }
+    }
+  }
+  table_close(&t);
+  printf("# %d of %d bars cover; least disc/diff where diff > 10 ref_bar: "
+         "%.2f\n", covered, rows, worst);
+  if (md)
+    fprintf(md, "%d of %d bars cover the difference (within the sum of "
+            "the two bars); the least discretization part over the "
+            "difference, where the difference is above 10 times the "
+            "reference's bar: %.2f.\n\n", covered, rows, worst);
+}
+
 int main(int argc, char **argv)
 {
   const double thick[] = {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
@@ -574,6 +698,20 @@ int main(int argc, char **argv)
             "clustered grid of n = 16384 intervals, against `ehl_compute` "
             "on the graded grid of n = 3200 (its Richardson value).");
     fixed_n_table();
+  }
+  if (!quick) {
+    section("Error bars against finer grids",
+            "`ehl_compute` at fixed n = 1600 and 3200 (levels n/8 .. n) "
+            "against a fixed n of 8192 (thick) or 25600 (thin), nested in "
+            "neither: diff the relative difference, bar the relative error "
+            "bar (discretization, domain and solver), disc/diff its "
+            "discretization part over the difference (below 1 it would "
+            "under-cover but for the other parts), ref_bar the "
+            "reference's. The Richardson values of the graded grid, read "
+            "as steady convergence at ratios up to 32 and as a "
+            "cancellation where successive differences change sign "
+            "(lib/estimate.c), are what this table checks.");
+    coverage_table();
   }
   section("Preconditioner: LU against HODLR",
           "`ehl_compute` on the graded grid at a fixed n (levels n/8 .. n "
