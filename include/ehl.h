@@ -331,11 +331,15 @@ typedef struct {
                                 the full region's h_s (p' = 0), on the
                                 film's local cubic between nodes; NAN
                                 without cavitation or without a cavity.
-                                Its bar, like every bar of a cavitating
-                                result, is not extrapolated (estimate.c) */
-  ehl_estimate cavitated_length; /**< the cavity's length inside the
-                                domain (rupture to reformation, or to
-                                x_max); NAN without cavitation            */
+                                With P = 0 every level has a node at the
+                                rupture, and the bars extrapolate
+                                (doc/model.md sec. 8)                   */
+  ehl_estimate cavitated_length; /**< the cavity's length, rupture to
+                                reformation; INFINITY (its bar too) where the
+                                cavity reaches the domain's end and never
+                                closes (P = 0 always: downstream the film
+                                stays at the cavity pressure); NAN without
+                                cavitation                                */
   ehl_estimate Omega;      /**< rotation rate for torque T               */
   ehl_estimate lambda;     /**< sliding speed Lambda - Omega             */
   ehl_estimate D;          /**< drag D R / (L a) = k_E E + T             */
@@ -753,7 +757,10 @@ int ehl_scan_table(const ehl_options *opts, const double *Lambda,
  * slope.  Roots closer together than the table spacing (at a fold of
  * lambda(Lambda)) can be missed; the table's local extrema of lambda are
  * refined (GSL Brent minimizer) so that a fold inside a table interval is
- * split into its two brackets.
+ * split into its two brackets.  With opts->problem.cavitation the solves
+ * have the Reynolds outlet (graded grid) and the torque balance its A and B
+ * (doc/model.md sec. 8); a given table must come from solves with the same
+ * outlet.
  * @param[in] table  NULL (build one), or count rows sorted by Lambda with
  *                   Lambda, A, B and converged set (e.g. from a sweep)
  * @return EHL_SUCCESS (out->count may be 0: no state in the range),
@@ -777,10 +784,13 @@ int ehl_table_interp_create(const ehl_result *rows, size_t count,
                             ehl_table_interp **out);
 
 /** @brief The interpolated result at Lambda inside the table's range: c, A,
- * B, E, h_min, h0, p_max with errors (the table's, interpolated; the
- * interpolation error itself is not included: see ehl-spectral(1),
- * ACCURACY), then Omega, lambda, D for torque T (ehl_apply_torque()).
- * Other fields are zero; converged = 1.
+ * B, E, h_min, h0, p_max with errors: the rows' own, interpolated
+ * linearly, plus the interpolation error, bounded by 4 w (1 - w) times the
+ * largest leave-one-out error of the interval's four nearest rows (each
+ * row's value against the interpolant through the others: the error of a
+ * table twice as coarse; w the place in the interval), then Omega, lambda,
+ * D for torque T (ehl_apply_torque()).  Other fields are zero; converged
+ * = 1.
  * @return EHL_SUCCESS or EHL_EINVAL (Lambda outside the table). */
 int ehl_table_interp_eval(const ehl_table_interp *t, double Lambda, double T,
                           ehl_result *r);
@@ -890,6 +900,27 @@ int ehl_fit_omega_form(size_t m, const double *lambda, const double *Omega,
 /** @brief (3A - B)/k_T: the torque below which Omega(Lambda; T) < 0 at a
  * solution with torque integrals A, B (doc/model.md sec. 3). */
 double ehl_back_spin_torque(ehl_substrate substrate, double A, double B);
+
+/** The rigid cylinder's film h = h0 + x^2 with the Reynolds outlet at
+ * P = 0 (doc/model.md sec. 8), in X = x / sqrt(h0): the pressure
+ * Lambda h0^(-3/2) Int_-inf^X (t^2 - X_r^2) / (1 + t^2)^3 dt up to the
+ * rupture X_r where it returns to 0, its load (Lambda / h0) K, and the
+ * torque integrals A = Lambda h0^(-1/2) a, B = Lambda h0^(-1/2) b over the
+ * whole film (the cavity's full gap in B).  Their large-Lambda laws:
+ * h0 / Lambda -> K / load (2K/pi thick, 3K/4 thin), x_r / sqrt(h0) -> X_r,
+ * and the torque-free Omega / lambda -> (1 - r) / (1 + r), r = 3a / b, on
+ * either substrate. */
+typedef struct {
+  double X_r;           /**< the rupture point, 0.4751299               */
+  double K;             /**< the load's constant, 0.2039570             */
+  double a, b;          /**< A and B per Lambda h0^(-1/2); b = pi        */
+  double rolling_ratio; /**< (1 - r) / (1 + r), r = 3a / b               */
+} ehl_rigid_cavity;
+
+/** @brief The numbers of ehl_rigid_cavity from the closed antiderivatives
+ * of (1 + t^2)^-n (n = 1, 2, 3) and X_r by GSL Brent to 1e-15.
+ * @return EHL_SUCCESS, or EHL_EINVAL for a NULL out. */
+int ehl_rigid_cavity_constants(ehl_rigid_cavity *out);
 
 /** @brief The Lambda in [lo, hi] at which c (torque-free) crosses zero:
  * GSL Brent (gsl_root_fsolver_brent, in ln Lambda) on ehl_compute(opts)

@@ -78,7 +78,10 @@ static int asymptotic_pair(double d, double d_coarse)
  * doc/performance-graded.md).  There e1 and e2 of opposite signs are no
  * geometric convergence at any ratio: thick, Lambda = 3e-11, A on n = 1600
  * had e2 / e1 = -15.8, the R(n) crossing the limit, and the bar of ratio 8
- * was 0.76 of the true error; as a cancellation it is 10x.  The uniform
+ * was 0.76 of the true error; as a cancellation it is 10x (and the two
+ * such cases of doc/audit.md, finding 4, thin Lambda = 0.3 x_h_min and
+ * 4.398901512 h_min, 1.36x and 1.35x beyond their bars, are 6.2x and 2.9x
+ * inside them).  The uniform
  * and clustered grids keep 16, sign or not: with 32 there, t-estimate's
  * clustered A at Lambda = 1 and 0.01 had bars of 0.90 and 0.96 of the
  * difference to grids 8x finer.
@@ -101,18 +104,19 @@ double ehl_richardson(const double *q, int levels, ehl_estimate *out)
 }
 
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, int graded, ehl_estimate *out);
+                         int place, int steady, int graded,
+                         ehl_estimate *out);
 
 double ehl_richardson_capped(const double *q, int levels, double r_cap,
                              ehl_estimate *out)
 {
-  return richardson(q, levels, r_cap, 0, 0, out);
+  return richardson(q, levels, r_cap, 0, 1, 0, out);
 }
 
 double ehl_richardson_graded(const double *q, int levels, double r_cap,
                              ehl_estimate *out)
 {
-  return richardson(q, levels, r_cap, 0, 1, out);
+  return richardson(q, levels, r_cap, 0, 1, 1, out);
 }
 
 /* place = 1: a place read between the nodes (x_h_min, x_p_max,
@@ -124,7 +128,8 @@ double ehl_richardson_graded(const double *q, int levels, double r_cap,
  * plain cap (with the floor h_min's bars were 2e-4 relative at 1e-3 to
  * 1e-5, 20x their differences). */
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, int graded, ehl_estimate *out)
+                         int place, int steady, int graded,
+                         ehl_estimate *out)
 {
   double d01 = q[0] - q[1], order = 0.0;
   if (levels >= 3) {
@@ -139,13 +144,17 @@ static double richardson(const double *q, int levels, double r_cap,
     if (fabs(e2) >= 4 * fabs(e1)) {
       /* graded: e1 and e2 of one sign, up to R_STEADY_GRADED (above) */
       double r_max = graded ? R_STEADY_GRADED : R_STEADY_OTHER;
-      int steady = graded ? e1 * e2 > 0 : e1 != 0;
-      double r = steady && fabs(e2) <= r_max * fabs(e1) ? fabs(e2 / e1)
-                                                        : INFINITY;
+      int monotone = graded ? e1 * e2 > 0 : e1 != 0;
+      double r = monotone && fabs(e2) <= r_max * fabs(e1) ? fabs(e2 / e1)
+                                                          : INFINITY;
       out->value = q[0] + d01 / 3;
       out->discretization =
           1.25 * (isfinite(r) ? fabs(e1) / (fmin(r, r_cap) - 1)
                               : fmax(fabs(e1), fabs(e2) / r_cap));
+      /* steady = 0 (a pinned family, combine_levels): no steady ratio is
+       * assumed, only that R(n) is at least 4x nearer than R(n/2) */
+      if (!steady)
+        out->discretization = fmax(out->discretization, 1.25 * fabs(e2) / 4);
       out->error = out->discretization + 1e-13 * fabs(q[0]);
       return order;
     }
@@ -192,11 +201,52 @@ static double richardson_free_boundary(const double *q, int levels,
   return order;
 }
 
-static void combine_levels(ehl_result *lv, int levels, int graded,
+/* The rupture pinned on a node of every level (pin_rupture below): the
+ * pin's place x1, the first pin's x0, and one level (N) solved on both
+ * pins, probe on x0 and level on x1. */
+typedef struct {
+  double x0, x1;
+  ehl_result probe, level;
+} rupture_pin;
+
+/* A pinned family's Richardson values converge at no steady ratio (thick
+ * Lambda = 1, B on levels 200 .. 6400: e2/e1 = 7.4, 4.4, 6.8, and the cap
+ * 8 left R(1600) 1.33x beyond its bar; Lambda = 0.3, h_min: R(400),
+ * R(800), R(1600) off by 7.2e-8, -2.7e-8, -9.0e-9; Lambda = 0.03, h_min:
+ * 5.1e-8, -4.0e-9, -3.8e-9, a plateau that the ratio rule took for
+ * convergence, bar 2.4e-10 against 3.8e-9): there every quantity takes the
+ * cap 4, and its bar is at least 1.25 |e2| / 4, R's second-order
+ * convergence from R(n/2) alone (richardson's steady = 0).
+ *
+ * The pin's own part of a bar.  A pin off the rupture by e leaves the
+ * rupture at the fraction e / dx of its cell, and the error's part that
+ * follows that fraction is even in it (the pressure meets -P with a
+ * double root): a bias g e^2 that does not shrink with n (thick Lambda =
+ * 1e-3, levels 200 .. 6400: pins 2.4e-5 and 9e-7 off moved A's
+ * extrapolation by 4.4e-10 and 6.2e-13, the ratio of e^2).  The probe's
+ * change between the pins, at least g (e0^2 - e1^2), scaled by (e1 /
+ * e0)^2 and doubled, bounds it at e1 = |x_rupture - x1| + its
+ * discretization bar. */
+static double pin_bias(const rupture_pin *pin, const ehl_result *out,
+                       double probe, double level)
+{
+  double e1 = fabs(out->x_rupture.value - pin->x1) +
+              out->x_rupture.discretization; /* the domain's part moves the
+                                                discrete rupture and the
+                                                pin's reference alike */
+  double e0 = fabs(out->x_rupture.value - pin->x0);
+  double r = e0 > e1 ? e1 / e0 : 1.0;
+  double b = 2 * fabs(probe - level) * r * r;
+  return isfinite(b) ? b : INFINITY;
+}
+
+static void combine_levels(ehl_result *lv, int levels,
+                           const rupture_pin *pin, int graded,
                            ehl_result *out)
 {
   double q[LEVELS] = {0};
-  int cavity = isfinite(lv[0].x_rupture.value);
+  /* a free boundary that is no node (pin NULL): no extrapolation */
+  int cavity = isfinite(lv[0].x_rupture.value) && !pin;
 /* place: a place read between the nodes (place in richardson) */
 #define COMBINE(field, r_cap, place)                                         \
   do {                                                                       \
@@ -205,8 +255,16 @@ static void combine_levels(ehl_result *lv, int levels, int graded,
     if (cavity)                                                              \
       richardson_free_boundary(q, levels, &out->field);                      \
     else                                                                     \
-      richardson(q, levels, r_cap, place, graded, &out->field);              \
+      richardson(q, levels, pin ? 4.0 : r_cap, place, pin == NULL,           \
+                 graded && !pin, &out->field);                               \
+    if (pin) {                                                               \
+      double b_ = pin_bias(pin, out, pin->probe.field.value,                 \
+                           pin->level.field.value);                          \
+      out->field.discretization += b_;                                       \
+      out->field.error += b_;                                                \
+    }                                                                        \
   } while (0)
+  COMBINE(x_rupture, 4.0, 1); /* first: the others' pin_bias reads it */
   COMBINE(A, 8.0, 0);
   COMBINE(B, 8.0, 0);
   COMBINE(E, 8.0, 0);
@@ -220,14 +278,19 @@ static void combine_levels(ehl_result *lv, int levels, int graded,
   COMBINE(x_p_max, 4.0, 1);
   COMBINE(outlet_offset, 4.0, 1);
   COMBINE(inlet_width, 4.0, 1);
-  COMBINE(x_rupture, 4.0, 1);
   COMBINE(cavitated_length, 4.0, 1);
 #undef COMBINE
   for (int k = 0; k < levels; k++)
     q[k] = lv[k].c.value;
-  out->observed_order = cavity ? richardson_free_boundary(q, levels, &out->c)
-                               : richardson(q, levels, 8.0, 0, graded,
-                                            &out->c);
+  out->observed_order =
+      cavity ? richardson_free_boundary(q, levels, &out->c)
+             : richardson(q, levels, pin ? 4.0 : 8.0, 0, pin == NULL,
+                          graded && !pin, &out->c);
+  if (pin) {
+    double b = pin_bias(pin, out, pin->probe.c.value, pin->level.c.value);
+    out->c.discretization += b;
+    out->c.error += b;
+  }
 }
 
 /* The error that tol bounds: relative to max(|q|, q_scale), with q_scale 1
@@ -417,6 +480,8 @@ typedef struct {
   int levels, steps, next_ok;
   size_t n, grid_ref_n; /* grid_ref_n: the clustered grids' node pattern */
   long budget;
+  size_t pin_N;     /* > 0: the rupture pinned on every level (pin_rupture) */
+  rupture_pin pin;
 } family;
 
 /* The public refinement family: one family's levels, kept after a call
@@ -450,6 +515,105 @@ static void family_free(family *f)
   }
 }
 
+/* A level's solver: on the pinned map if the rupture is pinned. */
+static int level_create(const family *f, const ehl_options *ok,
+                        ehl_solver **s)
+{
+  return f->pin_N ? ehl_solver_create_pinned(ok, f->Lambda, f->grid_ref_n,
+                                             f->pin.x1, f->pin_N, s)
+                  : ehl_solver_create_on(ok, f->Lambda, NULL, f->grid_ref_n,
+                                         s);
+}
+
+/* One level of N intervals for pin_rupture: from `from` (NULL: a cold
+ * start), on the map pinned at pin if pin_N.  EHL_SUCCESS or the status;
+ * *s the solver or NULL. */
+static int pin_level(family *f, size_t N, double pin, size_t pin_N,
+                     ehl_solver *from, ehl_solver **s, ehl_result *r)
+{
+  ehl_options ok = f->o;
+  int rc;
+  ok.tuning.n = N;
+  rc = pin_N ? ehl_solver_create_pinned(&ok, f->Lambda, f->grid_ref_n, pin,
+                                        pin_N, s)
+             : ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, s);
+  if (rc != EHL_SUCCESS) {
+    *s = NULL;
+    return rc;
+  }
+  (*s)->budget = &f->budget;
+  rc = solve_level(*s, from, f->Lambda, f->T, r);
+  f->steps += r->continuation_steps;
+  if (rc != EHL_SUCCESS) {
+    ehl_solver_free(*s);
+    *s = NULL;
+  }
+  return rc;
+}
+
+/* The free boundary on the nodes (doc/model.md sec. 8).  Where the
+ * rupture x_r falls in its cell changes from level to level, and with it
+ * the coefficient of the O(dx^2) error: A's and x_r's differences turn
+ * sign and no extrapolation holds.  With a node at x_r on every level
+ * (the graded map bent to put it there: ehl_grid_spec's pin) the error is
+ * regular again: thick Lambda = 1e-3, levels 200 .. 6400, the ratios of
+ * successive differences of A, E, h_min and x_r are 4.00 +- 0.01 from n =
+ * 800 on (unpinned: 1.46 .. 24.6), thin Lambda = 1, 200 .. 12800: 3.95 ..
+ * 4.02 (unpinned: -14.8 .. 41).  x_r is found by the coarsest levels:
+ * unpinned N and 2N (x0, the finer's), then N and 2N pinned at x0, whose
+ * Richardson value is the pin x1; the levels N .. n are pinned at x1.  The
+ * pin's own error leaves a bias even in its distance from x_r (pin_bias),
+ * whose probe is 2N on both pins.  (Found on N/2 and N instead, the pin
+ * search costs half, but N/2 = 100 is short of the asymptotic range near
+ * dry: at Lambda = 1e-4 x1 was off enough for h0 to move by 3.6e-5
+ * relative, its pin_bias bar 5.6e-5; from N and 2N, 1.4e-7.)  A cavity that closes inside the domain
+ * (P > 0) has a second free boundary, its reformation, which is not
+ * pinned: such a family, or one without a cavity, keeps the plain map and
+ * the finest level's value (richardson_free_boundary).  Returns a status
+ * only for a spent budget; *seed: the state for the family's coarsest
+ * level (NULL: a cold start). */
+static int pin_rupture(family *f, ehl_solver **seed)
+{
+  size_t N = f->n >> (f->levels - 1); /* the family's coarsest */
+  ehl_solver *u1 = NULL, *u2 = NULL, *q1 = NULL, *q2 = NULL;
+  ehl_result r1, r2, p1, p2;
+  double x0, x1;
+  int rc;
+  *seed = NULL;
+  if (f->o.problem.cavitation != EHL_CAVITATION_REYNOLDS ||
+      f->o.problem.cavity_pressure != 0 || f->levels < 3)
+    return EHL_SUCCESS;
+  rc = pin_level(f, N, 0.0, 0, NULL, &u1, &r1);
+  if (rc == EHL_SUCCESS && isfinite(r1.x_rupture.value))
+    rc = pin_level(f, 2 * N, 0.0, 0, u1, &u2, &r2);
+  if (rc != EHL_SUCCESS || !isfinite(r1.x_rupture.value) ||
+      !isfinite(r2.x_rupture.value)) {
+    ehl_solver_free(u2);
+    *seed = u1; /* the coarsest level's state, or a cold start */
+    return u1 && u1->budget_hit ? EHL_ENOCONV : EHL_SUCCESS;
+  }
+  ehl_solver_free(u1);
+  x0 = r2.x_rupture.value;
+  rc = pin_level(f, N, x0, N, u2, &q1, &p1);
+  if (rc == EHL_SUCCESS)
+    rc = pin_level(f, 2 * N, x0, N, q1, &q2, &p2);
+  ehl_solver_free(q1);
+  if (rc != EHL_SUCCESS || !isfinite(p1.x_rupture.value) ||
+      !isfinite(p2.x_rupture.value)) {
+    ehl_solver_free(q2);
+    *seed = u2;
+    return f->budget <= 0 ? EHL_ENOCONV : EHL_SUCCESS;
+  }
+  ehl_solver_free(u2);
+  x1 = p2.x_rupture.value + (p2.x_rupture.value - p1.x_rupture.value) / 3;
+  f->pin_N = N;
+  f->pin.x0 = x0;
+  f->pin.x1 = x1;
+  f->pin.probe = p2;
+  *seed = q2;
+  return EHL_SUCCESS;
+}
+
 /* The first levels, coarsest first: each finer grid starts from the
  * coarser solution.  A coarse level that does not converge (too few points
  * for the boundary layers) is dropped with everything coarser; the
@@ -458,6 +622,7 @@ static void family_free(family *f)
 static int family_start(family *f, ehl_result *res)
 {
   const ehl_options *o = &f->o;
+  ehl_solver *seed = NULL;
   int rc = EHL_SUCCESS;
   /* n, n/2, n/4, each with >= 16 points; n/8 (below) only checks that the
    * Richardson values converge.  The graded grids are nested and their
@@ -469,16 +634,30 @@ static int family_start(family *f, ehl_result *res)
   /* one node pattern for the whole refinement, that of n/4 (coarsening it
    * to the n/8 level would put more nodes on every finer grid) */
   f->grid_ref_n = f->n >> (f->levels - 1);
+  if ((rc = pin_rupture(f, &seed)) != EHL_SUCCESS) {
+    ehl_solver_free(seed);
+    snprintf(res->message, sizeof res->message, "%s",
+             "the work budget was spent placing the rupture on a node");
+    return rc;
+  }
   for (int k = f->levels - 1; k >= 0; k--) {
     ehl_options ok = *o;
     ok.tuning.n = f->n >> k;
-    rc = ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, &f->s[k]);
-    if (rc != EHL_SUCCESS)
+    rc = level_create(f, &ok, &f->s[k]);
+    if (rc != EHL_SUCCESS) {
+      ehl_solver_free(seed);
       return rc;
+    }
     f->s[k]->budget = &f->budget;
-    rc = solve_level(f->s[k], k + 1 < f->levels ? f->s[k + 1] : NULL,
+    rc = solve_level(f->s[k], k + 1 < f->levels ? f->s[k + 1] : seed,
                      f->Lambda, f->T, &f->lv[k]);
     f->steps += f->lv[k].continuation_steps;
+    if (k + 1 == f->levels) {
+      ehl_solver_free(seed);
+      seed = NULL;
+    }
+    if (f->pin_N && k + 2 == f->levels)
+      f->pin.level = f->lv[k]; /* 2N on the pin x1: pin_bias's probe */
     if (rc != EHL_SUCCESS && k > 0 && rc < 0 && !f->s[k]->budget_hit) {
       for (int j = k; j < f->levels; j++) {
         ehl_solver_free(f->s[j]);
@@ -534,8 +713,10 @@ static void family_step_effect(family *f)
 static void family_estimate(family *f, ehl_result *res)
 {
   *res = f->lv[0];
-  combine_levels(f->lv, f->levels, f->o.tuning.grid == EHL_GRID_GRADED,
-                 res);
+  /* the graded reading of the Richardson ratios (richardson), but for a
+   * pinned family's, which has its own */
+  combine_levels(f->lv, f->levels, f->pin_N ? &f->pin : NULL,
+                 f->o.tuning.grid == EHL_GRID_GRADED, res);
   res->error_levels = f->levels;
   ehl_apply_torque(res, f->T); /* Omega, lambda, D and their discretization */
   ehl_budget_domain(res, &f->dom_base, &f->dom_ext[0], &f->dom_ext[1]);
@@ -574,7 +755,7 @@ static int family_refine(family *f, ehl_result *res)
   ehl_result lv_next;
   int rc;
   ok.tuning.n = 2 * f->n;
-  rc = ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, &next);
+  rc = level_create(f, &ok, &next);
   if (rc != EHL_SUCCESS)
     return rc;
   next->budget = &f->budget;
