@@ -39,6 +39,12 @@ static int asymptotic_pair(double d, double d_coarse)
   return order > 1.6 && order < 3.5;
 }
 
+/* The largest ratio |e2 / e1| of successive Richardson differences
+ * (below) read as steady convergence rather than a cancellation in e1: on
+ * the graded grid, and on the others (uniform and clustered). */
+#define R_STEADY_GRADED 32.0
+#define R_STEADY_OTHER 16.0
+
 /* Combine a quantity from grids n (q[0]), n/2 (q[1]), n/4 (q[2]) and, when
  * there are four levels, n/8 (q[3]).  A second-order scheme has error
  * C2 dx^2 + C3 dx^3 + ...: the Richardson value R(n) = q0 + (q0 - q1)/3
@@ -47,17 +53,38 @@ static int asymptotic_pair(double d, double d_coarse)
  * Four levels give three Richardson values R(n), R(n/2), R(n/4), with
  * differences e1 = R(n) - R(n/2) and e2 = R(n/2) - R(n/4).  When the raw
  * differences are in the asymptotic range and the R converge geometrically
- * at a plausible rate, 4 <= r = |e2 / e1| <= 16, the limit lies within
- * |e1| / (r - 1) of R(n), r capped at 8 (the dx^3 term Richardson leaves
- * behind).  A larger ratio is a chance cancellation in e1, not fast
- * convergence (Lambda = 100, A at n = 8192: e1 = 6e-6 and e2 = 4e-4, while
- * the true error is 4.8e-5): the error is then the next difference if the
- * ratio were 8, |e2| / 8.  The factor 1.25 is the usual safety factor of
- * three-grid estimates.  Measured against the Richardson limits of grids
- * 4x to 16x finer (c, A and B at 123 grids: thick and thin, clustered and
- * uniform, Lambda = 1e-8 to 100), this error is a median 1.6x the true one
- * and 0.98x at the least; the three-level rule below, alone, was a median
- * 8x above the true error and 7.4x below it at worst.
+ * at a plausible rate, 4 <= r = |e2 / e1| <= R_STEADY_OTHER (16), the
+ * limit lies within |e1| / (r - 1) of R(n), r capped at 8 (the dx^3 term
+ * Richardson leaves behind).  A larger ratio may be a chance cancellation
+ * (Lambda = 100, A at n = 8192: e1 = 6e-6 and e2 = 4e-4, while the true
+ * error is 4.8e-5): the error is then the next difference if the ratio were
+ * 8, |e2| / 8.  The factor 1.25 is the usual safety factor of three-grid
+ * estimates.  Measured against the Richardson limits of grids 4x to 16x
+ * finer (c, A and B at 123 grids: thick and thin, clustered and uniform,
+ * Lambda = 1e-8 to 100), this error is a median 1.6x the true one and
+ * 0.98x at the least; the three-level rule below, alone, was a median 8x
+ * above the true error and 7.4x below it at worst.
+ *
+ * On the graded grid (its nodes a smooth map of i / N) ratios from 16 to
+ * R_STEADY_GRADED (32) of one sign are steady convergence: its R(n)
+ * converge like dx^4 (ratio 16) on the thin coating, and near dry
+ * (thick) at 20 to 60 before they settle at 8 (B at Lambda = 1e-12,
+ * R(800) .. R(6400): 58, 29, 18).  Read as cancellations, their bars were
+ * 25 to 200 times the true error (B at 1e-12 on n = 3200: 1.5e-5 relative
+ * against 1.9e-7, which sent the default refinement to 6400 nodes); as
+ * steady convergence capped at 8 they were 1.8x to 10.6x the true error in
+ * all 25 such cases measured (thick, Lambda = 1e-12 .. 100 on n = 1600,
+ * thin, 1e-10 .. 1e6 on n = 1600 .. 12800, against R of grids 4x finer;
+ * doc/performance-graded.md).  There e1 and e2 of opposite signs are no
+ * geometric convergence at any ratio: thick, Lambda = 3e-11, A on n = 1600
+ * had e2 / e1 = -15.8, the R(n) crossing the limit, and the bar of ratio 8
+ * was 0.76 of the true error; as a cancellation it is 10x (and the two
+ * such cases of doc/audit.md, finding 4, thin Lambda = 0.3 x_h_min and
+ * 4.398901512 h_min, 1.36x and 1.35x beyond their bars, are 6.2x and 2.9x
+ * inside them).  The uniform
+ * and clustered grids keep 16, sign or not: with 32 there, t-estimate's
+ * clustered A at Lambda = 1 and 0.01 had bars of 0.90 and 0.96 of the
+ * difference to grids 8x finer.
  *
  * Otherwise, with an observed order near 2, R(n) is reported and its error
  * bar is |R(n) - R(n/2)|; else q0 with the full difference.  Returns the
@@ -77,12 +104,19 @@ double ehl_richardson(const double *q, int levels, ehl_estimate *out)
 }
 
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, int steady, ehl_estimate *out);
+                         int place, int steady, int graded,
+                         ehl_estimate *out);
 
 double ehl_richardson_capped(const double *q, int levels, double r_cap,
                              ehl_estimate *out)
 {
-  return richardson(q, levels, r_cap, 0, 1, out);
+  return richardson(q, levels, r_cap, 0, 1, 0, out);
+}
+
+double ehl_richardson_graded(const double *q, int levels, double r_cap,
+                             ehl_estimate *out)
+{
+  return richardson(q, levels, r_cap, 0, 1, 1, out);
 }
 
 /* place = 1: a place read between the nodes (x_h_min, x_p_max,
@@ -94,7 +128,8 @@ double ehl_richardson_capped(const double *q, int levels, double r_cap,
  * plain cap (with the floor h_min's bars were 2e-4 relative at 1e-3 to
  * 1e-5, 20x their differences). */
 static double richardson(const double *q, int levels, double r_cap,
-                         int place, int steady, ehl_estimate *out)
+                         int place, int steady, int graded,
+                         ehl_estimate *out)
 {
   double d01 = q[0] - q[1], order = 0.0;
   if (levels >= 3) {
@@ -107,8 +142,11 @@ static double richardson(const double *q, int levels, double r_cap,
     double e1 = (4 * d01 - (q[1] - q[2])) / 3;           /* R(n) - R(n/2) */
     double e2 = (4 * (q[1] - q[2]) - (q[2] - q[3])) / 3; /* R(n/2) - R(n/4) */
     if (fabs(e2) >= 4 * fabs(e1)) {
-      double r = e1 != 0 && fabs(e2) <= 16 * fabs(e1) ? fabs(e2 / e1)
-                                                      : INFINITY;
+      /* graded: e1 and e2 of one sign, up to R_STEADY_GRADED (above) */
+      double r_max = graded ? R_STEADY_GRADED : R_STEADY_OTHER;
+      int monotone = graded ? e1 * e2 > 0 : e1 != 0;
+      double r = monotone && fabs(e2) <= r_max * fabs(e1) ? fabs(e2 / e1)
+                                                          : INFINITY;
       out->value = q[0] + d01 / 3;
       out->discretization =
           1.25 * (isfinite(r) ? fabs(e1) / (fmin(r, r_cap) - 1)
@@ -203,7 +241,8 @@ static double pin_bias(const rupture_pin *pin, const ehl_result *out,
 }
 
 static void combine_levels(ehl_result *lv, int levels,
-                           const rupture_pin *pin, ehl_result *out)
+                           const rupture_pin *pin, int graded,
+                           ehl_result *out)
 {
   double q[LEVELS] = {0};
   /* a free boundary that is no node (pin NULL): no extrapolation */
@@ -217,7 +256,7 @@ static void combine_levels(ehl_result *lv, int levels,
       richardson_free_boundary(q, levels, &out->field);                      \
     else                                                                     \
       richardson(q, levels, pin ? 4.0 : r_cap, place, pin == NULL,           \
-                 &out->field);                                               \
+                 graded && !pin, &out->field);                               \
     if (pin) {                                                               \
       double b_ = pin_bias(pin, out, pin->probe.field.value,                 \
                            pin->level.field.value);                          \
@@ -245,7 +284,8 @@ static void combine_levels(ehl_result *lv, int levels,
     q[k] = lv[k].c.value;
   out->observed_order =
       cavity ? richardson_free_boundary(q, levels, &out->c)
-             : richardson(q, levels, pin ? 4.0 : 8.0, 0, pin == NULL, &out->c);
+             : richardson(q, levels, pin ? 4.0 : 8.0, 0, pin == NULL,
+                          graded && !pin, &out->c);
   if (pin) {
     double b = pin_bias(pin, out, pin->probe.c.value, pin->level.c.value);
     out->c.discretization += b;
@@ -673,7 +713,10 @@ static void family_step_effect(family *f)
 static void family_estimate(family *f, ehl_result *res)
 {
   *res = f->lv[0];
-  combine_levels(f->lv, f->levels, f->pin_N ? &f->pin : NULL, res);
+  /* the graded reading of the Richardson ratios (richardson), but for a
+   * pinned family's, which has its own */
+  combine_levels(f->lv, f->levels, f->pin_N ? &f->pin : NULL,
+                 f->o.tuning.grid == EHL_GRID_GRADED, res);
   res->error_levels = f->levels;
   ehl_apply_torque(res, f->T); /* Omega, lambda, D and their discretization */
   ehl_budget_domain(res, &f->dom_base, &f->dom_ext[0], &f->dom_ext[1]);
