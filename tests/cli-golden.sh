@@ -11,6 +11,10 @@
 # nothing a change of the method or of a bar would.  Not compared: the
 # version, the wall time and the work counts (iterations, continuation
 # steps, convolutions: how the numbers were reached, not what they are).
+# The error fields (error_estimate, error_budget) were taken again from the
+# build that added the rounding floors of positions and moments and the
+# graded grid's reading of steady Richardson ratios (bars changed by
+# design); every value is still the reference build's.
 #
 # EHL_SPECTRAL          the program (default ./apps/ehl-spectral)
 
