@@ -707,6 +707,42 @@ static void family_step_effect(family *f)
   f->next_ok = ehl_solver_step_effect(f->s[0], &f->next) == EHL_SUCCESS;
 }
 
+/* The widest of the two intervals of s's grid about x (0 outside it). */
+static double spacing_at(const ehl_solver *s, double x)
+{
+  size_t i = 1;
+  if (!s || s->n < 2 || !(x >= s->x[0] && x <= s->x[s->n - 1]))
+    return 0;
+  while (i + 1 < s->n && s->x[i] < x)
+    i++;
+  return fmax(s->x[i] - s->x[i - 1],
+              i + 1 < s->n ? s->x[i + 1] - s->x[i] : 0);
+}
+
+/* A place on two levels alone moves with the nodes, and both may put it
+ * on one node (thin Lambda = 1, --n 200: x_h_min 1.06135 +- 1.1e-13, the
+ * limit 1.04166), so their difference bounds nothing: its bar takes the
+ * coarser grid's spacing there as well. */
+static void two_level_places(const family *f, ehl_result *res)
+{
+  const ehl_solver *s = f->s[1];
+  struct { ehl_estimate *q; double x; } p[] = {
+    {&res->x_h_min, res->x_h_min.value},
+    {&res->outlet_offset, res->x_h_min.value},
+    {&res->x_p_max, res->x_p_max.value},
+    {&res->inlet_width, -1 - res->inlet_width.value},
+    {&res->x_rupture, res->x_rupture.value},
+  };
+  if (f->levels != 2)
+    return;
+  for (size_t k = 0; k < sizeof p / sizeof p[0]; k++)
+    if (isfinite(p[k].q->value)) {
+      double h = spacing_at(s, p[k].x);
+      p[k].q->discretization += h;
+      p[k].q->error += h;
+    }
+}
+
 /* The estimate of the family's levels into res: Richardson values and
  * their discretization bars, the torque's quantities, the domain's and the
  * solver's parts of the budget, their total. */
@@ -718,6 +754,7 @@ static void family_estimate(family *f, ehl_result *res)
   combine_levels(f->lv, f->levels, f->pin_N ? &f->pin : NULL,
                  f->o.tuning.grid == EHL_GRID_GRADED, res);
   res->error_levels = f->levels;
+  two_level_places(f, res);
   ehl_apply_torque(res, f->T); /* Omega, lambda, D and their discretization */
   ehl_budget_domain(res, &f->dom_base, &f->dom_ext[0], &f->dom_ext[1]);
   if (f->next_ok) {

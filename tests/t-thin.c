@@ -428,9 +428,35 @@ static void near_dry_rounding(void)
   }
 }
 
+/* --n 200 keeps two levels (the coarser ones fail), and both put h's
+ * minimum on one node: its place's bar, their difference, was 1.1e-13
+ * where the limit is 0.02 away.  A place on two levels takes the coarser
+ * grid's spacing into its bar (estimate.c): the default run's x_h_min and
+ * x_p_max lie within the n = 200 bars. */
+static void two_level_places(void)
+{
+  ehl_options o;
+  ehl_result r, c;
+  int rc, rcc;
+  ehl_options_default(&o);
+  o.problem.substrate = EHL_THIN;
+  o.tuning.grid = EHL_GRID_GRADED;
+  rc = ehl_compute(&o, 1.0, 0.0, &r);
+  o.tuning.n = 200;
+  rcc = ehl_compute(&o, 1.0, 0.0, &c);
+  ok(rc == EHL_SUCCESS && rcc == EHL_SUCCESS &&
+         fabs(c.x_h_min.value - r.x_h_min.value) <= c.x_h_min.error &&
+         fabs(c.x_p_max.value - r.x_p_max.value) <= c.x_p_max.error,
+     "thin Lambda = 1, n = 200 on %d levels: x_h_min %.6f +- %.2g, x_p_max "
+     "%.6f +- %.2g cover the default run's %.6f, %.6f", c.error_levels,
+     c.x_h_min.value, c.x_h_min.error, c.x_p_max.value, c.x_p_max.error,
+     r.x_h_min.value, r.x_p_max.value);
+}
+
 int main(void)
 {
   near_dry_rounding();
+  two_level_places();
   small_lambda();
   large_lambda();
   grid_order();
