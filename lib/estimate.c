@@ -272,12 +272,17 @@ static void combine_levels(ehl_result *lv, int levels,
    * domain is not symmetric there): its R(n) converged at a ratio of 6.4
    * at Lambda = 0.7, and the cap 8 left R(1600) 1.1x beyond its bar */
   COMBINE(h0, 4.0, 0);
-  COMBINE(h_min, 4.0, 0); /* at an extremum or crossing: see above */
-  COMBINE(p_max, 4.0, 0);
-  COMBINE(x_h_min, 4.0, 1);
-  COMBINE(x_p_max, 4.0, 1);
-  COMBINE(outlet_offset, 4.0, 1);
-  COMBINE(inlet_width, 4.0, 1);
+  /* at an extremum or crossing (see above): their R(n) converge at no
+   * steady ratio, and it fell to 2.9 (thin Lambda = 4, h_min: 1.29x beyond
+   * the cap 4's bar; doc/audit.md, finding 4), so the cap 2, a bar of
+   * 1.25 |R(n) - R(n/2)| (replayed over 242 thin values, it covered all 61
+   * that references resolve) */
+  COMBINE(h_min, 2.0, 0);
+  COMBINE(p_max, 2.0, 0);
+  COMBINE(x_h_min, 2.0, 1);
+  COMBINE(x_p_max, 2.0, 1);
+  COMBINE(outlet_offset, 2.0, 1);
+  COMBINE(inlet_width, 2.0, 1);
   COMBINE(cavitated_length, 4.0, 1);
 #undef COMBINE
   for (int k = 0; k < levels; k++)

@@ -13,7 +13,8 @@
 # steps, convolutions: how the numbers were reached, not what they are).
 # The error fields (error_estimate, error_budget) were taken again from the
 # build that added the rounding floors of positions and moments and the
-# graded grid's reading of steady Richardson ratios (bars changed by
+# graded grid's reading of steady Richardson ratios and the cap 2 of the
+# extrema and places (bars changed by
 # design); every value is still the reference build's.
 #
 # EHL_SPECTRAL          the program (default ./apps/ehl-spectral)
