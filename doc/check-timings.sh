@@ -49,7 +49,7 @@ done <<'TABLE'
 as with 1|4|--sweep 1e-2:10:16 --output t.csv --threads 1
 `--lambda 1e-6 --grid clustered` takes about 2.5 s|2.5|--lambda 1e-6 --grid clustered
 meets it in about 0.3 s|0.3|--lambda 1e-6
-(11 points, about 7 s)|7|--boundary-layer --lambda-range 1e-12:1e-2:11
+(11 points, about 3 s)|3|--boundary-layer --lambda-range 1e-12:1e-2:11
 solves on 1037 nodes in about 0.4 s|0.4|--lambda 1e-6 --n 131072 --grid clustered|1037
 on 1045 nodes in about 2 s|2|--lambda 1e-8 --n 524288 --grid clustered|1045
 TABLE
