@@ -4,6 +4,7 @@
  * Exit status: 0 success, 2 bad input, 3 no convergence (output still
  * printed, "converged": false), 4 any other runtime failure. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -130,6 +131,10 @@ static int solve(const cli_args *a, cli_profile *pf)
     return exit_status(status);
   }
   status = vet_result(status, &res);
+  /* a failed solve's result may hold zeros: no rupture lines without the
+   * outlet */
+  if (opts.problem.cavitation == EHL_CAVITATION_NONE)
+    res.x_rupture.value = res.cavitated_length.value = NAN;
   code = exit_status(status);
   /* The profile first: if it cannot be written, print no result either. */
   if (code == CLI_EXIT_OK && pf) {

@@ -347,5 +347,10 @@ awk -F, 'NR > 3 { n++; if ($3 != 0) bad = 1
                   for (k = 5; k <= 20; k++) if ($k != "nan") bad = 1 }
          END { exit bad || n != 2 }' "$tmp/fs.csv" && [ "$rc" -eq 3 ]
 ok $? "a failed sweep point (exit $rc): converged 0 and every value and bar nan"
+# a failed solve without the outlet prints no rupture or cavity lines
+run failsolve --lambda 1e-12 --grid uniform --n 201
+[ "$rc" -eq 3 ] && grep -q "undefined" "$tmp/failsolve.out" &&
+  ! grep -q "rupture\|cavity" "$tmp/failsolve.out"
+ok $? "a failed solve (exit $rc): values undefined, no rupture lines without --cavitation"
 
 echo "1..$count"
