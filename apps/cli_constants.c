@@ -26,10 +26,10 @@
  * small Lambda 1e-3..1e-10 (6 on the graded n = 3200, 3.0 s of the thick
  * run's 18.6 s on an idle machine: H_min_cavitating 0.309017 +- 2.6e-5,
  * outlet_offset_cavitating -0.0979 +- 9.6e-4, and their h0 limit 0.3881178
- * +- 2.8e-6, H_star within the bars; the rupture pinned on a node), the Reynolds outlet's rigid limits
- * (4 thick solves 1e2..1e5 on n = 1600 and 4 thin on n = 6400, each twice
- * for the domain: rigid_h0_cavitating 0.12984306 +- 8e-6 against 2K/pi =
- * 0.12984307, and the rupture and rolling ratio beside X_r and
+ * +- 2.8e-6, H_star within the bars; the rupture pinned on a node), the
+ * Reynolds outlet's rigid limits (4 thick solves 1e2..1e5 on n = 1600
+ * and 4 thin on n = 6400, each twice for the domain: rigid_h0_cavitating
+ * 0.12984306 +- 8e-6 against 2K/pi = 0.12984307, and the rupture and rolling ratio beside X_r and
  * (1 - r)/(1 + r)) and the thin coating's small Lambda with it (10 solves
  * on n = 6400: thin_H_star_cavitating, thin_rolling_ratio_cavitating). */
 #include <math.h>
@@ -607,6 +607,22 @@ static void rigid_cav_limits(constant *h0c, constant *xr, constant *roll,
   }
 }
 
+/* thin_H_star's closed form, from the inlet's fold (doc/model.md), with
+ * or without the outlet */
+#define THIN_H_STAR (sqrt(6.0) / 9)
+
+/* The terms of the thin coating's Omega/lambda as Lambda -> 0, in s =
+ * Lambda^(1/3): the inlet fold's corrections, and B's (A's) share outside
+ * the contact, Lambda Int dx / h with h ~ 2 (|x| - 1) there, cut off at
+ * the layer's width Lambda^(1/2): relative to B ~ Lambda^(1/2), Lambda^(1/2)
+ * ln Lambda = 3 s^(3/2) ln s.  On all 28 solves from 1e-3 to 1e-12 these
+ * terms fit Omega/lambda to 5.9e-6 (A/B to 9.8e-8), the polynomial of
+ * degree 4 in s to 3.2e-5 (6.6e-6); the cubic in s left the fits of
+ * degree 2, 3, 4 apart by 5.4e-4.  The same with the Reynolds outlet. */
+static const ehl_limit_term thin_roll_terms[6] = {
+    {0, 0}, {1, 0}, {1.5, 1}, {1.5, 0}, {2, 0}, {3, 0}};
+#define THIN_ROLL_NAMES "1, s, s^(3/2) ln s, s^(3/2), s^2, s^3"
+
 enum { LC0, HSTAR, HMIN, OFFSET, K3, TBACK, OFIT, HMINCAV, OFFCAV, RH0CAV,
        RXRCAV, RROLLCAV, TLC0, THSTAR, TROLL, TK7, THSTARCAV, TROLLCAV,
        TRH0CAV, TRXRCAV, TRROLLCAV, TLC0CAV, NC };
@@ -649,7 +665,7 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
   ehl_options ot = *o, on = *o, os = *o;
   ot.problem.substrate = EHL_THICK;
   on.problem.substrate = EHL_THIN;
-  c[THSTAR].closed = sqrt(6.0) / 9;                    /* doc/model.md */
+  c[THSTAR].closed = THIN_H_STAR;
   c[TK7].closed = 7 / (3 * pow(M_PI, 10.0 / 7));
   if (thick) {
     c_zero(&c[LC0], &ot);
@@ -713,18 +729,10 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
       snprintf(c[THSTAR].method + strlen(c[THSTAR].method),
                sizeof c[THSTAR].method - strlen(c[THSTAR].method),
                "; closed form sqrt(6)/9 from the fold of -2x H^3 = H - H_s");
-      /* the inlet fold's corrections in s = Lambda^(1/3), and B's (A's)
-       * share outside the contact, Lambda Int dx / h with h ~ 2 (|x| - 1)
-       * there, cut off at the layer's width Lambda^(1/2): relative to B ~
-       * Lambda^(1/2), Lambda^(1/2) ln Lambda = 3 s^(3/2) ln s.  On all 28
-       * solves from 1e-3 to 1e-12 these terms fit Omega/lambda to 5.9e-6
-       * (A/B to 9.8e-8), the polynomial of degree 4 in s to 3.2e-5 (6.6e-6);
-       * the cubic in s left the fits of degree 2, 3, 4 apart by 5.4e-4 */
-      static const ehl_limit_term thin_roll[6] = {
-          {0, 0}, {1, 0}, {1.5, 1}, {1.5, 0}, {2, 0}, {3, 0}};
+      /* the terms of thin_roll_terms (above) */
       omega_limit(&c[TROLL], &tsmall, 1.0, 1.0 / 3, "s = Lambda^(1/3)",
-                  "limit of Omega/lambda as lambda -> 0", 5, 0, thin_roll,
-                  "1, s, s^(3/2) ln s, s^(3/2), s^2, s^3");
+                  "limit of Omega/lambda as lambda -> 0", 5, 0,
+                  thin_roll_terms, THIN_ROLL_NAMES);
     }
     if (solve_series(&on, 1e2, 1e5, 4, 1, 0, &tlarge, v) == 0)
       /* first deformation correction to the rigid solution: relative size
@@ -743,16 +751,14 @@ int cli_run_constants(const cli_args *a, const ehl_options *o)
       oc.tuning.grid = EHL_GRID_GRADED;
       oc.tuning.n = CAV_THIN_N;
       if (solve_series(&oc, 1e-3, 1e-12, 10, 0, 0, &tcsmall, v) == 0) {
-        static const ehl_limit_term thin_roll[6] = {
-            {0, 0}, {1, 0}, {1.5, 1}, {1.5, 0}, {2, 0}, {3, 0}};
         char head[sizeof c[0].method];
         /* the inlet's fold sets h0 whatever the outlet: sqrt(6)/9 */
         small_limit(&c[THSTARCAV], &tcsmall, 0, 0.5, 1.0 / 3,
                     "s = Lambda^(1/3)", 3, 4);
-        c[THSTARCAV].closed = sqrt(6.0) / 9;
+        c[THSTARCAV].closed = THIN_H_STAR;
         omega_limit(&c[TROLLCAV], &tcsmall, 1.0, 1.0 / 3, "s = Lambda^(1/3)",
-                    "limit of Omega/lambda as lambda -> 0", 5, 0, thin_roll,
-                    "1, s, s^(3/2) ln s, s^(3/2), s^2, s^3");
+                    "limit of Omega/lambda as lambda -> 0", 5, 0,
+                    thin_roll_terms, THIN_ROLL_NAMES);
         for (int k = THSTARCAV; k <= TROLLCAV; k++) {
           memcpy(head, c[k].method, sizeof head);
           snprintf(c[k].method, sizeof c[k].method,

@@ -219,18 +219,15 @@ static ehl_estimate *budgeted(ehl_result *r, int k)
 #define ROUNDING_POSITION 1e-12
 #define ROUNDING_MOMENT 1e-14
 
-static double rounding_floor(const ehl_result *r, int k)
+static double rounding_floor(const ehl_result *r, const ehl_estimate *q)
 {
   double b = r->contact_halfwidth > 1 ? r->contact_halfwidth : 1;
-  switch (k) {
-  case 5: case 8: case 9: case 10: case 11: /* x_h_min, x_p_max, outlet,
-                                               inlet, x_rupture */
+  if (q == &r->x_h_min || q == &r->x_p_max || q == &r->outlet_offset ||
+      q == &r->inlet_width || q == &r->x_rupture)
     return ROUNDING_POSITION * b;
-  case 3: case 15: /* E, D */
+  if (q == &r->E || q == &r->D)
     return ROUNDING_MOMENT * b;
-  default:
-    return 0;
-  }
+  return 0;
 }
 
 void ehl_budget_solver(ehl_result *res, const ehl_result *state,
@@ -241,7 +238,7 @@ void ehl_budget_solver(ehl_result *res, const ehl_result *state,
     double step = fabs(budgeted((ehl_result *)next, k)->value -
                        budgeted((ehl_result *)state, k)->value);
     q->solver = isfinite(step) ? STEP_SAFETY * step + ROUNDING * fabs(q->value) +
-                                     rounding_floor(res, k)
+                                     rounding_floor(res, q)
                                : NAN;
   }
 }

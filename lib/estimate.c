@@ -520,14 +520,20 @@ static void family_free(family *f)
   }
 }
 
+/* A level's solver, on the map pinned at pin if pin_N (else plain). */
+static int level_create_at(const family *f, const ehl_options *ok,
+                           double pin, size_t pin_N, ehl_solver **s)
+{
+  return pin_N ? ehl_solver_create_pinned(ok, f->Lambda, f->grid_ref_n, pin,
+                                          pin_N, s)
+               : ehl_solver_create_on(ok, f->Lambda, NULL, f->grid_ref_n, s);
+}
+
 /* A level's solver: on the pinned map if the rupture is pinned. */
 static int level_create(const family *f, const ehl_options *ok,
                         ehl_solver **s)
 {
-  return f->pin_N ? ehl_solver_create_pinned(ok, f->Lambda, f->grid_ref_n,
-                                             f->pin.x1, f->pin_N, s)
-                  : ehl_solver_create_on(ok, f->Lambda, NULL, f->grid_ref_n,
-                                         s);
+  return level_create_at(f, ok, f->pin.x1, f->pin_N, s);
 }
 
 /* One level of N intervals for pin_rupture: from `from` (NULL: a cold
@@ -539,9 +545,7 @@ static int pin_level(family *f, size_t N, double pin, size_t pin_N,
   ehl_options ok = f->o;
   int rc;
   ok.tuning.n = N;
-  rc = pin_N ? ehl_solver_create_pinned(&ok, f->Lambda, f->grid_ref_n, pin,
-                                        pin_N, s)
-             : ehl_solver_create_on(&ok, f->Lambda, NULL, f->grid_ref_n, s);
+  rc = level_create_at(f, &ok, pin, pin_N, s);
   if (rc != EHL_SUCCESS) {
     *s = NULL;
     return rc;
@@ -571,8 +575,8 @@ static int pin_level(family *f, size_t N, double pin, size_t pin_N,
  * whose probe is 2N on both pins.  (Found on N/2 and N instead, the pin
  * search costs half, but N/2 = 100 is short of the asymptotic range near
  * dry: at Lambda = 1e-4 x1 was off enough for h0 to move by 3.6e-5
- * relative, its pin_bias bar 5.6e-5; from N and 2N, 1.4e-7.)  A cavity that closes inside the domain
- * (P > 0) has a second free boundary, its reformation, which is not
+ * relative, its pin_bias bar 5.6e-5; from N and 2N, 1.4e-7.)  A cavity
+ * that closes inside the domain (P > 0) has a second free boundary, its reformation, which is not
  * pinned: such a family, or one without a cavity, keeps the plain map and
  * the finest level's value (richardson_free_boundary).  Returns a status
  * only for a spent budget; *seed: the state for the family's coarsest

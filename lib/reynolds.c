@@ -795,10 +795,11 @@ static double film_at(double xq, void *data)
   const film_params *f = data;
   ehl_solver *s = f->s;
   double tail = 0.0, d;
-  if (s->opt.problem.farfield) /* as s->tail_shape: the half-space's alone */
+  /* as s->tail_shape: the half-space's alone */
+  if (s->opt.problem.farfield && s->model->far_log != 0)
     ehl_tail_shape(1, &xq, s->x_min, s->x_max, !ehl_right_cavity(s), &tail);
   d = s->model->deflection_at(s->model_data, s->n, s->x, f->p, xq) +
-      s->Lambda * s->model->far_log * tail;
+      s->Lambda * tail;
   /* near dry x^2, c and d are ~1e8 times the film: the sum in long double,
    * from the state's own c - c_ref, so that the film is known to eps of
    * itself plus the deflection sum's rounding (ehl_film) */

@@ -406,14 +406,15 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
                        0,
                        0.0,
                        0};
-    if (nodes) /* a domain's extension (budget.c): its ends are the map's */
+    if (nodes) { /* a domain's extension (budget.c): its ends and pin are
+                    the map's */
       g = *nodes;
-    else {
+      s->pin = g.pin;
+      s->pin_N = g.pin_N;
+    } else {
       g.pin = s->pin;
       g.pin_N = s->pin_N;
     }
-    s->pin = g.pin;
-    s->pin_N = g.pin_N;
     CHECK(ehl_graded_intervals(&g) == o.tuning.n, EHL_EINVAL,
           "graded nodes for %zu intervals, not %zu", ehl_graded_intervals(&g),
           o.tuning.n);
@@ -461,15 +462,16 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
   if (!s->iu && !s->graded)
     for (size_t i = 1; i + 1 < n; i++)
       s->wcell[i] = s->dx;
-  ehl_tail_shape(n, s->x, s->x_min, s->x_max, !ehl_right_cavity(s),
-                 s->tail_shape);
   /* the tails' deflection is the half-space's log kernel (far_log = 1); a
    * layer's kernel has died out a few D from the tails (its domain
    * reaches 8 D), and a coating's is local: nothing reaches the nodes.
    * The layer used to take the log's, which a cavitated outlet leaves
    * uncancelled: c off by 3.5e-5 at D = 1, Lambda = 1 (X = 128) */
-  for (size_t i = 0; i < n; i++)
-    s->tail_shape[i] *= s->model->far_log;
+  if (s->model->far_log != 0)
+    ehl_tail_shape(n, s->x, s->x_min, s->x_max, !ehl_right_cavity(s),
+                   s->tail_shape);
+  else
+    memset(s->tail_shape, 0, n * sizeof *s->tail_shape);
 
   return EHL_SUCCESS;
 fail:
