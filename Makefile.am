@@ -10,7 +10,7 @@ ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -I$(top_srcdir)/include -I$(top_builddir)/include -I$(top_srcdir)/lib \
 	$(FFTW3_CFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS) $(BLAS_CFLAGS) $(SUNDIALS_CFLAGS)
-AM_CFLAGS = -Wall -Wextra $(PTHREAD_CFLAGS)
+AM_CFLAGS = -Wall -Wextra $(PTHREAD_CFLAGS) $(SIMD_CFLAGS)
 
 # Everything libehl links against, in dependency order.
 EHL_DEPS_LIBS = $(SUNDIALS_LIBS) $(LAPACKE_LIBS) $(BLAS_LIBS) $(GSL_LIBS) \

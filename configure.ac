@@ -111,6 +111,8 @@ AC_CACHE_CHECK([whether the Fortran LAPACK routines dgbtrf_ and dgetrf_ link], [
      [ehl_cv_lapack_f77_link=yes], [ehl_cv_lapack_f77_link=no])])
 AS_IF([test "x$ehl_cv_lapack_f77_link" != xyes],
   [AC_MSG_ERROR([cannot link dgbtrf_/dgetrf_ with $LAPACKE_LIBS $BLAS_LIBS; set BLAS_LIBS])])
+# OpenBLAS's own threads: the command line sets one (apps/ehl-spectral.c)
+AC_CHECK_FUNCS([openblas_set_num_threads])
 CPPFLAGS=$ehl_save_CPPFLAGS
 LIBS=$ehl_save_LIBS
 
@@ -202,6 +204,22 @@ AS_IF([test "x$ehl_cv_cc_pthread" = xyes],
    LIBS=$ehl_save_LIBS])
 AC_SUBST([PTHREAD_CFLAGS])
 AC_SUBST([PTHREAD_LIBS])
+
+# OpenMP's simd pragmas alone (no runtime, no threads): the kernel matrix's
+# series loop (lib/graded.c) is vectorized by them.
+SIMD_CFLAGS=
+AC_CACHE_CHECK([whether $CC accepts -fopenmp-simd], [ehl_cv_cc_openmp_simd],
+  [ehl_save_CFLAGS=$CFLAGS
+   CFLAGS="$CFLAGS -fopenmp-simd -Werror"
+   AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[]],
+     [[double a[8] = {0}; int i;
+#pragma omp simd
+       for (i = 0; i < 8; i++) a[i] += 1.0;
+       return (int) a[3] - 1;]])],
+     [ehl_cv_cc_openmp_simd=yes], [ehl_cv_cc_openmp_simd=no])
+   CFLAGS=$ehl_save_CFLAGS])
+AS_IF([test "x$ehl_cv_cc_openmp_simd" = xyes], [SIMD_CFLAGS=-fopenmp-simd])
+AC_SUBST([SIMD_CFLAGS])
 
 # --------------------------------------------------------------------------
 # Options.

@@ -46,6 +46,9 @@ static double now_s(void)
  * worked: 0.22 s against 0.19 s; wall, min of 3 on a loaded machine). */
 #define COARSE_HANDOVER_LAMBDA 1e-10
 
+/* how much longer than the current step the last one may be */
+#define LAND_STRETCH 1.15
+
 int ehl_handover(ehl_solver *s, ehl_solver *coarse, double Lambda, double T,
                  ehl_result *res)
 {
@@ -191,7 +194,11 @@ static int continuation(ehl_solver *s, double Lambda, double T,
   rc = EHL_SUCCESS;
   while (s->sol_Lambda != Lambda) {
     double L1 = s->sol_Lambda, dl = log(Lambda / L1), next;
-    if (fabs(dl) > step)
+    /* a remainder within LAND_STRETCH of the step is taken at once: the
+     * steps of 10 from 0.0125 ended 1.25e-10 -> 1e-10 by a solve of its
+     * own (one of the 201-node path's 12, one of the 401-node path's 5
+     * at Lambda = 1e-12) */
+    if (fabs(dl) > LAND_STRETCH * step)
       dl = dl > 0 ? step : -step;
     next = fabs(log(Lambda / L1) - dl) < 1e-12 ? Lambda : L1 * exp(dl);
     N_VScale(1.0, s->u, keep);

@@ -115,28 +115,68 @@ void ehl_hat_integrals(double xi, double *g0, double *g01)
 }
 
 /* Rows [lo, hi) of K: row by row (contiguous writes); interval e adds to
- * hats e and e + 1. */
+ * hats e and e + 1.  a and b are this thread's two rows of work. */
 typedef struct {
   size_t n, lo, hi;
   const double *x, *H, *lnH;
-  double *kmat;
+  double *kmat, *a, *b;
 } kernel_rows;
+
+/* The far intervals' two hat integrals, a_e = w (ln H/2 + G0 - G1) on hat
+ * e and b_e = w (ln H/2 + G1) on hat e + 1 (w = 2 H/pi), for every e of the
+ * row, with a[e] = ln|x_m - x_e| on entry.  All SERIES_TERMS terms for
+ * every e: a loop without branches, which the compiler vectorizes (4
+ * entries at a time with AVX2, the clone chosen at load time); the near
+ * intervals, where the series does not hold, are overwritten after.  The
+ * logs stay outside (libm's, to the last bit: the deflection near dry is
+ * 1e8 times the film).  n = 3201: 23 -> 8 ns per entry on one core. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    defined(__has_attribute)
+#if __has_attribute(target_clones)
+__attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+static void row_series(size_t ne, double xm, const double *restrict x,
+                       const double *restrict H, const double *restrict lnH,
+                       double *restrict a, double *restrict b)
+{
+#pragma omp simd
+  for (size_t e = 0; e < ne; e++) {
+    double h = H[e], r = h / (xm - x[e]), w = TWO_OVER_PI * h;
+    double la = a[e] - lnH[e], half_ln = 0.5 * lnH[e], s0 = 0.0, s1 = 0.0;
+#pragma GCC unroll 14
+    for (int k = SERIES_TERMS; k >= 1; k--) {
+      s0 = (s0 + series_c0[k]) * r;
+      s1 = (s1 + series_c1[k]) * r;
+    }
+    /* g0 = la - s0, g01 = la/2 - s1 (hat_series) */
+    a[e] = w * (half_ln + (0.5 * la - s1));
+    b[e] = w * (half_ln + (la - s0) - (0.5 * la - s1));
+  }
+}
 
 static void fill_rows(size_t t, void *arg)
 {
   const kernel_rows *k = (const kernel_rows *)arg + t;
   const size_t n = k->n;
+  double *a = k->a, *b = k->b;
   for (size_t m = k->lo; m < k->hi; m++) {
     double *row = k->kmat + m * n, xm = k->x[m], rise = 0.0;
+    for (size_t e = 0; e + 1 < n; e++)
+      a[e] = log(fabs(xm - k->x[e]));
+    row_series(n - 1, xm, k->x, k->H, k->lnH, a, b);
     for (size_t e = 0; e + 1 < n; e++) {
       double h = k->H[e], dx = xm - k->x[e], g0, g01;
-      double w = TWO_OVER_PI * h, half_ln = 0.5 * k->lnH[e];
-      if (fabs(dx) >= SERIES_FROM * h)
-        hat_series(h / dx, log(fabs(dx)) - k->lnH[e], &g0, &g01);
-      else
+      if (fabs(dx) < SERIES_FROM * h) {
+        double w = TWO_OVER_PI * h, half_ln = 0.5 * k->lnH[e];
         hat_closed(dx / h, &g0, &g01);
-      row[e] = rise + w * (half_ln + g01); /* hat e falls on e      */
-      rise = w * (half_ln + g0 - g01);     /* hat e + 1 rises on e  */
+        a[e] = w * (half_ln + g01);      /* hat e falls on e      */
+        b[e] = w * (half_ln + g0 - g01); /* hat e + 1 rises on e  */
+      }
+    }
+    for (size_t e = 0; e + 1 < n; e++) {
+      row[e] = rise + a[e];
+      rise = b[e];
     }
     row[n - 1] = rise;
   }
@@ -153,7 +193,8 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
    * domain): K(m, j) = K(n-1-m, n-1-j), so half the rows suffice */
   int mirror = 1, threads = 1;
   size_t rows;
-  double *H = malloc(2 * n * sizeof(double)), *lnH = H + n;
+  double *H = malloc((2 + 2 * MAX_THREADS) * n * sizeof(double)),
+         *lnH = H + n;
   kernel_rows part[MAX_THREADS];
   if (!H)
     return EHL_ENOMEM;
@@ -178,7 +219,8 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
   for (int t = 0; t < threads; t++)
     part[t] = (kernel_rows){n, rows * (size_t)t / (size_t)threads,
                             rows * (size_t)(t + 1) / (size_t)threads, x, H,
-                            lnH, kmat};
+                            lnH, kmat, H + (2 + 2 * (size_t)t) * n,
+                            H + (3 + 2 * (size_t)t) * n};
   ehl_parallel_map((size_t)threads, threads, fill_rows, NULL, part);
   for (size_t m = rows; m < n; m++) {
     const double *src = kmat + (n - 1 - m) * n;

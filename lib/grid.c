@@ -44,6 +44,7 @@
  * coefficients gives its exact deflection at every uniform point, and
  * sampling at the nodes is the exact deflection there: no remap error. */
 #include <math.h>
+#include <string.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_cblas.h>
@@ -124,7 +125,8 @@ static void prolong(const ehl_solver *s, const double *p, double *pu)
   pu[s->iu[s->n - 1]] = p[s->n - 1];
 }
 
-void ehl_deflection(ehl_solver *s, const double *p, double *delta)
+/* The product itself, by the cheapest exact way of the grid */
+static void deflection_product(ehl_solver *s, const double *p, double *delta)
 {
   if (s->kmat_deflection) {
     cblas_dgemv(CblasRowMajor, CblasNoTrans, (int)s->n, (int)s->n, 1.0,
@@ -139,6 +141,32 @@ void ehl_deflection(ehl_solver *s, const double *p, double *delta)
   ehl_conv_apply(s->conv, s->pu, s->pu);
   for (size_t i = 0; i < s->n; i++)
     delta[i] = s->pu[s->iu[i]];
+}
+
+/* A third of the products of a graded level repeat the last one bit for
+ * bit (the residual at the point where the preconditioner is set up, the
+ * quantities at the converged state, film_guess's film): those are copied
+ * (n = 3201: 10 of 33 products, each 2.7 ms, at Lambda = 1e-12).  The
+ * input is kept before the product, which may overwrite it. */
+void ehl_deflection(ehl_solver *s, const double *p, double *delta)
+{
+  size_t n = s->n;
+  if (s->defl_cached && memcmp(s->defl_in, p, n * sizeof *p) == 0) {
+    memcpy(delta, s->defl_out, n * sizeof *delta);
+    return;
+  }
+  if (!s->defl_in) {
+    s->defl_in = malloc(2 * n * sizeof *s->defl_in);
+    s->defl_out = s->defl_in ? s->defl_in + n : NULL;
+  }
+  s->defl_cached = 0;
+  if (s->defl_in)
+    memcpy(s->defl_in, p, n * sizeof *p);
+  deflection_product(s, p, delta);
+  if (s->defl_in) {
+    memcpy(s->defl_out, delta, n * sizeof *delta);
+    s->defl_cached = 1;
+  }
 }
 
 void ehl_deflection_extended(ehl_solver *s, const double *p, double *delta)

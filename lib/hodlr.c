@@ -20,13 +20,19 @@
  *     z = D^{-1} b.
  *
  * The leaves (at most LEAF rows) are LU-factorized by dgetrf.  Each block
- * is compressed by a randomized range finder (a Gaussian-like sketch,
+ * is compressed by adaptive cross approximation from its own rows and
+ * columns (compress_aca), accepted if a product with a few random vectors
+ * confirms it, else by a randomized range finder (a Gaussian-like sketch,
  * QR, and the SVD of the projected block), the sketch grown until it
  * holds OVERSAMPLE singular values below tol times the largest.
- * Cost: O(n^2 r) to compress (each off-diagonal entry is read a few
- * times) and O(n r^2 log^2 n) to factor, against 2/3 n^3 for dgetrf; a
- * solve is O(n r log n).  The sketch's random numbers come from a fixed
- * seed, so the factorization (and every result) is reproducible. */
+ * Cost: O(n^2) to compress (the probes read each off-diagonal entry once
+ * per level; the sketch, when it is needed, O(n^2 r)) and O(n r^2 log^2 n)
+ * to factor, against 2/3 n^3 for dgetrf; a solve is O(n r log n).  The
+ * random numbers come from a fixed seed, so the factorization (and every
+ * result) is reproducible.  At 3201 nodes (Lambda = 1e-12) the cross
+ * approximation took the Jacobian's setup from 0.10 to 0.06 s and
+ * film_guess's factorization of the kernel from 0.077 to 0.043 s, with
+ * the same Newton and GMRES iterations; no block was refused. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdint.h>
@@ -57,6 +63,7 @@ struct ehl_hodlr {
   size_t n;
   node *root;
   int max_rank;
+  int sketched; /* blocks whose ACA the probes refused */
 };
 
 static void node_free(node *t)
@@ -214,6 +221,189 @@ static int compress(const ehl_hodlr_op *op, size_t i0, size_t m, size_t j0,
   }
 }
 
+/* Adaptive cross approximation (ACA, partial pivoting): C ~ sum_l u_l
+ * v_l^T from r rows and r columns of C itself, O((m + k) r^2) work
+ * against the sketch's O(m k r) (both products read the whole block):
+ * the Jacobian's block rows are a few rows of the kernel matrix each, so a
+ * row or a column costs O(k) or O(m).  The first pivot row is the one
+ * nearest the diagonal (where the log kernel and the Jacobian's band
+ * corner are largest), each next one the largest entry of the last
+ * column; it stops when |u| |v| <= ACA_TOL tol |C|_F (|C|_F estimated from
+ * the terms).  ACA is a heuristic (a block's part that its rows and
+ * columns never meet is missed), so the result is checked against the
+ * block's product with PROBES random vectors and accepted only if that
+ * residual is within PROBE_SLACK tol of the product; else the caller
+ * sketches the block.  The terms are then recompressed to the sketch's
+ * rank rule: QR of both factors, SVD of the small core.  Returns 0
+ * (accepted), 1 (not accepted: sketch it) or -1 (failed allocation or
+ * LAPACK). */
+enum { ACA_MAX_RANK = 64, PROBES = 4 };
+#define ACA_TOL 0.1
+#define PROBE_SLACK 10.0
+
+static int compress_aca(const ehl_hodlr_op *op, size_t i0, size_t m,
+                        size_t j0, size_t k, double tol, uint64_t *seed,
+                        scratch *w, double **U, double **V, int *rank)
+{
+  size_t full = m < k ? m : k, rmax = full < ACA_MAX_RANK ? full : ACA_MAX_RANK;
+  size_t r = 0, ip = j0 > i0 ? m - 1 : 0, rk = 0;
+  double norm2 = 0.0, *Ua, *Va, *row, *col, *used, *tau, *core, *sv, *Wl,
+         *Zt, *om, *Y, *T;
+  int rc = 1;
+  *U = *V = NULL;
+  *rank = 0;
+  if (!(Ua = ehl_grow_buffer(&w->buf, &w->cap,
+                             rmax * (m + k) + k + 2 * m + rmax +
+                                 3 * rmax * rmax + rmax + k * PROBES +
+                                 m * PROBES + rmax * PROBES)))
+    return -1;
+  Va = Ua + rmax * m;  /* the terms: column l of U at Ua + l m, of V at Va + l k */
+  row = Va + rmax * k;
+  col = row + k;
+  used = col + m;      /* 1 where a row was a pivot */
+  tau = used + m;
+  core = tau + rmax;
+  Wl = core + rmax * rmax;
+  Zt = Wl + rmax * rmax;
+  sv = Zt + rmax * rmax;
+  om = sv + rmax;
+  Y = om + k * PROBES;
+  T = Y + m * PROBES;
+  memset(used, 0, m * sizeof *used);
+  for (;;) {
+    size_t jp = 0;
+    double big = 0.0, piv, uu = 0.0, vv = 0.0;
+    if (r == rmax)
+      return 1; /* no low rank within reach: sketch it */
+    op->block(op->ctx, i0 + ip, 1, j0, k, row, k);
+    for (size_t l = 0; l < r; l++)
+      cblas_daxpy((int)k, -Ua[l * m + ip], Va + l * k, 1, row, 1);
+    used[ip] = 1.0;
+    for (size_t j = 0; j < k; j++)
+      if (fabs(row[j]) > big) {
+        big = fabs(row[j]);
+        jp = j;
+      }
+    if (!(big > 0.0)) {
+      /* this row is exhausted: try the next unused one, and stop when
+       * there is none (the probes judge the result) */
+      size_t next = m;
+      if (!isfinite(big))
+        return 1;
+      for (size_t i = 0; i < m; i++)
+        if (!used[i]) {
+          next = i;
+          break;
+        }
+      if (next == m || ++rk > 2)
+        break;
+      ip = next;
+      continue;
+    }
+    rk = 0;
+    piv = row[jp];
+    op->block(op->ctx, i0, m, j0 + jp, 1, col, 1);
+    for (size_t l = 0; l < r; l++)
+      cblas_daxpy((int)m, -Va[l * k + jp], Ua + l * m, 1, col, 1);
+    for (size_t j = 0; j < k; j++)
+      Va[r * k + j] = row[j] / piv;
+    memcpy(Ua + r * m, col, m * sizeof *col);
+    uu = cblas_ddot((int)m, col, 1, col, 1);
+    vv = cblas_ddot((int)k, Va + r * k, 1, Va + r * k, 1);
+    for (size_t l = 0; l < r; l++)
+      norm2 += 2.0 * cblas_ddot((int)m, Ua + l * m, 1, col, 1) *
+               cblas_ddot((int)k, Va + l * k, 1, Va + r * k, 1);
+    norm2 += uu * vv;
+    r++;
+    if (!isfinite(norm2))
+      return 1;
+    if (uu * vv <= ACA_TOL * ACA_TOL * tol * tol * norm2)
+      break;
+    /* the next pivot: the largest entry of this column among unused rows */
+    big = -1.0;
+    for (size_t i = 0; i < m; i++)
+      if (!used[i] && fabs(col[i]) > big) {
+        big = fabs(col[i]);
+        ip = i;
+      }
+    if (big < 0.0)
+      break; /* every row was a pivot: C is exact */
+  }
+  if (r > 0) {
+    /* recompress: Ua = Qu Ru, Va = Qv Rv, Ru Rv^T = W diag(sv) Z^T */
+    size_t keep = 0;
+    if (LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)m, (lapack_int)r, Ua,
+                       (lapack_int)m, tau) != 0)
+      return -1;
+    memset(core, 0, r * r * sizeof *core);
+    for (size_t j = 0; j < r; j++) /* core = Ru (col major, upper) */
+      for (size_t i = 0; i <= j; i++)
+        core[j * r + i] = Ua[j * m + i];
+    if (LAPACKE_dorgqr(LAPACK_COL_MAJOR, (lapack_int)m, (lapack_int)r,
+                       (lapack_int)r, Ua, (lapack_int)m, tau) != 0 ||
+        LAPACKE_dgeqrf(LAPACK_COL_MAJOR, (lapack_int)k, (lapack_int)r, Va,
+                       (lapack_int)k, tau) != 0)
+      return -1;
+    /* core <- Ru Rv^T (Rv upper, in Va's top r rows) */
+    cblas_dtrmm(CblasColMajor, CblasRight, CblasUpper, CblasTrans,
+                CblasNonUnit, (int)r, (int)r, 1.0, Va, (int)k, core, (int)r);
+    if (LAPACKE_dorgqr(LAPACK_COL_MAJOR, (lapack_int)k, (lapack_int)r,
+                       (lapack_int)r, Va, (lapack_int)k, tau) != 0 ||
+        LAPACKE_dgesdd(LAPACK_COL_MAJOR, 'S', (lapack_int)r, (lapack_int)r,
+                       core, (lapack_int)r, sv, Wl, (lapack_int)r, Zt,
+                       (lapack_int)r) != 0)
+      return -1;
+    while (keep < r && sv[keep] > tol * sv[0])
+      keep++;
+    if (keep > 0) {
+      *U = malloc(m * keep * sizeof **U);
+      *V = malloc(k * keep * sizeof **V);
+      if (!*U || !*V) {
+        rc = -1;
+        goto done;
+      }
+      for (size_t j = 0; j < keep; j++) /* W diag(sv), column j */
+        cblas_dscal((int)r, sv[j], Wl + j * r, 1);
+      /* U (row major m x keep) = Qu W: its transpose, keep x m col major */
+      cblas_dgemm(CblasColMajor, CblasTrans, CblasTrans, (int)keep, (int)m,
+                  (int)r, 1.0, Wl, (int)r, Ua, (int)m, 0.0, *U, (int)keep);
+      /* V (row major k x keep) = Qv Z: Z^T's rows are Zt's (col major) */
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasTrans, (int)keep, (int)k,
+                  (int)r, 1.0, Zt, (int)r, Va, (int)k, 0.0, *V, (int)keep);
+    }
+    r = keep;
+  }
+  /* the probes: Y = C om against U (V^T om) */
+  {
+    double ey = 0.0, yy = 0.0;
+    for (size_t i = 0; i < k * PROBES; i++)
+      om[i] = next_uniform(seed);
+    op->apply(op->ctx, i0, m, j0, k, om, PROBES, Y);
+    for (size_t i = 0; i < m * PROBES; i++)
+      yy += Y[i] * Y[i];
+    if (r > 0) {
+      cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)r, PROBES,
+                  (int)k, 1.0, *V, (int)r, om, PROBES, 0.0, T, PROBES);
+      cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)m, PROBES,
+                  (int)r, -1.0, *U, (int)r, T, PROBES, 1.0, Y, PROBES);
+    }
+    for (size_t i = 0; i < m * PROBES; i++)
+      ey += Y[i] * Y[i];
+    rc = isfinite(ey) && ey <= PROBE_SLACK * PROBE_SLACK * tol * tol * yy
+             ? 0
+             : 1;
+  }
+done:
+  if (rc != 0) {
+    free(*U);
+    free(*V);
+    *U = *V = NULL;
+    return rc;
+  }
+  *rank = (int)r;
+  return 0;
+}
+
 /* B (t->m x nrhs, row major, ldb) <- A_t^{-1} B */
 static int node_solve(const node *t, double *B, size_t nrhs, size_t ldb)
 {
@@ -265,6 +455,19 @@ static int node_solve(const node *t, double *B, size_t nrhs, size_t ldb)
   return 0;
 }
 
+/* A block by ACA if its probes accept it, else by the sketch */
+static int compress_block(ehl_hodlr *h, const ehl_hodlr_op *op, size_t i0,
+                          size_t m, size_t j0, size_t k, double tol,
+                          uint64_t *seed, scratch *w, double **U, double **V,
+                          int *rank)
+{
+  int rc = compress_aca(op, i0, m, j0, k, tol, seed, w, U, V, rank);
+  if (rc <= 0)
+    return rc;
+  h->sketched++;
+  return compress(op, i0, m, j0, k, tol, seed, w, U, V, rank);
+}
+
 static node *node_factor(ehl_hodlr *h, const ehl_hodlr_op *op, size_t lo,
                          size_t m, double tol, uint64_t *seed, scratch *w)
 {
@@ -292,10 +495,10 @@ static node *node_factor(ehl_hodlr *h, const ehl_hodlr_op *op, size_t lo,
   if (!t->left || !t->right)
     goto fail;
   /* A12 = U1 V2^T, A21 = U2 V1^T; Yk = Akk^{-1} Uk in place */
-  if (compress(op, lo, m1, lo + m1, m2, tol, seed, w, &t->Y1, &t->V2,
-               &t->r1) ||
-      compress(op, lo + m1, m2, lo, m1, tol, seed, w, &t->Y2, &t->V1,
-               &t->r2))
+  if (compress_block(h, op, lo, m1, lo + m1, m2, tol, seed, w, &t->Y1,
+                     &t->V2, &t->r1) ||
+      compress_block(h, op, lo + m1, m2, lo, m1, tol, seed, w, &t->Y2,
+                     &t->V1, &t->r2))
     goto fail;
   if (t->r1 > h->max_rank)
     h->max_rank = t->r1;
@@ -398,6 +601,8 @@ int ehl_hodlr_solve(const ehl_hodlr *h, double *b)
 }
 
 int ehl_hodlr_max_rank(const ehl_hodlr *h) { return h ? h->max_rank : 0; }
+
+int ehl_hodlr_sketched(const ehl_hodlr *h) { return h ? h->sketched : 0; }
 
 void ehl_hodlr_free(ehl_hodlr *h)
 {

@@ -43,6 +43,10 @@ int ehl_hodlr_solve(const ehl_hodlr *h, double *b);
 /* The largest rank of the compressed blocks (diagnostics, tests). */
 int ehl_hodlr_max_rank(const ehl_hodlr *h);
 
+/* How many blocks the randomized sketch compressed, their cross
+ * approximation refused by its probes (diagnostics, tests). */
+int ehl_hodlr_sketched(const ehl_hodlr *h);
+
 void ehl_hodlr_free(ehl_hodlr *h);
 
 #endif

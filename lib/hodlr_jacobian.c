@@ -174,9 +174,10 @@ int ehl_hodlr_jacobian_setup(ehl_solver *s, const double *u, double tol)
     if (!(pc->kmax = malloc(n * sizeof(double))))
       return -1;
     for (size_t m = 0; m < n; m++) {
+      const double *row = s->kmat + m * n;
       double big = 0.0;
-      for (size_t j = 0; j < n; j++)
-        big = fmax(big, fabs(s->kmat[m * n + j]));
+      for (size_t j = 0; j < n; j++) /* not fmax: a call per entry */
+        big = fabs(row[j]) > big ? fabs(row[j]) : big;
       pc->kmax[m] = big;
     }
   }

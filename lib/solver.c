@@ -698,6 +698,7 @@ void ehl_solver_free(ehl_solver *s)
   ehl_coarse_free(&s->coarse);
   free(s->x);
   free(s->x2);
+  free(s->defl_in);
   free(s->tail_shape);
   free(s->p_ref); /* with defl_ref, gap_ref and q */
   if (s->model && s->model->destroy)

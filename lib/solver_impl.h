@@ -89,6 +89,10 @@ struct ehl_solver {
   double *deltaj, *hj; /* at the point J*v and the preconditioner use */
   double *dh, *dtmp;   /* J*v work                                     */
   int hj_valid;
+  /* the last product of ehl_deflection, its pressure and its deflection
+   * (NULL until the first): the same state is asked for again */
+  double *defl_in, *defl_out;
+  int defl_cached;
   double *source;      /* manufactured source of (R), NULL normally   */
 
   const ehl_model *model; /* the substrate's constants and operations */

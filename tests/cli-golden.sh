@@ -11,6 +11,10 @@
 # nothing a change of the method or of a bar would.  Not compared: the
 # version, the wall time and the work counts (iterations, continuation
 # steps, convolutions: how the numbers were reached, not what they are).
+# The residuals of the converged state (residual, load_error, flux_error:
+# 1e-10 and below, set by the Newton path's last step, not by the
+# solution) are bounded instead: at most 10 times the reference's (plus
+# 1e-12), so that a worse convergence still fails.
 # The error fields (error_estimate, error_budget) were taken again from the
 # build that added the rounding floors of positions and moments and the
 # graded grid's reading of steady Richardson ratios and the cap 2 of the
@@ -76,6 +80,14 @@ for args in "$golden"/*.args; do
     function abs(v) { return v < 0 ? -v : v }
     NR == FNR { got[$1] = $2; next }
     $1 ~ /"(version|wall_s|newton_iterations|krylov_iterations|continuation_steps|convolutions|total_convolutions|brent_iterations)"$/ { next }
+    $1 ~ /"(residual|load_error|flux_error)"$/ && $2 ~ /^[-+0-9.eE]+$/ {
+      n++
+      if (!($1 in got)) { print "missing " $1; bad = 1; exit }
+      if (!(got[$1] ~ /^[-+0-9.eE]+$/) || abs(got[$1]) > 10 * abs($2) + 1e-12) {
+        print $1 ": " got[$1] " against at most 10 x " $2; bad = 1; exit
+      }
+      next
+    }
     {
       n++
       if (!($1 in got)) { print "missing " $1; bad = 1; exit }
@@ -92,6 +104,6 @@ for args in "$golden"/*.args; do
     ok*) [ "$rc" -eq 0 ]; s=$? ;;
     *) s=1 ;;
   esac
-  ok $s "$name ($line): exit $rc, every value of the saved reference, numbers within 1e-9 relative + 1e-12 (${verdict#ok })"
+  ok $s "$name ($line): exit $rc, every value of the saved reference, numbers within 1e-9 relative + 1e-12, residuals within 10x (${verdict#ok })"
 done
 echo "1..$count"

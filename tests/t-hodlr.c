@@ -3,11 +3,14 @@
  *
  *  (a) exp(-|x_i - x_j|) on any nodes is semiseparable: every block off
  *      the diagonal has rank exactly 1.  HODLR must find rank 1 and solve
- *      as LAPACK's dgesv does, to round-off.
+ *      as LAPACK's dgesv does, to round-off, every block by the cross
+ *      approximation.  With one entry added where the cross approximation
+ *      cannot see it, its probes must refuse it: rank 2, by the sketch.
  *  (b) the log kernel matrix of graded.c (plus a diagonal shift) on the
  *      graded nodes of Lambda = 1e-8: the blocks touch, yet their rank at
  *      1e-10 stays far below the block size, and the solve agrees with
- *      dgesv to the compression's accuracy times the condition.
+ *      dgesv to the compression's accuracy times the condition; the cross
+ *      approximation compresses every block.
  *  (c) the solver's Jacobian at Lambda = 1e-4, 1e-8 and 1e-12 (graded,
  *      1601 nodes): the preconditioner is the HODLR one, and J M^{-1} b
  *      returns b to 1e-6 per row (measured 2e-8 to 5e-8; GMRES then needs a
@@ -18,10 +21,11 @@
  *      tenth of their bars (both solve the same discrete system to the
  *      Newton tolerance).
  *  (e) n I + U V^T with U, V n x 60 of uniform random entries: every
- *      block off the diagonal at least 60 wide has rank exactly 60, more
- *      than the first sketch (22 columns) holds, so the sketch must grow
- *      twice (22, 44, then capped by the block); HODLR must find rank 60
- *      and solve as dgesv does, to round-off. */
+ *      block off the diagonal at least 60 wide has rank exactly 60; HODLR
+ *      must find rank 60 and solve as dgesv does, to round-off.  With one
+ *      entry the cross approximation misses, the top blocks go to the
+ *      sketch, whose rank 61 is more than its first 22 columns hold: it
+ *      must grow twice (22, 44, then capped by the block). */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -44,7 +48,9 @@ static double rel_diff(size_t n, const double *x, const double *y)
 }
 
 /* x = A^{-1} b by HODLR and by dgesv; returns their relative difference,
- * and the HODLR's largest rank in *rank */
+ * the HODLR's largest rank in *rank and in *sketched how many blocks it
+ * compressed by the sketch (their cross approximation refused) */
+static int sketched_blocks;
 static double against_dgesv(size_t n, const double *a, double tol,
                             int *rank)
 {
@@ -63,6 +69,7 @@ static double against_dgesv(size_t n, const double *a, double tol,
       d = rel_diff(n, x, y);
     *rank = ehl_hodlr_max_rank(h);
   }
+  sketched_blocks = h ? ehl_hodlr_sketched(h) : -1;
   ehl_hodlr_free(h);
   free(lu);
   free(x);
@@ -82,9 +89,21 @@ static void semiseparable(void)
     for (size_t j = 0; j < n; j++)
       a[i * n + j] = exp(-fabs(x[i] - x[j])) + (i == j ? 1.0 : 0.0);
   d = against_dgesv(n, a, 1e-13, &rank);
-  ok(rank == 1 && d < 1e-12,
+  ok(rank == 1 && d < 1e-12 && sketched_blocks == 0,
      "exp(-|x - y|) + I, n = %zu: off-diagonal rank %d (exactly 1), HODLR "
-     "against dgesv %.1e < 1e-12 (round-off)", n, rank, d);
+     "against dgesv %.1e < 1e-12 (round-off), %d blocks sketched (0: the "
+     "cross approximation's probes accept every block)", n, rank, d,
+     sketched_blocks);
+  /* one entry in the middle of the top right block, whose rows and columns
+   * the cross approximation (pivots next to the diagonal, the rest exact
+   * after one term) never visits: its probes must see the miss, and the
+   * sketch take the block */
+  a[250 * n + 750] += 1.0;
+  d = against_dgesv(n, a, 1e-13, &rank);
+  ok(rank == 2 && d < 1e-12 && sketched_blocks >= 1,
+     "the same plus 1 at (250, 750): rank %d (exactly 2), against dgesv %.1e "
+     "< 1e-12, %d block(s) sketched (>= 1: the probes refused the cross "
+     "approximation that missed the entry)", rank, d, sketched_blocks);
   free(a);
   free(x);
 }
@@ -122,8 +141,21 @@ static void growing_sketch(void)
   }
   ok(rank == R && d < 1e-12,
      "n I + U V^T, n = %zu, U and V %d columns: off-diagonal rank %d "
-     "(exactly %d, past the first sketch of 22), HODLR against dgesv "
-     "%.1e < 1e-12 (round-off)", n, R, rank, R, d);
+     "(exactly %d), HODLR against dgesv %.1e < 1e-12 (round-off), %d "
+     "blocks sketched", n, R, rank, R, d, sketched_blocks);
+  /* an entry the cross approximation misses (a row and a column none of
+   * its pivots meet) leaves the block to the sketch, which must grow past
+   * its first 22 columns to rank 61 */
+  rank = -1;
+  d = INFINITY;
+  if (a) {
+    a[250 * n + 750] += 100.0;
+    d = against_dgesv(n, a, 1e-13, &rank);
+  }
+  ok(rank == R + 1 && d < 1e-12 && sketched_blocks >= 1,
+     "the same plus 100 at (250, 750): rank %d (exactly %d, past the first "
+     "sketch of 22), against dgesv %.1e < 1e-12, %d block(s) sketched (>= 1)",
+     rank, R + 1, d, sketched_blocks);
   free(a);
   free(U);
   free(V);
@@ -153,10 +185,11 @@ static void log_kernel(void)
     a[i * n + i] += 0.1;
   }
   d = against_dgesv(n, a, 1e-10, &rank);
-  ok(rank > 1 && rank <= 40 && d < 1e-7,
+  ok(rank > 1 && rank <= 40 && d < 1e-7 && sketched_blocks == 0,
      "log kernel on %zu graded nodes (Lambda = 1e-8): largest rank %d <= 40 "
-     "of blocks up to %zu wide, HODLR at 1e-10 against dgesv %.1e < 1e-7",
-     n, rank, n / 2, d);
+     "of blocks up to %zu wide, HODLR at 1e-10 against dgesv %.1e < 1e-7, "
+     "every block by cross approximation (%d sketched)",
+     n, rank, n / 2, d, sketched_blocks);
   free(x);
   free(a);
 }
