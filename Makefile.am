@@ -97,7 +97,8 @@ apps_ehl_spectral_SOURCES = \
 	apps/cli_layer.c apps/cli_layer.h \
 	apps/cli_sweepfile.c apps/cli_sweepfile.h \
 	apps/cli_curves.c apps/cli_curves.h \
-	apps/cli_constants.c apps/cli_constants.h
+	apps/cli_constants.c apps/cli_constants.h \
+	apps/blas_threads.h
 # libehl linked in statically: in the build tree the program is then the
 # binary itself, not libtool's wrapper script (which took 50 to 60 ms of
 # every call, half of a thin solve), and an install under any prefix runs
@@ -122,7 +123,7 @@ apps_ehl_bench_CPPFLAGS = $(BENCH_CPPFLAGS)
 apps_bench_conv_SOURCES = apps/bench-conv.c
 # the graded grid against its targets; writes doc/performance-graded.md
 apps_bench_graded_SOURCES = apps/bench-graded.c \
-	apps/bench_util.c apps/bench_util.h \
+	apps/bench_util.c apps/bench_util.h apps/blas_threads.h \
 	apps/bench_table.c apps/bench_table.h
 apps_bench_solver_SOURCES = apps/bench-solver.c
 apps_bench_thin_SOURCES = apps/bench-thin.c
@@ -134,7 +135,7 @@ BENCH_FLAGS =
 # configure found gnuplot) and its tables as CSV in $(BENCH_OUT).
 EXTRA_PROGRAMS += apps/ehl-bench
 apps_ehl_bench_SOURCES = apps/ehl-bench.c \
-	apps/bench_util.c apps/bench_util.h \
+	apps/bench_util.c apps/bench_util.h apps/blas_threads.h \
 	apps/bench_table.c apps/bench_table.h
 BENCH_OUT = bench-out
 BENCH_PLOT =

@@ -21,6 +21,9 @@
  *     same Lambda and fixed grid.
  * Wall times are single cold calls (each one a whole continuation and
  * refinement) on a shared machine: read ratios, not digits. */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -31,6 +34,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "bench_table.h"
+#include "blas_threads.h"
 #include "bench_util.h"
 #include "ehl.h"
 #include "ehl_kernel.h"
@@ -735,6 +739,7 @@ int main(int argc, char **argv)
   const double thick[] = {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12};
   const double thin[] = {1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1, 1e2, 1e4, 1e6};
   bench_machine m;
+  ehl_app_one_blas_thread(); /* as the command line: blas_threads.h */
   for (int i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--quick") == 0)
       quick = 1;

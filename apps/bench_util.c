@@ -180,5 +180,5 @@ void bench_machine_get(bench_machine *m)
   }
   strftime(m->date, sizeof m->date, "%Y-%m-%d %H:%M:%S %Z", localtime(&now));
   snprintf(m->openblas_threads, sizeof m->openblas_threads, "%s",
-           ob ? ob : "unset (OpenBLAS default: all cores)");
+           ob ? ob : "unset: 1 (the programs' default, apps/blas_threads.h)");
 }

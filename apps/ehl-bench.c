@@ -13,12 +13,16 @@
  * memory.  Errors are against the Richardson value of the two finest grids
  * of the same run. */
 #define _POSIX_C_SOURCE 200809L /* popen */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "bench_table.h"
+#include "blas_threads.h"
 #include "bench_util.h"
 #include "ehl.h"
 
@@ -916,6 +920,7 @@ int main(int argc, char **argv)
   const double lambdas[4] = {1e-4, 1e-2, 1.0, 100.0};
   bench_machine m;
   int nrows;
+  ehl_app_one_blas_thread(); /* as the command line: blas_threads.h */
   if (parse(argc, argv))
     return 2;
   if (cfg.markdown && !(cfg.md = fopen(cfg.markdown, "w"))) {

@@ -22,26 +22,7 @@
 #include "cli_layer.h"
 #include "cli_curves.h"
 #include "cli_constants.h"
-
-#ifdef HAVE_OPENBLAS_SET_NUM_THREADS
-void openblas_set_num_threads(int num_threads);
-#endif
-
-/* One BLAS thread unless the user asked for more.  The library already
- * splits the one step that scales (the kernel matrix's rows) over the
- * cores, and a sweep solves a point per core; OpenBLAS's threads spin in
- * sched_yield while those hold the cores, and its own split of the dense
- * products and of the HODLR setup gained nothing on 2 cores: the default
- * run at Lambda = 1e-12 took 0.65 s on two BLAS threads against 0.60 s on
- * one, at 1e-10 0.51 s against 0.49 s (min of 3, the CPU time 0.9 s against
- * 0.6 s; doc/performance-graded.md). */
-static void one_blas_thread(void)
-{
-#ifdef HAVE_OPENBLAS_SET_NUM_THREADS
-  if (!getenv("OPENBLAS_NUM_THREADS") && !getenv("OMP_NUM_THREADS"))
-    openblas_set_num_threads(1);
-#endif
-}
+#include "blas_threads.h"
 
 /* Exit status for a status code of ehl_compute(). */
 static int exit_status(int status)
@@ -222,7 +203,7 @@ int main(int argc, char **argv)
   int code;
 
   gsl_set_error_handler_off();  /* libehl reports through status codes */
-  one_blas_thread();
+  ehl_app_one_blas_thread(); /* blas_threads.h says why */
   switch (cli_parse(argc, argv, &args)) {
   case CLI_PARSE_HELP:
     cli_print_help(stdout);
