@@ -82,7 +82,9 @@ int ehl_extended_options(const ehl_solver *s, int refine, ehl_options *o,
       0,
       0,
       s->pin,
-      s->pin_N};
+      s->pin_N,
+      s->pin2_set,
+      s->pin2};
   int rc;
   if (!s->graded)
     return EHL_EINVAL;

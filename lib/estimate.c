@@ -203,11 +203,23 @@ static double richardson_free_boundary(const double *q, int levels,
 
 /* The rupture pinned on a node of every level (pin_rupture below): the
  * pin's place x1, the first pin's x0, and one level (N) solved on both
- * pins, probe on x0 and level on x1. */
+ * pins, probe on x0 and level on x1.  A cavity that closes in the domain
+ * (two = 1) pins its reformation too, at x1f (first x0f): probe on both
+ * first pins, probe_r on the first rupture pin x0 with x1f, level on x1
+ * and x1f, so that each pin's part is seen alone (pin_bias). */
 typedef struct {
   double x0, x1;
   ehl_result probe, level;
+  int two;
+  double x0f, x1f;
+  ehl_result probe_r;
 } rupture_pin;
+
+/* A level's reformation, rupture plus cavitated length (NAN: none) */
+static double reformation(const ehl_result *r)
+{
+  return r->x_rupture.value + r->cavitated_length.value;
+}
 
 /* A pinned family's Richardson values converge at no steady ratio (thick
  * Lambda = 1, B on levels 200 .. 6400: e2/e1 = 7.4, 4.4, 6.8, and the cap
@@ -228,7 +240,8 @@ typedef struct {
  * e0)^2 and doubled, bounds it at e1 = |x_rupture - x1| + its
  * discretization bar. */
 static double pin_bias(const rupture_pin *pin, const ehl_result *out,
-                       double probe, double level)
+                       const ehl_estimate *reform, double probe,
+                       double probe_r, double level)
 {
   double e1 = fabs(out->x_rupture.value - pin->x1) +
               out->x_rupture.discretization; /* the domain's part moves the
@@ -236,7 +249,24 @@ static double pin_bias(const rupture_pin *pin, const ehl_result *out,
                                                 pin's reference alike */
   double e0 = fabs(out->x_rupture.value - pin->x0);
   double r = e0 > e1 ? e1 / e0 : 1.0;
-  double b = 2 * fabs(probe - level) * r * r;
+  double b;
+  if (!pin->two) {
+    b = 2 * fabs(probe - level) * r * r;
+  } else {
+    /* Two pins, each bounded alone: a bias g_r e_r^2 + g_f e_f^2, and
+     * probe_r - level moves the rupture pin only (x0 against x1, both on
+     * x1f), probe - probe_r the reformation pin only (x0f against x1f, both
+     * on x0).  One probe moving both pins would see g_r (e0^2 - e1^2) + g_f
+     * (e0f^2 - e1f^2), whose terms may cancel (g_r and g_f of either
+     * sign); the two bounds, added in absolute value, cannot.  The cross
+     * term, of the rupture pin's move times the reformation's, is of the
+     * order of their product and the change of g_f with the rupture pin:
+     * bounded too by probe - probe_r, measured at x0 rather than x1. */
+    double e1f = fabs(reform->value - pin->x1f) + reform->discretization;
+    double e0f = fabs(reform->value - pin->x0f);
+    double rf = e0f > e1f ? e1f / e0f : 1.0;
+    b = 2 * fabs(probe_r - level) * r * r + 2 * fabs(probe - probe_r) * rf * rf;
+  }
   return isfinite(b) ? b : INFINITY;
 }
 
@@ -247,6 +277,14 @@ static void combine_levels(ehl_result *lv, int levels,
   double q[LEVELS] = {0};
   /* a free boundary that is no node (pin NULL): no extrapolation */
   int cavity = isfinite(lv[0].x_rupture.value) && !pin;
+  /* the reformation, pinned (pin->two): its estimate without its pin's
+   * part, for pin_bias's distance of the pin x1f from it */
+  ehl_estimate reform = {0};
+  if (pin && pin->two) {
+    for (int k = 0; k < levels; k++)
+      q[k] = reformation(&lv[k]);
+    richardson(q, levels, 4.0, 1, 0, 0, &reform);
+  }
 /* place: a place read between the nodes (place in richardson) */
 #define COMBINE(field, r_cap, place)                                         \
   do {                                                                       \
@@ -258,7 +296,8 @@ static void combine_levels(ehl_result *lv, int levels,
       richardson(q, levels, pin ? 4.0 : r_cap, place, pin == NULL,           \
                  graded && !pin, &out->field);                               \
     if (pin) {                                                               \
-      double b_ = pin_bias(pin, out, pin->probe.field.value,                 \
+      double b_ = pin_bias(pin, out, &reform, pin->probe.field.value,        \
+                           pin->probe_r.field.value,                         \
                            pin->level.field.value);                          \
       out->field.discretization += b_;                                       \
       out->field.error += b_;                                                \
@@ -292,7 +331,8 @@ static void combine_levels(ehl_result *lv, int levels,
              : richardson(q, levels, pin ? 4.0 : 8.0, 0, pin == NULL,
                           graded && !pin, &out->c);
   if (pin) {
-    double b = pin_bias(pin, out, pin->probe.c.value, pin->level.c.value);
+    double b = pin_bias(pin, out, &reform, pin->probe.c.value,
+                        pin->probe_r.c.value, pin->level.c.value);
     out->c.discretization += b;
     out->c.error += b;
   }
@@ -520,10 +560,15 @@ static void family_free(family *f)
   }
 }
 
-/* A level's solver, on the map pinned at pin if pin_N (else plain). */
+/* A level's solver, on the map pinned at pin if pin_N (else plain), and
+ * at pin2 too unless it is NAN (a reformation). */
 static int level_create_at(const family *f, const ehl_options *ok,
-                           double pin, size_t pin_N, ehl_solver **s)
+                           double pin, double pin2, size_t pin_N,
+                           ehl_solver **s)
 {
+  if (pin_N && !isnan(pin2))
+    return ehl_solver_create_pinned2(ok, f->Lambda, f->grid_ref_n, pin, pin2,
+                                     pin_N, s);
   return pin_N ? ehl_solver_create_pinned(ok, f->Lambda, f->grid_ref_n, pin,
                                           pin_N, s)
                : ehl_solver_create_on(ok, f->Lambda, NULL, f->grid_ref_n, s);
@@ -533,19 +578,29 @@ static int level_create_at(const family *f, const ehl_options *ok,
 static int level_create(const family *f, const ehl_options *ok,
                         ehl_solver **s)
 {
-  return level_create_at(f, ok, f->pin.x1, f->pin_N, s);
+  return level_create_at(f, ok, f->pin.x1, f->pin.two ? f->pin.x1f : NAN,
+                         f->pin_N, s);
 }
 
 /* One level of N intervals for pin_rupture: from `from` (NULL: a cold
  * start), on the map pinned at pin if pin_N.  EHL_SUCCESS or the status;
  * *s the solver or NULL. */
-static int pin_level(family *f, size_t N, double pin, size_t pin_N,
-                     ehl_solver *from, ehl_solver **s, ehl_result *r)
+static int pin_level(family *f, size_t N, double pin, double pin2,
+                     size_t pin_N, ehl_solver *from, ehl_solver **s,
+                     ehl_result *r)
 {
   ehl_options ok = f->o;
   int rc;
   ok.tuning.n = N;
-  rc = level_create_at(f, &ok, pin, pin_N, s);
+  rc = level_create_at(f, &ok, pin, pin2, pin_N, s);
+  if (rc == EHL_SUCCESS && pin_N &&
+      (!ehl_solver_has_node(*s, pin) ||
+       (!isnan(pin2) && !ehl_solver_has_node(*s, pin2)))) {
+    ehl_solver_free(*s); /* the map could not be bent (pin_map2): the
+                            caller falls back to no pin */
+    *s = NULL;
+    return EHL_EINVAL;
+  }
   if (rc != EHL_SUCCESS) {
     *s = NULL;
     return rc;
@@ -576,49 +631,79 @@ static int pin_level(family *f, size_t N, double pin, size_t pin_N,
  * search costs half, but N/2 = 100 is short of the asymptotic range near
  * dry: at Lambda = 1e-4 x1 was off enough for h0 to move by 3.6e-5
  * relative, its pin_bias bar 5.6e-5; from N and 2N, 1.4e-7.)  A cavity
- * that closes inside the domain (P > 0) has a second free boundary, its reformation, which is not
- * pinned: such a family, or one without a cavity, keeps the plain map and
- * the finest level's value (richardson_free_boundary).  Returns a status
- * only for a spent budget; *seed: the state for the family's coarsest
- * level (NULL: a cold start). */
+ * that closes inside the domain (P > 0) has a second free boundary, its
+ * reformation x_f = x_r + cavitated_length, with the same double root of
+ * p + P: it is pinned as well (two bends of the map, graded.c's pin_map2),
+ * found like x_r (x0f from unpinned 2N, x1f the Richardson value of N and
+ * 2N pinned at x0 and x0f), and one more probe, 2N on x0 and x1f, lets
+ * pin_bias bound each pin's part alone.  Pinned both, thick Lambda = 1, P
+ * = 0.1, levels 200 .. 6400: the ratios of successive differences of A,
+ * B, h_min, x_r and the cavitated length are 3.90 .. 4.02 (plain: -89 ..
+ * 28; pinned at x_r alone: -6.4 .. 6.2).  A family without a cavity, or
+ * whose pins
+ * cannot be placed, keeps the plain map and the finest level's value
+ * (richardson_free_boundary).  Returns a status only for a spent budget;
+ * *seed: the state for the family's coarsest level (NULL: a cold start). */
 static int pin_rupture(family *f, ehl_solver **seed)
 {
   size_t N = f->n >> (f->levels - 1); /* the family's coarsest */
-  ehl_solver *u1 = NULL, *u2 = NULL, *q1 = NULL, *q2 = NULL;
-  ehl_result r1, r2, p1, p2;
-  double x0, x1;
-  int rc;
+  ehl_solver *u1 = NULL, *u2 = NULL, *q1 = NULL, *q2 = NULL, *q3 = NULL;
+  ehl_result r1, r2, p1, p2, p3;
+  double x0, x1, x0f = NAN, x1f = NAN;
+  int rc, two = f->o.problem.cavity_pressure != 0;
   *seed = NULL;
-  if (f->o.problem.cavitation != EHL_CAVITATION_REYNOLDS ||
-      f->o.problem.cavity_pressure != 0 || f->levels < 3)
+  if (f->o.problem.cavitation != EHL_CAVITATION_REYNOLDS || f->levels < 3)
     return EHL_SUCCESS;
-  rc = pin_level(f, N, 0.0, 0, NULL, &u1, &r1);
+  rc = pin_level(f, N, 0.0, NAN, 0, NULL, &u1, &r1);
   if (rc == EHL_SUCCESS && isfinite(r1.x_rupture.value))
-    rc = pin_level(f, 2 * N, 0.0, 0, u1, &u2, &r2);
+    rc = pin_level(f, 2 * N, 0.0, NAN, 0, u1, &u2, &r2);
   if (rc != EHL_SUCCESS || !isfinite(r1.x_rupture.value) ||
-      !isfinite(r2.x_rupture.value)) {
+      !isfinite(r2.x_rupture.value) ||
+      (two && !(isfinite(reformation(&r1)) && isfinite(reformation(&r2))))) {
     ehl_solver_free(u2);
     *seed = u1; /* the coarsest level's state, or a cold start */
     return u1 && u1->budget_hit ? EHL_ENOCONV : EHL_SUCCESS;
   }
   ehl_solver_free(u1);
   x0 = r2.x_rupture.value;
-  rc = pin_level(f, N, x0, N, u2, &q1, &p1);
+  if (two)
+    x0f = reformation(&r2);
+  rc = pin_level(f, N, x0, x0f, N, u2, &q1, &p1);
   if (rc == EHL_SUCCESS)
-    rc = pin_level(f, 2 * N, x0, N, q1, &q2, &p2);
+    rc = pin_level(f, 2 * N, x0, x0f, N, q1, &q2, &p2);
   ehl_solver_free(q1);
   if (rc != EHL_SUCCESS || !isfinite(p1.x_rupture.value) ||
-      !isfinite(p2.x_rupture.value)) {
+      !isfinite(p2.x_rupture.value) ||
+      (two && !(isfinite(reformation(&p1)) && isfinite(reformation(&p2))))) {
     ehl_solver_free(q2);
     *seed = u2;
     return f->budget <= 0 ? EHL_ENOCONV : EHL_SUCCESS;
   }
-  ehl_solver_free(u2);
   x1 = p2.x_rupture.value + (p2.x_rupture.value - p1.x_rupture.value) / 3;
+  if (two) {
+    /* the reformation like the rupture, and the probe that moves the
+     * rupture's pin alone (pin_bias): 2N on x0 and x1f */
+    x1f = reformation(&p2) + (reformation(&p2) - reformation(&p1)) / 3;
+    rc = x1f > x1 ? pin_level(f, 2 * N, x0, x1f, N, q2, &q3, &p3)
+                  : EHL_EINVAL;
+    if (rc != EHL_SUCCESS || !isfinite(p3.x_rupture.value) ||
+        !isfinite(reformation(&p3))) {
+      ehl_solver_free(q2);
+      ehl_solver_free(q3);
+      *seed = u2;
+      return f->budget <= 0 ? EHL_ENOCONV : EHL_SUCCESS;
+    }
+    ehl_solver_free(q3);
+    f->pin.probe_r = p3;
+  }
+  ehl_solver_free(u2);
   f->pin_N = N;
   f->pin.x0 = x0;
   f->pin.x1 = x1;
   f->pin.probe = p2;
+  f->pin.two = two;
+  f->pin.x0f = x0f;
+  f->pin.x1f = x1f;
   *seed = q2;
   return EHL_SUCCESS;
 }

@@ -257,6 +257,7 @@ double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
 typedef struct {
   double L, d, alpha, b, target;
   double bend, bend_at, bend_width; /* the pin's bend (pin_map); 0: none */
+  double bend2, bend2_at;           /* the second pin's, of the same width */
 } map_params;
 
 static double map_F(double x, void *data)
@@ -265,9 +266,10 @@ static double map_F(double x, void *data)
   double F = asinh(x / m->L);
   if (m->alpha > 0)
     F += m->alpha * (asinh((x - m->b) / m->d) + asinh((x + m->b) / m->d));
-  if (m->bend != 0) {
-    double z = (F - m->bend_at) / m->bend_width;
-    F += m->bend * exp(-z * z);
+  if (m->bend != 0 || m->bend2 != 0) {
+    double z = (F - m->bend_at) / m->bend_width,
+           z2 = (F - m->bend2_at) / m->bend_width;
+    F += m->bend * exp(-z * z) + m->bend2 * exp(-z2 * z2);
   }
   return F - m->target;
 }
@@ -283,11 +285,18 @@ static double map_F(double x, void *data)
  * bent map there). */
 #define PIN_WIDTH 16.0
 
+static void pin_map2(const ehl_grid_spec *g, map_params *mp);
+
 static void pin_map(const ehl_grid_spec *g, map_params *mp)
 {
   double a, b, Fp, t, Ba, Bb, za, zb;
   long j;
   mp->bend = 0.0;
+  mp->bend2 = 0.0;
+  if (g->pin2_set) {
+    pin_map2(g, mp);
+    return;
+  }
   if (g->pin_N == 0 || !(g->pin > g->x_min && g->pin < g->x_max))
     return;
   mp->target = 0.0;
@@ -306,6 +315,69 @@ static void pin_map(const ehl_grid_spec *g, map_params *mp)
   Bb = exp(-zb * zb);
   /* Fp + s - (a + s Ba) = t (b + s Bb - a - s Ba) */
   mp->bend = (t * (b - a) - (Fp - a)) / (1 - Ba - t * (Bb - Ba));
+}
+
+/* Two pins (ehl_grid_spec's pin2: a cavity's rupture and reformation):
+ * F + s1 B1 + s2 B2, each B_k = exp(-((F - F(pin_k)) / W)^2) of the one
+ * width W, with s1 and s2 from the 2 x 2 linear system that makes pin_k
+ * node j_k of the grid of pin_N intervals (j_k the nearest) with the ends
+ * kept.  Far apart (pin2 a few W beyond pin) the system is diagonal and
+ * each s_k at most half a step, as for one pin.  Near (a short cavity,
+ * thick Lambda = 1e-3, P = 0.1: 1.3 steps of the coarsest level), s1 and s2
+ * grow large and opposite, and s1 B1 + s2 B2 is then a shift plus a local
+ * stretch of the map by (j2 - j1) steps / (F2 - F1), still smooth on the
+ * scale W: j2 is at least j1 + 1, and the map is bent only if it stays
+ * monotone with margin, its slope factor 1 + s1 B1' + s2 B2' >= 1/2 at
+ * every point of the bends (sampled at W / 64).  Else it is not bent at
+ * all (the caller checks that its pins are nodes: ehl_solver_has_node). */
+static void pin_map2(const ehl_grid_spec *g, map_params *mp)
+{
+  double a, b, Fk[2], t[2], M[2][2], rhs[2], det, W, s1, s2;
+  long j[2];
+  double pins[2] = {g->pin, g->pin2};
+  if (g->pin_N == 0 || !(g->pin > g->x_min && g->pin2 > g->pin &&
+                         g->pin2 < g->x_max))
+    return;
+  mp->target = 0.0;
+  a = map_F(g->x_min, mp);
+  b = map_F(g->x_max, mp);
+  W = PIN_WIDTH * (b - a) / (double)g->pin_N;
+  for (int k = 0; k < 2; k++) {
+    Fk[k] = map_F(pins[k], mp);
+    j[k] = lround((Fk[k] - a) / (b - a) * (double)g->pin_N);
+    t[k] = (double)j[k] / (double)g->pin_N;
+  }
+  if (j[1] <= j[0])
+    j[1] = j[0] + 1;
+  t[1] = (double)j[1] / (double)g->pin_N;
+  if (j[0] <= 0 || j[1] >= (long)g->pin_N)
+    return;
+  /* row m: F_m + sum_k s_k B_k(x_m) - a - sum_k s_k B_k(a)
+   *        = t_m (b - a + sum_k s_k (B_k(b) - B_k(a))) */
+  for (int m = 0; m < 2; m++) {
+    for (int k = 0; k < 2; k++) {
+      double zm = (Fk[m] - Fk[k]) / W, za = (a - Fk[k]) / W,
+             zb = (b - Fk[k]) / W, Ba = exp(-za * za), Bb = exp(-zb * zb);
+      M[m][k] = exp(-zm * zm) - Ba - t[m] * (Bb - Ba);
+    }
+    rhs[m] = t[m] * (b - a) - (Fk[m] - a);
+  }
+  det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+  s1 = (rhs[0] * M[1][1] - M[0][1] * rhs[1]) / det;
+  s2 = (M[0][0] * rhs[1] - M[1][0] * rhs[0]) / det;
+  if (!isfinite(s1) || !isfinite(s2))
+    return;
+  for (double F = Fk[0] - 6 * W; F <= Fk[1] + 6 * W; F += W / 64) {
+    double z1 = (F - Fk[0]) / W, z2 = (F - Fk[1]) / W;
+    double slope = 1 - 2 * (s1 * z1 * exp(-z1 * z1) + s2 * z2 * exp(-z2 * z2)) / W;
+    if (!(slope >= 0.5))
+      return;
+  }
+  mp->bend_width = W;
+  mp->bend_at = Fk[0];
+  mp->bend2_at = Fk[1];
+  mp->bend = s1;
+  mp->bend2 = s2;
 }
 
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
@@ -414,7 +486,8 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
   /* a symmetric domain gets mirror-image nodes (the map is odd), solved
    * for the left half: the kernel matrix is then centrosymmetric */
   symmetric = g->x_min == -g->x_max && g->ext_left == g->ext_right &&
-              mp.bend == 0; /* a pin bends one side only */
+              mp.bend == 0 && mp.bend2 == 0; /* a pin bends one side
+                                                only */
   if (symmetric)
     lo = -hi;
   x[0] = lo;
@@ -425,7 +498,7 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
       x[i] = map_inverse(solver, &mp,
                          F0 - (double)(l - i) * step / (double)r, lo,
                          g->x_min);
-    else if (mp.bend != 0 && (i == l || i - l == g->N))
+    else if ((mp.bend != 0 || mp.bend2 != 0) && (i == l || i - l == g->N))
       x[i] = i == l ? g->x_min : g->x_max; /* a pinned map's domain ends
                                               (its target there may round
                                               past them) */

@@ -335,7 +335,9 @@ static int choose_grid(ehl_solver *s, double Lambda_hint, int *dense_pc_out)
                        0,
                        0,
                        0.0,
-                       0};
+                       0,
+                       0,
+                       0.0};
     if (kernel && o.tuning.precond_band >= 0 && Lambda_hint < 0.5) {
       /* A coarse contact, with the whole Jacobian as preconditioner, when
        * even the finest grid these options allow (max_n, or n) keeps at
@@ -405,15 +407,21 @@ static int place_nodes(ehl_solver *s, double Lambda_hint, const ehl_grid_spec *n
                        0,
                        0,
                        0.0,
-                       0};
+                       0,
+                       0,
+                       0.0};
     if (nodes) { /* a domain's extension (budget.c): its ends and pin are
                     the map's */
       g = *nodes;
       s->pin = g.pin;
       s->pin_N = g.pin_N;
+      s->pin2_set = g.pin2_set;
+      s->pin2 = g.pin2;
     } else {
       g.pin = s->pin;
       g.pin_N = s->pin_N;
+      g.pin2_set = s->pin2_set;
+      g.pin2 = s->pin2;
     }
     CHECK(ehl_graded_intervals(&g) == o.tuning.n, EHL_EINVAL,
           "graded nodes for %zu intervals, not %zu", ehl_graded_intervals(&g),
@@ -584,6 +592,10 @@ fail:
 static int solver_create(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
                          double pin, size_t pin_N, ehl_solver **out);
+static int solver_create2(const ehl_options *opts, double Lambda_hint,
+                          const ehl_grid_spec *nodes, size_t grid_ref_n,
+                          double pin, size_t pin_N, int pin2_set,
+                          double pin2, ehl_solver **out);
 
 int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
@@ -599,9 +611,36 @@ int ehl_solver_create_pinned(const ehl_options *opts, double Lambda_hint,
   return solver_create(opts, Lambda_hint, NULL, grid_ref_n, pin, pin_N, out);
 }
 
+int ehl_solver_create_pinned2(const ehl_options *opts, double Lambda_hint,
+                              size_t grid_ref_n, double pin, double pin2,
+                              size_t pin_N, ehl_solver **out)
+{
+  if (!(pin2 > pin))
+    return EHL_EINVAL;
+  return solver_create2(opts, Lambda_hint, NULL, grid_ref_n, pin, pin_N, 1,
+                        pin2, out);
+}
+
+int ehl_solver_has_node(const ehl_solver *s, double x)
+{
+  for (size_t i = 0; s && i < s->n; i++)
+    if (fabs(s->x[i] - x) <= 1e-12 * fmax(1.0, fabs(x)))
+      return 1;
+  return 0;
+}
+
 static int solver_create(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
                          double pin, size_t pin_N, ehl_solver **out)
+{
+  return solver_create2(opts, Lambda_hint, nodes, grid_ref_n, pin, pin_N, 0,
+                        0.0, out);
+}
+
+static int solver_create2(const ehl_options *opts, double Lambda_hint,
+                          const ehl_grid_spec *nodes, size_t grid_ref_n,
+                          double pin, size_t pin_N, int pin2_set,
+                          double pin2, ehl_solver **out)
 {
   ehl_options o;
   ehl_solver *s = NULL;
@@ -639,6 +678,8 @@ static int solver_create(const ehl_options *opts, double Lambda_hint,
   if (o.tuning.grid == EHL_GRID_GRADED) {
     s->pin = pin;
     s->pin_N = pin_N;
+    s->pin2_set = pin2_set;
+    s->pin2 = pin2;
   }
   s->model = ehl_model_of(o.problem.substrate);
   if (s->model->create &&

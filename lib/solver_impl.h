@@ -103,6 +103,8 @@ struct ehl_solver {
   double grid_Lambda;  /* the Lambda the nodes were placed for         */
   double pin;          /* graded: the node pinned (ehl_grid_spec) ...   */
   size_t pin_N;        /* ... on the grid of pin_N intervals (0: none)  */
+  int pin2_set;        /* 1: pin2 is pinned as well (the reformation)   */
+  double pin2;
   ehl_conv *conv;      /* FFT convolution: uniform and clustered thick */
   double *kmat;        /* clustered with a coarse contact: every K(m, j)
                           (ehl_kernel_entry), n x n row major, for the
@@ -295,6 +297,10 @@ typedef struct {
    * is a multiple of it (a free boundary's place, doc/model.md sec. 8) */
   double pin;
   size_t pin_N;
+  /* and, if pin2_set, the point pin2 too (a cavity's reformation, a
+   * second free boundary downstream of pin): two bends, on the same grid */
+  int pin2_set;
+  double pin2;
 } ehl_grid_spec;
 size_t ehl_grid_cluster(const ehl_grid_spec *g, size_t *iu);
 /* graded.c: the N + 1 graded nodes x[0..N] of g (EHL_SUCCESS, EHL_ENOMEM,
@@ -338,6 +344,14 @@ int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
 int ehl_solver_create_pinned(const ehl_options *opts, double Lambda_hint,
                              size_t grid_ref_n, double pin, size_t pin_N,
                              ehl_solver **out);
+/* solver.c: ehl_solver_create_pinned with a second pin pin2 > pin as well
+ * (both nodes of the grid of pin_N intervals: a cavity that closes in the
+ * domain, its rupture pin and its reformation pin2). */
+int ehl_solver_create_pinned2(const ehl_options *opts, double Lambda_hint,
+                              size_t grid_ref_n, double pin, double pin2,
+                              size_t pin_N, ehl_solver **out);
+/* solver.c: 1 if x is one of s's nodes (to rounding): a pin's check. */
+int ehl_solver_has_node(const ehl_solver *s, double x);
 /* solver.c: max(1, sqrt|c|) from the large-Lambda laws. */
 double ehl_horizontal_length(ehl_substrate sub, double Lambda);
 /* delta = K p at the nodes (thick): the FFT convolution, through the exact

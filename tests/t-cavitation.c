@@ -18,7 +18,7 @@
 #include <gsl/gsl_roots.h>
 
 #include "ehl.h"
-#include "solver_impl.h" /* ehl_solver_create_pinned */
+#include "solver_impl.h" /* ehl_solver_create_pinned, _pinned2 */
 #include "tap.h"
 
 /* ---- the classical solution ------------------------------------------
@@ -365,23 +365,32 @@ static void refusals(void)
  * unpinned n = 1600 solve on a node of every level (estimate.c's
  * pin_rupture pins its own levels so): the error is regular again, and the
  * observed orders of A and x_rupture from both triples are near 2, where
- * the plain grids' differences turn sign (convergence above). */
-static void pinned_order(ehl_substrate sub, double Lambda)
+ * the plain grids' differences turn sign (convergence above).  With P > 0
+ * the cavity closes in the domain and its reformation x_r +
+ * cavitated_length is pinned as well (two bends of the map): then the
+ * cavitated length converges at order 2 too, where with the rupture
+ * pinned alone A's differences still turn sign (thin Lambda = 1, P = 0.1:
+ * ratios -10.1, -1.4, 4.2, -6.2 on 200 .. 12800). */
+static void pinned_order(ehl_substrate sub, double Lambda, double P)
 {
   const char *name = sub == EHL_THICK ? "thick" : "thin";
   size_t N[4] = {400, 800, 1600, 3200};
-  double A[4], xr[4], pin;
+  double A[4], xr[4], cl[4], pin, pin2;
   ehl_result r;
-  ehl_solver *s = solve_fixed(sub, Lambda, 0.0, 1, 1600, &r), *prev = NULL;
-  int good = s != NULL && isfinite(r.x_rupture.value);
+  ehl_solver *s = solve_fixed(sub, Lambda, P, 1, 1600, &r), *prev = NULL;
+  int good = s != NULL && isfinite(r.x_rupture.value) &&
+             (P == 0 || isfinite(r.cavitated_length.value));
   pin = good ? r.x_rupture.value : NAN;
+  pin2 = good && P > 0 ? r.x_rupture.value + r.cavitated_length.value : NAN;
   ehl_solver_free(s);
   for (int k = 0; k < 4 && good; k++) {
     ehl_options o;
-    cavitation_options(&o, sub, 0.0);
+    cavitation_options(&o, sub, P);
     o.tuning.n = N[k];
     o.driver.max_n = N[3];
-    good = ehl_solver_create_pinned(&o, Lambda, 0, pin, N[0], &s) ==
+    good = (P > 0 ? ehl_solver_create_pinned2(&o, Lambda, 0, pin, pin2, N[0],
+                                              &s)
+                  : ehl_solver_create_pinned(&o, Lambda, 0, pin, N[0], &s)) ==
            EHL_SUCCESS;
     if (good)
       good = (prev ? ehl_solver_guess_from(s, prev) == EHL_SUCCESS &&
@@ -392,62 +401,81 @@ static void pinned_order(ehl_substrate sub, double Lambda)
     if (good && k == 0) {
       /* the pinned node: pin itself on the map of N[0] */
       size_t n = ehl_solver_size(s);
-      double *x = malloc(n * sizeof *x), best = INFINITY;
+      double *x = malloc(n * sizeof *x), best = INFINITY, best2 = INFINITY;
       ehl_solver_profile(s, x, NULL, NULL, NULL);
-      for (size_t i = 0; i < n; i++)
+      for (size_t i = 0; i < n; i++) {
         best = fmin(best, fabs(x[i] - pin));
+        best2 = fmin(best2, fabs(x[i] - pin2));
+      }
       free(x);
       ok(best <= 1e-12 * fabs(pin),
-         "%s Lambda = %g: a node of the pinned n = %zu at the pin %.12g "
-         "(off by %.1e)", name, Lambda, N[0], pin, best);
+         "%s Lambda = %g, P = %g: a node of the pinned n = %zu at the pin "
+         "%.12g (off by %.1e)", name, Lambda, P, N[0], pin, best);
+      if (P > 0)
+        ok(best2 <= 1e-12 * fabs(pin2),
+           "%s Lambda = %g, P = %g: a node of the pinned n = %zu at the "
+           "reformation's pin %.12g (off by %.1e)", name, Lambda, P, N[0],
+           pin2, best2);
     }
     A[k] = good ? r.A.value : NAN;
     xr[k] = good ? r.x_rupture.value : NAN;
+    cl[k] = good ? r.cavitated_length.value : NAN;
     ehl_solver_free(prev);
     prev = s;
   }
   ehl_solver_free(prev);
-  ok(good, "%s Lambda = %g: pinned graded n = 400 .. 3200 converge", name,
-     Lambda);
+  ok(good, "%s Lambda = %g, P = %g: pinned graded n = 400 .. 3200 converge",
+     name, Lambda, P);
   if (!good)
     return;
   for (int k = 0; k < 2; k++) {
     double oA = log2((A[k] - A[k + 1]) / (A[k + 1] - A[k + 2]));
     double ox = log2((xr[k] - xr[k + 1]) / (xr[k + 1] - xr[k + 2]));
-    ok(oA > 1.85 && oA < 2.15 && ox > 1.85 && ox < 2.3,
-       "%s Lambda = %g, pinned n = %zu, %zu, %zu: observed order of A "
-       "%.3f, of x_rupture %.3f (2 +- 0.15; x_r +0.3: its dx^3 term)", name,
-       Lambda, N[k], N[k + 1], N[k + 2], oA, ox);
+    double oc = P > 0 ? log2((cl[k] - cl[k + 1]) / (cl[k + 1] - cl[k + 2]))
+                      : NAN; /* P = 0: the cavity never closes */
+    ok(oA > 1.85 && oA < 2.15 && ox > 1.85 && ox < 2.3 &&
+           (P == 0 || (oc > 1.85 && oc < 2.3)),
+       "%s Lambda = %g, P = %g, pinned n = %zu, %zu, %zu: observed order of "
+       "A %.3f, of x_rupture %.3f, of the cavitated length %.3f (2 +- 0.15; "
+       "the free boundaries +0.3: their dx^3 term)", name, Lambda, P, N[k],
+       N[k + 1], N[k + 2], oA, ox, oc);
   }
 }
 
 /* The default run (tol 1e-6) meets tol on the graded grid's first n, its
- * levels pinned and extrapolated (four levels, an observed order near 2). */
-static void default_tol(ehl_substrate sub, double Lambda)
+ * levels pinned and extrapolated (four levels, an observed order near 2).
+ * With P > 0 (a cavity closing in the domain, both free boundaries
+ * pinned) within one doubling of it, n <= 3200 (before the reformation
+ * was pinned: thick Lambda = 1, P = 0.1, exit 3 on n = 6400). */
+static void default_tol(ehl_substrate sub, double Lambda, double P)
 {
   const char *name = sub == EHL_THICK ? "thick" : "thin";
   ehl_options o;
   ehl_result r;
   int rc;
   double worst;
-  cavitation_options(&o, sub, 0.0);
+  cavitation_options(&o, sub, P);
   rc = ehl_compute(&o, Lambda, 0.0, &r);
   worst = fmax(r.c.error / fmax(fabs(r.c.value), 1.0),
                fmax(r.A.error / fabs(r.A.value), r.B.error / fabs(r.B.value)));
   ok(rc == EHL_SUCCESS && r.converged && worst <= o.driver.tol &&
          r.error_levels == 4 && r.observed_order > 1.8 &&
-         r.observed_order < 2.4 && isfinite(r.x_rupture.value),
-     "%s Lambda = %g, default tol %g: status %d (%s), worst relative bar "
-     "%.2e, n = %zu, %d levels, observed order %.2f, x_rupture %.10g +- "
-     "%.1e", name, Lambda, o.driver.tol, rc, r.message, worst, r.n,
-     r.error_levels, r.observed_order, r.x_rupture.value, r.x_rupture.error);
+         r.observed_order < 2.4 && isfinite(r.x_rupture.value) &&
+         (P == 0 || (isfinite(r.cavitated_length.value) && r.n <= 3200)),
+     "%s Lambda = %g, P = %g, default tol %g: status %d (%s), worst relative "
+     "bar %.2e, n = %zu, %d levels, observed order %.2f, x_rupture %.10g +- "
+     "%.1e, cavitated length %.10g +- %.1e", name, Lambda, P, o.driver.tol,
+     rc, r.message, worst, r.n, r.error_levels, r.observed_order,
+     r.x_rupture.value, r.x_rupture.error, r.cavitated_length.value,
+     r.cavitated_length.error);
 }
 
 /* Every bar of the default run covers its distance from a reference on
  * the same domain (so the distance is discretization alone) whose grid is
  * n_ref (4x to 16x finer: its own bar at most a third of the run's, or the
  * quantity is only reported). */
-static void bar_coverage(ehl_substrate sub, double Lambda, size_t n_ref)
+static void bar_coverage(ehl_substrate sub, double Lambda, size_t n_ref,
+                         double P)
 {
   static const struct {
     const char *name;
@@ -472,13 +500,13 @@ static void bar_coverage(ehl_substrate sub, double Lambda, size_t n_ref)
   ehl_result e, r;
   int rce, rcr, checked = 0, covered = 0;
   double worst = 0;
-  cavitation_options(&o, sub, 0.0);
+  cavitation_options(&o, sub, P);
   rce = ehl_compute(&o, Lambda, 0.3, &e);
   o.tuning.n = n_ref;
   rcr = ehl_compute(&o, Lambda, 0.3, &r);
   if (!ok(rce == EHL_SUCCESS && rcr == EHL_SUCCESS && r.x_max == e.x_max,
-          "%s Lambda = %g, T = 0.3: the default run (n = %zu) and the "
-          "reference n = %zu on one domain: %d, %d", name, Lambda, e.n,
+          "%s Lambda = %g, P = %g, T = 0.3: the default run (n = %zu) and "
+          "the reference n = %zu on one domain: %d, %d", name, Lambda, P, e.n,
           n_ref, rce, rcr))
     return;
   for (size_t k = 0; k < sizeof q / sizeof *q; k++) {
@@ -505,8 +533,9 @@ static void bar_coverage(ehl_substrate sub, double Lambda, size_t n_ref)
            b->value, d, d / a->error);
   }
   ok(checked >= 12 && covered == checked,
-     "%s Lambda = %g: %d of %d bars cover the reference on n = %zu (worst "
-     "%.2f of its bar)", name, Lambda, covered, checked, n_ref, worst);
+     "%s Lambda = %g, P = %g: %d of %d bars cover the reference on n = %zu "
+     "(worst %.2f of its bar)", name, Lambda, P, covered, checked, n_ref,
+     worst);
 }
 
 static void near_dry(void)
@@ -571,13 +600,20 @@ int main(void)
   continuity(EHL_THIN, 1.0);
   convergence(EHL_THICK, 1.0);
   convergence(EHL_THIN, 1.0);
-  pinned_order(EHL_THICK, 1e-3);
-  pinned_order(EHL_THIN, 1.0);
-  default_tol(EHL_THICK, 1e-3);
-  default_tol(EHL_THICK, 0.1);
-  default_tol(EHL_THIN, 1e-2);
-  bar_coverage(EHL_THICK, 1.0, 6400);
-  bar_coverage(EHL_THIN, 1.0, 25600);
+  pinned_order(EHL_THICK, 1e-3, 0.0);
+  pinned_order(EHL_THIN, 1.0, 0.0);
+  pinned_order(EHL_THICK, 1.0, 0.1);
+  pinned_order(EHL_THIN, 1.0, 0.1);
+  default_tol(EHL_THICK, 1e-3, 0.0);
+  default_tol(EHL_THICK, 0.1, 0.0);
+  default_tol(EHL_THIN, 1e-2, 0.0);
+  default_tol(EHL_THICK, 1.0, 0.1);
+  default_tol(EHL_THICK, 1e-3, 0.1);
+  default_tol(EHL_THIN, 1.0, 0.1);
+  bar_coverage(EHL_THICK, 1.0, 6400, 0.0);
+  bar_coverage(EHL_THIN, 1.0, 25600, 0.0);
+  bar_coverage(EHL_THICK, 1.0, 6400, 0.1);
+  bar_coverage(EHL_THIN, 1.0, 25600, 0.1);
   near_dry();
   return tap_done();
 }
