@@ -669,6 +669,17 @@ static int pin_rupture(family *f, ehl_solver **seed)
   if (two)
     x0f = reformation(&r2);
   rc = pin_level(f, N, x0, x0f, N, u2, &q1, &p1);
+  while (rc == EHL_EINVAL && two && f->o.tuning.n == 0 &&
+         2 * f->n <= f->o.driver.max_n) {
+    /* a cavity too short for two pins on the coarsest level (thick
+     * Lambda = 0.3, P = 0.3: 0.31 of its step at N = 200, where the
+     * stretch to one step leaves the bent map's slope below 1/2): an
+     * automatic family starts one doubling finer */
+    N *= 2;
+    f->n *= 2;
+    f->grid_ref_n *= 2;
+    rc = pin_level(f, N, x0, x0f, N, u2, &q1, &p1);
+  }
   if (rc == EHL_SUCCESS)
     rc = pin_level(f, 2 * N, x0, x0f, N, q1, &q2, &p2);
   ehl_solver_free(q1);
