@@ -153,7 +153,7 @@ static double richardson(const double *q, int levels, double r_cap,
                               : fmax(fabs(e1), fabs(e2) / r_cap));
       /* steady = 0 (a pinned family, combine_levels): no steady ratio is
        * assumed, only that R(n) is at least 4x nearer than R(n/2) */
-      if (!steady)
+      if (steady != 1)
         out->discretization = fmax(out->discretization, 1.25 * fabs(e2) / 4);
       out->error = out->discretization + 1e-13 * fabs(q[0]);
       return order;
@@ -168,6 +168,14 @@ static double richardson(const double *q, int levels, double r_cap,
     out->discretization = fabs(4 * d01 - d12) / 3;
     if (place) /* a place: see above */
       out->discretization = fmax(out->discretization, fabs(d01) / 3);
+    /* steady = 2 (a family with both free boundaries pinned): R(n) not
+     * seen 4x nearer than R(n/2), and |R(n) - R(n/2)| bounds its error only
+     * for a ratio of 2 or more; thick Lambda = 1e-3, P = 0.01, h0: R(400),
+     * R(800), R(1600) off by -4e-11, -6.5e-10, -3.1e-10 (a ratio of 2.1),
+     * the bar 3.4e-10 1.03x short.  1.25 |R(n) - R(n/2)| covers a ratio
+     * down to 1.8 */
+    if (steady == 2 && levels >= 4)
+      out->discretization *= 1.25;
   } else {
     out->value = q[0];
     out->discretization = levels >= 3
@@ -202,14 +210,15 @@ static double richardson_free_boundary(const double *q, int levels,
 }
 
 /* The rupture pinned on a node of every level (pin_rupture below): the
- * pin's place x1, the first pin's x0, and one level (N) solved on both
- * pins, probe on x0 and level on x1.  A cavity that closes in the domain
+ * pin's place x1, the first pin's x0, and one level (2N; 4N for two pins)
+ * solved on both pins, probe on x0 and level on x1.  A cavity that closes in the domain
  * (two = 1) pins its reformation too, at x1f (first x0f): probe on both
  * first pins, probe_r on the first rupture pin x0 with x1f, level on x1
  * and x1f, so that each pin's part is seen alone (pin_bias). */
 typedef struct {
   double x0, x1;
   ehl_result probe, level;
+  size_t probe_n; /* the probe's intervals: 2N, or 4N for two pins */
   int two;
   double x0f, x1f;
   ehl_result probe_r;
@@ -283,8 +292,10 @@ static void combine_levels(ehl_result *lv, int levels,
   if (pin && pin->two) {
     for (int k = 0; k < levels; k++)
       q[k] = reformation(&lv[k]);
-    richardson(q, levels, 4.0, 1, 0, 0, &reform);
+    richardson(q, levels, 4.0, 1, 2, 0, &reform);
   }
+/* richardson's steady: 1 plain, 0 pinned, 2 both free boundaries pinned */
+#define STEADY (pin == NULL ? 1 : pin->two ? 2 : 0)
 /* place: a place read between the nodes (place in richardson) */
 #define COMBINE(field, r_cap, place)                                         \
   do {                                                                       \
@@ -293,7 +304,7 @@ static void combine_levels(ehl_result *lv, int levels,
     if (cavity)                                                              \
       richardson_free_boundary(q, levels, &out->field);                      \
     else                                                                     \
-      richardson(q, levels, pin ? 4.0 : r_cap, place, pin == NULL,           \
+      richardson(q, levels, pin ? 4.0 : r_cap, place, STEADY,                \
                  graded && !pin, &out->field);                               \
     if (pin) {                                                               \
       double b_ = pin_bias(pin, out, &reform, pin->probe.field.value,        \
@@ -328,7 +339,7 @@ static void combine_levels(ehl_result *lv, int levels,
     q[k] = lv[k].c.value;
   out->observed_order =
       cavity ? richardson_free_boundary(q, levels, &out->c)
-             : richardson(q, levels, pin ? 4.0 : 8.0, 0, pin == NULL,
+             : richardson(q, levels, pin ? 4.0 : 8.0, 0, STEADY,
                           graded && !pin, &out->c);
   if (pin) {
     double b = pin_bias(pin, out, &reform, pin->probe.c.value,
@@ -336,6 +347,7 @@ static void combine_levels(ehl_result *lv, int levels,
     out->c.discretization += b;
     out->c.error += b;
   }
+#undef STEADY
 }
 
 /* The error that tol bounds: relative to max(|q|, q_scale), with q_scale 1
@@ -634,9 +646,12 @@ static int pin_level(family *f, size_t N, double pin, double pin2,
  * that closes inside the domain (P > 0) has a second free boundary, its
  * reformation x_f = x_r + cavitated_length, with the same double root of
  * p + P: it is pinned as well (two bends of the map, graded.c's pin_map2),
- * found like x_r (x0f from unpinned 2N, x1f the Richardson value of N and
- * 2N pinned at x0 and x0f), and one more probe, 2N on x0 and x1f, lets
- * pin_bias bound each pin's part alone.  Pinned both, thick Lambda = 1, P
+ * found like x_r (x0f from unpinned 2N), but x1 and x1f are the
+ * Richardson values of 2N and 4N pinned at x0 and x0f (N and 2N left the
+ * reformation's pin 2.6e-4 off at thin Lambda = 3, P = 0.3, N = 200, a
+ * bias bar of 2.5e-5 in A that no refinement shrinks: the run went to n =
+ * 409600 and failed), and one more probe, 4N on x0 and x1f, lets pin_bias
+ * bound each pin's part alone.  Pinned both, thick Lambda = 1, P
  * = 0.1, levels 200 .. 6400: the ratios of successive differences of A,
  * B, h_min, x_r and the cavitated length are 3.90 .. 4.02 (plain: -89 ..
  * 28; pinned at x_r alone: -6.4 .. 6.2).  A family without a cavity, or
@@ -647,6 +662,7 @@ static int pin_level(family *f, size_t N, double pin, double pin2,
 static int pin_rupture(family *f, ehl_solver **seed)
 {
   size_t N = f->n >> (f->levels - 1); /* the family's coarsest */
+  size_t M; /* the pinned pair's coarser: N, or 2N for two pins */
   ehl_solver *u1 = NULL, *u2 = NULL, *q1 = NULL, *q2 = NULL, *q3 = NULL;
   ehl_result r1, r2, p1, p2, p3;
   double x0, x1, x0f = NAN, x1f = NAN;
@@ -668,7 +684,8 @@ static int pin_rupture(family *f, ehl_solver **seed)
   x0 = r2.x_rupture.value;
   if (two)
     x0f = reformation(&r2);
-  rc = pin_level(f, N, x0, x0f, N, u2, &q1, &p1);
+  M = two ? 2 * N : N;
+  rc = pin_level(f, M, x0, x0f, N, u2, &q1, &p1);
   while (rc == EHL_EINVAL && two && f->o.tuning.n == 0 &&
          2 * f->n <= f->o.driver.max_n) {
     /* a cavity too short for two pins on the coarsest level (thick
@@ -676,12 +693,13 @@ static int pin_rupture(family *f, ehl_solver **seed)
      * stretch to one step leaves the bent map's slope below 1/2): an
      * automatic family starts one doubling finer */
     N *= 2;
+    M *= 2;
     f->n *= 2;
     f->grid_ref_n *= 2;
-    rc = pin_level(f, N, x0, x0f, N, u2, &q1, &p1);
+    rc = pin_level(f, M, x0, x0f, N, u2, &q1, &p1);
   }
   if (rc == EHL_SUCCESS)
-    rc = pin_level(f, 2 * N, x0, x0f, N, q1, &q2, &p2);
+    rc = pin_level(f, 2 * M, x0, x0f, N, q1, &q2, &p2);
   ehl_solver_free(q1);
   if (rc != EHL_SUCCESS || !isfinite(p1.x_rupture.value) ||
       !isfinite(p2.x_rupture.value) ||
@@ -693,9 +711,9 @@ static int pin_rupture(family *f, ehl_solver **seed)
   x1 = p2.x_rupture.value + (p2.x_rupture.value - p1.x_rupture.value) / 3;
   if (two) {
     /* the reformation like the rupture, and the probe that moves the
-     * rupture's pin alone (pin_bias): 2N on x0 and x1f */
+     * rupture's pin alone (pin_bias): 4N on x0 and x1f */
     x1f = reformation(&p2) + (reformation(&p2) - reformation(&p1)) / 3;
-    rc = x1f > x1 ? pin_level(f, 2 * N, x0, x1f, N, q2, &q3, &p3)
+    rc = x1f > x1 ? pin_level(f, 2 * M, x0, x1f, N, q2, &q3, &p3)
                   : EHL_EINVAL;
     if (rc != EHL_SUCCESS || !isfinite(p3.x_rupture.value) ||
         !isfinite(reformation(&p3))) {
@@ -712,6 +730,7 @@ static int pin_rupture(family *f, ehl_solver **seed)
   f->pin.x0 = x0;
   f->pin.x1 = x1;
   f->pin.probe = p2;
+  f->pin.probe_n = 2 * M;
   f->pin.two = two;
   f->pin.x0f = x0f;
   f->pin.x1f = x1f;
@@ -761,8 +780,8 @@ static int family_start(family *f, ehl_result *res)
       ehl_solver_free(seed);
       seed = NULL;
     }
-    if (f->pin_N && k + 2 == f->levels)
-      f->pin.level = f->lv[k]; /* 2N on the pin x1: pin_bias's probe */
+    if (f->pin_N && (f->n >> k) == f->pin.probe_n)
+      f->pin.level = f->lv[k]; /* the probe's grid on the pin x1: pin_bias */
     if (rc != EHL_SUCCESS && k > 0 && rc < 0 && !f->s[k]->budget_hit) {
       for (int j = k; j < f->levels; j++) {
         ehl_solver_free(f->s[j]);

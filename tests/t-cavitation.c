@@ -445,8 +445,10 @@ static void pinned_order(ehl_substrate sub, double Lambda, double P)
 /* The default run (tol 1e-6) meets tol on the graded grid's first n, its
  * levels pinned and extrapolated (four levels, an observed order near 2).
  * With P > 0 (a cavity closing in the domain, both free boundaries
- * pinned) within one doubling of it, n <= 3200 (before the reformation
- * was pinned: thick Lambda = 1, P = 0.1, exit 3 on n = 6400). */
+ * pinned) within two doublings of it, n <= 6400 (before the reformation
+ * was pinned: thick Lambda = 1, P = 0.1, exit 3 on n = 6400; thin Lambda =
+ * 1, P = 0.1, n = 51200; with the pins found on N and 2N, thin Lambda = 3,
+ * P = 0.3 refined to n = 409600 and failed). */
 static void default_tol(ehl_substrate sub, double Lambda, double P)
 {
   const char *name = sub == EHL_THICK ? "thick" : "thin";
@@ -461,7 +463,7 @@ static void default_tol(ehl_substrate sub, double Lambda, double P)
   ok(rc == EHL_SUCCESS && r.converged && worst <= o.driver.tol &&
          r.error_levels == 4 && r.observed_order > 1.8 &&
          r.observed_order < 2.4 && isfinite(r.x_rupture.value) &&
-         (P == 0 || (isfinite(r.cavitated_length.value) && r.n <= 3200)),
+         (P == 0 || (isfinite(r.cavitated_length.value) && r.n <= 6400)),
      "%s Lambda = %g, P = %g, default tol %g: status %d (%s), worst relative "
      "bar %.2e, n = %zu, %d levels, observed order %.2f, x_rupture %.10g +- "
      "%.1e, cavitated length %.10g +- %.1e", name, Lambda, P, o.driver.tol,
@@ -610,6 +612,7 @@ int main(void)
   default_tol(EHL_THICK, 1.0, 0.1);
   default_tol(EHL_THICK, 1e-3, 0.1);
   default_tol(EHL_THIN, 1.0, 0.1);
+  default_tol(EHL_THIN, 3.0, 0.3);
   bar_coverage(EHL_THICK, 1.0, 6400, 0.0);
   bar_coverage(EHL_THIN, 1.0, 25600, 0.0);
   bar_coverage(EHL_THICK, 1.0, 6400, 0.1);
