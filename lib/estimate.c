@@ -210,11 +210,12 @@ static double richardson_free_boundary(const double *q, int levels,
 }
 
 /* The rupture pinned on a node of every level (pin_rupture below): the
- * pin's place x1, the first pin's x0, and one level (2N; 4N for two pins)
- * solved on both pins, probe on x0 and level on x1.  A cavity that closes in the domain
- * (two = 1) pins its reformation too, at x1f (first x0f): probe on both
- * first pins, probe_r on the first rupture pin x0 with x1f, level on x1
- * and x1f, so that each pin's part is seen alone (pin_bias). */
+ * pin's place x1, the first pin's x0, and one level (2N; 4N for two
+ * pins) solved on both pins, probe on x0 and level on x1.  A cavity that
+ * closes in the domain (two = 1) pins its reformation too, at x1f (first
+ * x0f): probe on both first pins, probe_r on the first rupture pin x0 with
+ * x1f, level on x1 and x1f, so that each pin's part is seen alone
+ * (pin_bias). */
 typedef struct {
   double x0, x1;
   ehl_result probe, level;
@@ -274,7 +275,8 @@ static double pin_bias(const rupture_pin *pin, const ehl_result *out,
     double e1f = fabs(reform->value - pin->x1f) + reform->discretization;
     double e0f = fabs(reform->value - pin->x0f);
     double rf = e0f > e1f ? e1f / e0f : 1.0;
-    b = 2 * fabs(probe_r - level) * r * r + 2 * fabs(probe - probe_r) * rf * rf;
+    b = 2 * fabs(probe_r - level) * r * r +
+        2 * fabs(probe - probe_r) * rf * rf;
   }
   return isfinite(b) ? b : INFINITY;
 }
@@ -651,12 +653,11 @@ static int pin_level(family *f, size_t N, double pin, double pin2,
  * reformation's pin 2.6e-4 off at thin Lambda = 3, P = 0.3, N = 200, a
  * bias bar of 2.5e-5 in A that no refinement shrinks: the run went to n =
  * 409600 and failed), and one more probe, 4N on x0 and x1f, lets pin_bias
- * bound each pin's part alone.  Pinned both, thick Lambda = 1, P
- * = 0.1, levels 200 .. 6400: the ratios of successive differences of A,
- * B, h_min, x_r and the cavitated length are 3.90 .. 4.02 (plain: -89 ..
- * 28; pinned at x_r alone: -6.4 .. 6.2).  A family without a cavity, or
- * whose pins
- * cannot be placed, keeps the plain map and the finest level's value
+ * bound each pin's part alone.  Pinned both, thick Lambda = 1, P = 0.1,
+ * levels 200 .. 6400: the ratios of successive differences of A, B,
+ * h_min, x_r and the cavitated length are 3.90 .. 4.02 (plain: -89 .. 28;
+ * pinned at x_r alone: -6.4 .. 6.2).  A family without a cavity, or whose
+ * pins cannot be placed, keeps the plain map and the finest level's value
  * (richardson_free_boundary).  Returns a status only for a spent budget;
  * *seed: the state for the family's coarsest level (NULL: a cold start). */
 static int pin_rupture(family *f, ehl_solver **seed)

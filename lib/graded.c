@@ -369,7 +369,8 @@ static void pin_map2(const ehl_grid_spec *g, map_params *mp)
     return;
   for (double F = Fk[0] - 6 * W; F <= Fk[1] + 6 * W; F += W / 64) {
     double z1 = (F - Fk[0]) / W, z2 = (F - Fk[1]) / W;
-    double slope = 1 - 2 * (s1 * z1 * exp(-z1 * z1) + s2 * z2 * exp(-z2 * z2)) / W;
+    double slope =
+        1 - 2 * (s1 * z1 * exp(-z1 * z1) + s2 * z2 * exp(-z2 * z2)) / W;
     if (!(slope >= 0.5))
       return;
   }
