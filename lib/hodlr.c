@@ -49,13 +49,13 @@ enum { LEAF = 96, FIRST_RANK = 16, OVERSAMPLE = 6 };
 typedef struct node {
   size_t lo, m;              /* rows lo .. lo + m - 1                 */
   struct node *left, *right; /* NULL at a leaf                        */
-  double *lu;                /* leaf: the LU of its block (row major) */
+  double *lu;                /* leaf: the LU of its block's transpose */
   lapack_int *piv;
   /* inner: A12 = U1 V2^T (r1 terms), A21 = U2 V1^T (r2 terms); Y1 and
    * Y2 replace U1 and U2 once the halves are factored */
   int r1, r2;
   double *Y1, *V2, *Y2, *V1; /* m1 x r1, m2 x r1, m2 x r2, m1 x r2     */
-  double *S;                 /* (r1 + r2)^2, LU                        */
+  double *S;                 /* (r1 + r2)^2, the LU of its transpose  */
   lapack_int *spiv;
 } node;
 
@@ -404,6 +404,38 @@ done:
   return 0;
 }
 
+/* B (m x nrhs, row major, rows ldb apart) <- A^{-1} B, lu the LU of A^T:
+ * dgetrf on A's row-major storage read as column major (LAPACKE's row-major
+ * calls transposed A on every solve, and the preconditioner solves once
+ * per GMRES iteration).  One right-hand side is a column already; more
+ * (the factorization's) are transposed into a column-major copy and back. */
+static int lu_solve(const double *lu, const lapack_int *piv, size_t m,
+                    double *B, size_t nrhs, size_t ldb)
+{
+  double *w;
+  int rc;
+  if (nrhs == 1 && ldb == 1)
+    return LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)m, 1, lu,
+                               (lapack_int)m, piv, B, (lapack_int)m) == 0
+               ? 0
+               : -1;
+  if (!(w = malloc(m * nrhs * sizeof *w)))
+    return -1;
+  for (size_t i = 0; i < m; i++)
+    for (size_t j = 0; j < nrhs; j++)
+      w[j * m + i] = B[i * ldb + j];
+  rc = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', (lapack_int)m,
+                           (lapack_int)nrhs, lu, (lapack_int)m, piv, w,
+                           (lapack_int)m) != 0
+           ? -1
+           : 0;
+  for (size_t i = 0; i < m && rc == 0; i++)
+    for (size_t j = 0; j < nrhs; j++)
+      B[i * ldb + j] = w[j * m + i];
+  free(w);
+  return rc;
+}
+
 /* B (t->m x nrhs, row major, ldb) <- A_t^{-1} B */
 static int node_solve(const node *t, double *B, size_t nrhs, size_t ldb)
 {
@@ -411,11 +443,7 @@ static int node_solve(const node *t, double *B, size_t nrhs, size_t ldb)
   int r;
   double *T, *top, *bot;
   if (!t->left)
-    return LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)t->m,
-                          (lapack_int)nrhs, t->lu, (lapack_int)t->m, t->piv,
-                          B, (lapack_int)ldb) == 0
-               ? 0
-               : -1;
+    return lu_solve(t->lu, t->piv, t->m, B, nrhs, ldb);
   m1 = t->left->m;
   m2 = t->right->m;
   top = B;
@@ -437,8 +465,7 @@ static int node_solve(const node *t, double *B, size_t nrhs, size_t ldb)
     cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, t->r2, (int)nrhs,
                 (int)m1, 1.0, t->V1, t->r2, top, (int)ldb, 0.0,
                 T + (size_t)t->r1 * nrhs, (int)nrhs);
-  if (LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', r, (lapack_int)nrhs, t->S, r,
-                     t->spiv, T, (lapack_int)nrhs) != 0) {
+  if (lu_solve(t->S, t->spiv, (size_t)r, T, nrhs, nrhs) != 0) {
     free(T);
     return -1;
   }
@@ -483,8 +510,8 @@ static node *node_factor(ehl_hodlr *h, const ehl_hodlr_op *op, size_t lo,
     if (!t->lu || !t->piv)
       goto fail;
     op->block(op->ctx, lo, m, lo, m, t->lu, m);
-    if (LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)m, t->lu,
-                       (lapack_int)m, t->piv) != 0)
+    if (LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)m, (lapack_int)m,
+                            t->lu, (lapack_int)m, t->piv) != 0) /* A^T */
       goto fail;
     return t;
   }
@@ -525,8 +552,8 @@ static node *node_factor(ehl_hodlr *h, const ehl_hodlr_op *op, size_t lo,
                 (int)m1, 1.0, t->V1, t->r2, t->Y1, t->r1, 0.0,
                 t->S + (size_t)t->r1 * r, (int)r);
   }
-  if (LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)r, (lapack_int)r, t->S,
-                     (lapack_int)r, t->spiv) != 0)
+  if (LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, (lapack_int)r, (lapack_int)r,
+                          t->S, (lapack_int)r, t->spiv) != 0) /* S^T */
     goto fail;
   return t;
 fail:
