@@ -833,3 +833,279 @@ double ehl_layer_deflection_at(const ehl_layer_kernel *k, size_t n,
   }
   return (double)sum;
 }
+
+/* ---- the piecewise-quadratic pressure -------------------------------- */
+
+/* G2(xi) = Int_0^1 ln|xi - tau| tau^2 dtau: the hat primitives' next
+ * moment, ((1 - xi^3) ln|1 - xi| + xi^3 ln|xi|) / 3 - (1/3 + xi/2 + xi^2)
+ * / 3, with ln|xi - 1| = ln|xi| + log1p(-1/xi) from |xi| >= 2 (the loss
+ * ~eps xi^2 of graded.c's G0 and G1), and from |xi| >= 16 the series
+ * ln|xi| / 3 - sum_k xi^-k / (k (k+3)) (the first term left out below
+ * 16^-15 / 270) */
+static double hat_g2(double xi)
+{
+  double a = fabs(xi);
+  if (a >= 16) {
+    double r = 1 / xi, s = 0.0;
+    int K = a >= 1024 ? 5 : a >= 256 ? 7 : a >= 64 ? 9 : 14;
+    for (int j = K; j >= 1; j--)
+      s = (s + 1.0 / ((double)j * (j + 3))) * r;
+    return log(a) / 3 - s;
+  }
+  if (a >= 2) {
+    double la = log(a), l = log1p(-1 / xi), x3 = xi * xi * xi;
+    return la / 3 + (1 - x3) / 3 * l - (1.0 / 9 + xi / 6 + xi * xi / 3);
+  }
+  {
+    double la = xi != 0 ? log(a) : 0.0, b = 1 - xi;
+    double lb = b != 0 ? log(fabs(b)) : 0.0, x3 = xi * xi * xi;
+    return ((1 - x3) * lb + x3 * la) / 3 - (1.0 / 3 + xi / 2 + xi * xi) / 3;
+  }
+}
+
+/* The bubble (s - a)(b - s) of [a, b] under K_D: as interval_share, each
+ * panel [p0, p0 + L] adding the bubble's polynomial in the panel's own
+ * tau, -(u + L tau)(v + L tau) with u = p0 - a, v = p0 - b, against its
+ * moments M_j = Int K_D tau^j ds, j = 0..2: the log's in closed form (G0,
+ * G1, G2), rho's and kappa's by the panel's Gauss-Legendre rule (exact for
+ * the polynomial times the series' accuracy), so that a bubble costs
+ * about one interval_share. */
+static inline void panel_bubble(double a, double b, double p0, double L,
+                                const double *M, double *acc)
+{
+  double u = p0 - a, v = p0 - b;
+  *acc += -u * v * M[0] - L * (u + v) * M[1] - L * L * M[2];
+}
+
+static inline void gauss_moments(const double (*c)[FIT_TERMS], double d0,
+                                 double L, double inv_D, int r, double *M)
+{
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+  for (int i = 0; i < rule_points[r]; i++) {
+    double tau = rule_tau[r][i],
+           v = (rule_wf[r][i] + rule_wr[r][i]) *
+               fit_eval(c, fabs(d0 - L * tau) * inv_D);
+    s0 += v;
+    s1 += v * tau;
+    s2 += v * tau * tau;
+  }
+  M[0] = L * s0;
+  M[1] = L * s1;
+  M[2] = L * s2;
+}
+
+/* (2/pi) ln(|xm - s| / D) over [p0, p1] */
+static inline void log_moments(double xm, double inv_D, double p0, double p1,
+                               double *M)
+{
+  double L = p1 - p0, xi = (xm - p0) / L, lnL = log(L * inv_D), g0, g01;
+  ehl_hat_integrals(xi, &g0, &g01);
+  M[0] = TWO_OVER_PI * L * (lnL + g0);
+  M[1] = TWO_OVER_PI * L * (0.5 * lnL + g0 - g01);
+  M[2] = TWO_OVER_PI * L * (lnL / 3 + hat_g2(xi));
+}
+
+static void rho_bubble(const ehl_layer_kernel *k, double xm, double a,
+                        double b, double lo, double hi, double *acc)
+{
+  double len = (hi - lo) * k->inv_D, wmax = rule_width[RULES - 1];
+  int P = len <= wmax ? 1 : (int)ceil(len / wmax), r = rule_for(len / P);
+  for (int p = 0; p < P; p++) {
+    double p0 = p ? lo + (hi - lo) * p / P : lo;
+    double p1 = p + 1 < P ? lo + (hi - lo) * (p + 1) / P : hi, M[3];
+    gauss_moments(k->t->rho, xm - p0, p1 - p0, k->inv_D, r, M);
+    panel_bubble(a, b, p0, p1 - p0, M, acc);
+  }
+}
+
+static void near_bubble(const ehl_layer_kernel *k, double xm, double a,
+                         double b, double lo, double hi, double *acc)
+{
+  double M[3];
+  log_moments(xm, k->inv_D, lo, hi, M);
+  panel_bubble(a, b, lo, hi - lo, M, acc);
+  if (lo < xm && xm < hi) {
+    rho_bubble(k, xm, a, b, lo, xm, acc);
+    rho_bubble(k, xm, a, b, xm, hi, acc);
+  } else
+    rho_bubble(k, xm, a, b, lo, hi, acc);
+}
+
+static void far_bubble(const ehl_layer_kernel *k, double xm, double a,
+                        double b, double lo, double hi, double *acc)
+{
+  const double wmax = rule_width[RULES - 1] * k->D;
+  int right = lo >= xm;
+  double s = right ? lo : hi, end = right ? hi : lo;
+  while (right ? s < end : s > end) {
+    double w = fmax(wmax, 0.5 * fabs(s - xm)), M[3], p0, p1, next;
+    int r;
+    if (w >= fabs(end - s))
+      next = end;
+    else
+      next = right ? s + w : s - w;
+    p0 = right ? s : next;
+    p1 = right ? next : s;
+    r = p1 - p0 <= wmax ? rule_for((p1 - p0) * k->inv_D) : RULES - 1;
+    gauss_moments(k->t->kappa, xm - p0, p1 - p0, k->inv_D, r, M);
+    panel_bubble(a, b, p0, p1 - p0, M, acc);
+    s = next;
+  }
+}
+
+double ehl_layer_bubble(const ehl_layer_kernel *k, double xm, double a,
+                        double b)
+{
+  double W = EHL_LAYER_XI_MAX * k->D, N = NEAR * k->D, acc = 0.0;
+  double lo = fmax(a, xm - W), hi = fmin(b, xm + W);
+  if (lo < hi) {
+    if (lo < xm - N)
+      far_bubble(k, xm, a, b, lo, fmin(hi, xm - N), &acc);
+    {
+      double nlo = fmax(lo, xm - N), nhi = fmin(hi, xm + N);
+      if (nlo < nhi)
+        near_bubble(k, xm, a, b, nlo, nhi, &acc);
+    }
+    if (hi > xm + N)
+      far_bubble(k, xm, a, b, fmax(lo, xm + N), hi, &acc);
+  }
+  return acc;
+}
+
+/* The reference (layer.h): the bubble (s - a)(b - s) of [a, b] is 2
+ * Int_a^b G(s, t) dt, G the tent of apex (t - a)(b - t)/H at t on the
+ * nodes a, t, b (the Green's function of -d^2/ds^2 on [a, b]), so that its
+ * deflection at xm is 2 H^2 Int_0^1 tau (1 - tau) [K hat_t](xm) dtau, each
+ * hat exact (interval_share), tau by Gauss-Legendre of points points.  The
+ * integrand is smooth but where xm is an end of [a, b], where it goes like
+ * tau^2 ln tau: 8 points are off there by 6e-6 of the largest bubble, 48
+ * points by 1.5e-10 (t-layer). */
+double ehl_layer_bubble_reference(const ehl_layer_kernel *k, double xm,
+                                  double a, double b, int points)
+{
+  double H = b - a, W = EHL_LAYER_XI_MAX * k->D, sum = 0.0;
+  gsl_integration_glfixed_table *g;
+  if (b < xm - W || a > xm + W)
+    return 0.0;
+  if (!(g = gsl_integration_glfixed_table_alloc((size_t)points)))
+    return NAN;
+  for (int i = 0; i < points; i++) {
+    double tau, w, t, f1, r1, f2, r2;
+    gsl_integration_glfixed_point(0.0, 1.0, (size_t)i, &tau, &w, g);
+    t = a + H * tau;
+    interval_share(k, xm, a, t, &f1, &r1);
+    interval_share(k, xm, t, b, &f2, &r2);
+    sum += w * tau * (1 - tau) * (r1 + f2);
+  }
+  gsl_integration_glfixed_table_free(g);
+  return 2 * H * H * sum;
+}
+
+/* the nodal second difference at node i (clamped to 1..n-2) as three
+ * coefficients on p[i-1], p[i], p[i+1]; *at = i - 1 */
+static void second_difference(size_t n, const double *x, size_t i,
+                              size_t *at, double c[3])
+{
+  double h0, h1, w;
+  if (i < 1)
+    i = 1;
+  if (i > n - 2)
+    i = n - 2;
+  h0 = x[i] - x[i - 1];
+  h1 = x[i + 1] - x[i];
+  w = 2 / (h0 + h1);
+  c[0] = w / h0;
+  c[1] = -w * (1 / h0 + 1 / h1);
+  c[2] = w / h1;
+  *at = i - 1;
+}
+
+/* interval e's weights of its ends' second differences: p = p_h - (p''_e
+ * / 2) (s - a)(b - s) on it, p''_e their mean (the slope then jumps at
+ * the nodes by O(h^3) on uniform nodes, by (H_i^2 - H_i-1^2) p''' / 12 on
+ * graded ones; a cubic term that cancels the latter changed c, A and B by
+ * less than their differences between grids) */
+static void interval_weights(const ehl_layer_kernel *k, const double *x,
+                             size_t e, double xm, double w[2])
+{
+  w[0] = w[1] = -0.25 * ehl_layer_bubble(k, xm, x[e], x[e + 1]);
+}
+
+/* row m's correction */
+static void quadratic_row(const ehl_layer_kernel *k, size_t n,
+                          const double *x, double xm, double *row)
+{
+  double W = EHL_LAYER_XI_MAX * k->D;
+  for (size_t e = first_interval(n, x, xm - W); e + 1 < n && x[e] < xm + W;
+       e++) {
+    double w[2], c[3];
+    size_t at;
+    interval_weights(k, x, e, xm, w);
+    for (size_t end = e; end <= e + 1; end++) {
+      second_difference(n, x, end, &at, c);
+      for (int j = 0; j < 3; j++)
+        row[at + (size_t)j] += w[end - e] * c[j];
+    }
+  }
+}
+
+static void fill_block_quadratic(size_t b, void *data)
+{
+  const rows_job *job = data;
+  size_t end = (b + 1) * ROW_BLOCK < job->rows ? (b + 1) * ROW_BLOCK
+                                               : job->rows;
+  for (size_t m = b * ROW_BLOCK; m < end; m++) {
+    double *row = job->kmat + m * job->n;
+    fill_row(job->k, job->n, job->x, m, row);
+    quadratic_row(job->k, job->n, job->x, job->x[m], row);
+  }
+}
+
+int ehl_layer_quadratic_matrix(const ehl_layer_kernel *k, size_t n,
+                               const double *x, double *kmat)
+{
+  int mirror = n > 1;
+  rows_job job = {k, n, n, x, kmat};
+  size_t blocks;
+  if (n < 3)
+    return ehl_layer_hat_matrix(k, n, x, kmat);
+  for (size_t i = 0; i < n && mirror; i++)
+    mirror = x[i] == -x[n - 1 - i];
+  if (mirror)
+    job.rows = n / 2 + 1;
+  blocks = (job.rows + ROW_BLOCK - 1) / ROW_BLOCK;
+  ehl_parallel_map(blocks, blocks > 1 ? 0 : 1, fill_block_quadratic, NULL,
+                   &job);
+  for (size_t m = job.rows; m < n; m++) {
+    const double *src = kmat + (n - 1 - m) * n;
+    double *row = kmat + m * n;
+    for (size_t j = 0; j < n; j++)
+      row[j] = src[n - 1 - j];
+  }
+  return EHL_SUCCESS;
+}
+
+double ehl_layer_quadratic_deflection_at(const ehl_layer_kernel *k, size_t n,
+                                         const double *x, const double *p,
+                                         double xq)
+{
+  long double sum = 0.0L;
+  double W = EHL_LAYER_XI_MAX * k->D;
+  if (n < 3)
+    return ehl_layer_deflection_at(k, n, x, p, xq);
+  for (size_t e = first_interval(n, x, xq - W); e + 1 < n && x[e] < xq + W;
+       e++) {
+    double fall, rise, w[2], c[3], corr = 0.0;
+    size_t at;
+    interval_share(k, xq, x[e], x[e + 1], &fall, &rise);
+    sum += (long double)fall * p[e] + (long double)rise * p[e + 1];
+    interval_weights(k, x, e, xq, w);
+    for (size_t end = e; end <= e + 1; end++) {
+      second_difference(n, x, end, &at, c);
+      corr += w[end - e] *
+              (c[0] * p[at] + c[1] * p[at + 1] + c[2] * p[at + 2]);
+    }
+    sum += (long double)corr;
+  }
+  return (double)sum;
+}

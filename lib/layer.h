@@ -93,6 +93,28 @@ int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
 double ehl_layer_deflection_at(const ehl_layer_kernel *k, size_t n,
                                const double *x, const double *p, double xq);
 
+/* The same for a piecewise-quadratic pressure: on each interval the hats
+ * less (p''_e / 2) (s - x_e)(x_e+1 - s), p''_e the mean of the second
+ * differences at its two nodes (the ends' clamped to their neighbours').
+ * For the incompressible thin layer, whose kernel is (4/3) D^3 d^2/dx^2
+ * at wavelengths beyond D, hats put a spike into the deflection at every
+ * kink; the quadratic leaves kinks of O(h^3) only (layer.c, doc/model.md
+ * sec. 7).  Returns 0. */
+int ehl_layer_quadratic_matrix(const ehl_layer_kernel *k, size_t n,
+                               const double *x, double *kmat);
+double ehl_layer_quadratic_deflection_at(const ehl_layer_kernel *k, size_t n,
+                                         const double *x, const double *p,
+                                         double xq);
+
+/* The deflection at xm of the bubble (s - a)(b - s) on [a, b] (0 on the
+ * rest of the line): the log's moments in closed form, the rest as the
+ * hats' (layer.c); and its reference, each bubble a superposition of tents
+ * (exact hats) by Gauss-Legendre of points points over the apex. */
+double ehl_layer_bubble(const ehl_layer_kernel *k, double xm, double a,
+                        double b);
+double ehl_layer_bubble_reference(const ehl_layer_kernel *k, double xm,
+                                  double a, double b, int points);
+
 /* The first method, kept as the reference (t-layer): every interval whole,
  * the off-axis log by complex-log primitives, S from its Chebyshev table
  * by Gauss-Legendre (3 or 5 points, or panels of D/2 with 16); about 100

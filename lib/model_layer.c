@@ -22,6 +22,7 @@ typedef struct {
   ehl_layer_dry dry;
   double D, nu, s, alpha; /* s: the Winkler compliance, alpha^3 = 3 pi s/8 */
   ehl_layer_base base;
+  int quadratic; /* the graded grid's p is piecewise quadratic (below) */
   int refs;
 } layer_instance;
 
@@ -154,6 +155,7 @@ static double layer_rigid_h0(const ehl_model *m, double Lambda)
   return ehl_layer_rigid_h0(&p, Lambda);
 }
 
+
 static void layer_deflect(struct ehl_solver *s, const double *p,
                           double *delta)
 {
@@ -168,14 +170,18 @@ static int layer_influence(const void *data, size_t n, double dx, double *K)
 static int layer_hat_matrix(const void *data, size_t n, const double *x,
                             double *kmat)
 {
-  return ehl_layer_hat_matrix(((const layer_instance *)data)->k, n, x, kmat);
+  const layer_instance *li = data;
+  return li->quadratic ? ehl_layer_quadratic_matrix(li->k, n, x, kmat)
+                       : ehl_layer_hat_matrix(li->k, n, x, kmat);
 }
 
 static double layer_deflection_at(const void *data, size_t n, const double *x,
                                   const double *p, double xq)
 {
-  return ehl_layer_deflection_at(((const layer_instance *)data)->k, n, x, p,
-                                 xq);
+  const layer_instance *li = data;
+  return li->quadratic
+             ? ehl_layer_quadratic_deflection_at(li->k, n, x, p, xq)
+             : ehl_layer_deflection_at(li->k, n, x, p, xq);
 }
 
 /* ---- the shared instances ------------------------------------------- */
@@ -293,6 +299,10 @@ static int instance_make(double D, double nu, ehl_layer_base base,
     instance_free(li);
     return rc;
   }
+  /* the incompressible thin layer: its (4/3) D^3 p'' at the contact's
+   * scale b outweighs the Winkler s p */
+  li->quadratic = D < li->dry.b &&
+                  li->s * li->dry.b * li->dry.b <= 4.0 / 3 * D * D * D;
   li->m = layer_table;
   li->m.data = li;
   li->m.c_dry = li->dry.c;

@@ -11,7 +11,12 @@
  *      B_thin: D = 1e-3 and 1e-2 (nu = 0.3) at Lambda_thin = 1, c and h_min
  *      within 1e-3 at D = 1e-3 and closer there than at 1e-2;
  *  (c) the options the layer refuses: no thickness, nu outside [0, 1/2];
- *  (d) the uniform and clustered grids (the FFT) against the graded one. */
+ *  (d) the uniform and clustered grids (the FFT) against the graded one;
+ *  (e) the incompressible thin layer (nu = 1/2, D = 1e-3, Lambda = 1):
+ *      grid convergence of order 2 on the graded grid (its pressure
+ *      piecewise quadratic: with hats the kernel's (4/3) D^3 p'' saw the
+ *      kinks and the orders were 2.8 to 2.9 at n = 800 .. 3200, the bars
+ *      missing tol on 6400 nodes). */
 #include <math.h>
 #include <string.h>
 
@@ -259,11 +264,40 @@ static void cavitating_layer_domain(void)
      r[1].x_max, rc[1], r[1].c.value, r[1].c.error);
 }
 
+/* (e) */
+static void incompressible_order(void)
+{
+  ehl_options o;
+  ehl_result rows[5];
+  const char *names[3] = {"c", "A", "B"};
+  int rc;
+  ehl_options_default(&o);
+  o.problem.substrate = EHL_LAYER;
+  o.problem.thickness = 1e-3;
+  o.problem.poisson = 0.5;
+  o.tuning.grid = EHL_GRID_GRADED;
+  memset(rows, 0, sizeof rows);
+  rc = ehl_convergence_study(&o, 1.0, 0.0, 200, 5, rows);
+  for (int q = 0; q < 3; q++) {
+    double v[3], order;
+    for (int j = 0; j < 3; j++) {
+      const ehl_result *r = &rows[2 + j]; /* n = 800, 1600, 3200 */
+      v[j] = q == 0 ? r->c.value : q == 1 ? r->A.value : r->B.value;
+    }
+    order = log2((v[1] - v[0]) / (v[2] - v[1]));
+    ok(rc == EHL_SUCCESS && isfinite(order) && order >= 1.8 && order <= 2.3,
+       "incompressible thin layer (nu = 1/2, D = 1e-3, Lambda = 1): %s on "
+       "n = 800, 1600, 3200: %.12g, %.12g, %.12g, observed order %.3f in "
+       "[1.8, 2.3]", names[q], v[0], v[1], v[2], order);
+  }
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
   refusals();
   grids_agree();
+  incompressible_order();
   cavitating_deep_layer();
   cavitating_layer_domain();
   thick_limit();

@@ -15,7 +15,12 @@
  *      delta = (4/3) D^3 p'';
  *  (e) the hat matrix on any nodes against adaptive quadrature on graded
  *      ones; on uniform ones its assembly against the Toeplitz row, and the
- *      deflection at a node against the matrix row. */
+ *      deflection at a node against the matrix row;
+ *  (f) the piecewise-quadratic pressure: the bubble's deflection against
+ *      adaptive quadrature of K_D and against tents of exact hats, and the
+ *      incompressible thin layer's deflection of a Gaussian on nodes
+ *      coarser than D: the hats' off by O(1), the quadratic's error
+ *      falling like dx^2. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -616,6 +621,146 @@ static void timing(void)
   }
 }
 
+typedef struct {
+  const ehl_layer_kernel *k;
+  double xm, a, b;
+} bubble_params;
+
+static double bubble_integrand(double s, void *data)
+{
+  const bubble_params *q = data;
+  return s == q->xm ? 0.0
+                    : ehl_layer_kernel_at(q->k, q->xm - s) * (s - q->a) *
+                          (q->b - s);
+}
+
+/* Int K_D(xm - s) (s - a)(b - s) ds over [a, b] by QAGS, cut at xm and
+ * into pieces of D (the kernel's scale) */
+static double bubble_quadrature(const ehl_layer_kernel *k, double D,
+                                double xm, double a, double b,
+                                gsl_integration_workspace *w)
+{
+  bubble_params q = {k, xm, a, b};
+  gsl_function F = {bubble_integrand, &q};
+  double sum = 0.0, lo = a;
+  while (lo < b) {
+    double hi = fmin(b, lo + D), r, e;
+    if (lo < xm && xm < hi)
+      hi = xm;
+    if (gsl_integration_qags(&F, lo, hi, 0.0, 1e-13, 1000, w, &r, &e) !=
+        GSL_SUCCESS)
+      return NAN;
+    sum += r;
+    lo = hi;
+  }
+  return sum;
+}
+
+/* (f) */
+static void quadratic_pressure(void)
+{
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+  /* the bubble: intervals of 0.01 D to 3 D, at their own ends, inside
+   * the near zone and beyond it */
+  {
+    const double Ds[3] = {1e-3, 0.1, 10}, widths[4] = {0.01, 0.3, 1, 3};
+    const double offsets[5] = {0, 1, 0.5, 2.7, 7.3}; /* xm - a, in D */
+    double worst = 0.0, worst_tent = 0.0;
+    int all = 1;
+    for (int j = 0; j < 3; j++) {
+      ehl_layer_kernel *k = NULL;
+      double D = Ds[j];
+      all &= ehl_layer_kernel_create(D, 0.5, EHL_BASE_BONDED, &k) ==
+             EHL_SUCCESS;
+      for (int iw = 0; iw < 4 && k; iw++)
+        for (int io = 0; io < 5; io++)
+          for (int side = -1; side <= 1; side += 2) {
+            double H = widths[iw] * D, a = 0.37 * D;
+            double xm = side < 0 ? a - offsets[io] * D
+                                 : a + H + offsets[io] * D;
+            double f = ehl_layer_bubble(k, xm, a, a + H);
+            double g = bubble_quadrature(k, D, xm, a, a + H, w);
+            double t = ehl_layer_bubble_reference(k, xm, a, a + H, 48);
+            /* relative to the bubble's size H^3 max|K| on it */
+            double scale = H * H * H * fabs(ehl_layer_kernel_at(k, H));
+            scale = fmax(scale, fabs(g));
+            worst = fmax(worst, fabs(f - g) / scale);
+            worst_tent = fmax(worst_tent, fabs(f - t) / scale);
+          }
+      ehl_layer_kernel_free(k);
+    }
+    ok(all && worst <= 1e-13 && worst_tent <= 2e-9,
+       "the bubble's deflection (D = 1e-3, 0.1, 10, widths 0.01 D to 3 D): "
+       "within %.1e of adaptive quadrature of K_D, %.1e of 48 tents of "
+       "exact hats", worst, worst_tent);
+  }
+  /* the incompressible thin layer, D = 0.02, a Gaussian on uniform nodes
+   * dx = 5 D and 2.5 D on [-3, 3], against the hats on nodes of D / 40
+   * (whose error, ~ (dx / D)^3 of the deflection, is below 1e-4) at the
+   * common nodes; the thin-layer law (4/3) D^3 p'' itself is 1.7e-2 off
+   * here (limits() above) */
+  {
+    const double D = 0.02, dxs[2] = {0.1, 0.05}, dxf = 5e-4;
+    const size_t nf = 12001;
+    double err_hat[2] = {0, 0}, err_quad[2] = {0, 0}, scale = 0.0, ksum;
+    double *pf = malloc(nf * sizeof *pf), *df = malloc(nf * sizeof *df);
+    ehl_layer_kernel *k = NULL;
+    int all = ehl_layer_kernel_create(D, 0.5, EHL_BASE_BONDED, &k) ==
+              EHL_SUCCESS;
+    for (size_t i = 0; i < nf; i++) {
+      double x = -3 + (double)i * dxf;
+      pf[i] = exp(-4 * x * x);
+    }
+    all &= layer_deflection(D, 0.5, EHL_BASE_BONDED, nf, dxf, pf, df,
+                            &ksum) == EHL_SUCCESS;
+    for (size_t i = 0; i < nf; i++)
+      scale = fmax(scale, fabs(df[i]));
+    for (int j = 0; j < 2 && all; j++) {
+      size_t n = (size_t)lround(6 / dxs[j]) + 1,
+             stride = (size_t)lround(dxs[j] / dxf);
+      double *x = malloc(n * sizeof *x), *p = malloc(n * sizeof *p);
+      double *Kh = malloc(n * n * sizeof *Kh), *Kq = malloc(n * n * sizeof *Kq);
+      double wh = 0.0, wq = 0.0;
+      for (size_t i = 0; i < n; i++) {
+        x[i] = -3 + (double)i * dxs[j];
+        p[i] = exp(-4 * x[i] * x[i]);
+      }
+      all &= ehl_layer_hat_matrix(k, n, x, Kh) == EHL_SUCCESS &&
+             ehl_layer_quadratic_matrix(k, n, x, Kq) == EHL_SUCCESS;
+      for (size_t m = 0; m < n; m++) {
+        double dh = 0.0, dq = 0.0, ref = df[m * stride];
+        for (size_t i = 0; i < n; i++) {
+          dh += Kh[m * n + i] * p[i];
+          dq += Kq[m * n + i] * p[i];
+        }
+        wh = fmax(wh, fabs(dh - ref));
+        wq = fmax(wq, fabs(dq - ref));
+        /* the deflection at a point, as the matrix row at a node */
+        if (m == n / 2 + 3)
+          all &= fabs(ehl_layer_quadratic_deflection_at(k, n, x, p, x[m]) -
+                      dq) <= 1e-14 * scale;
+      }
+      err_hat[j] = wh / scale;
+      err_quad[j] = wq / scale;
+      free(x);
+      free(p);
+      free(Kh);
+      free(Kq);
+    }
+    ehl_layer_kernel_free(k);
+    free(pf);
+    free(df);
+    ok(all && err_hat[0] >= 0.5 && err_hat[1] >= 0.1 &&
+           err_quad[0] <= 0.05 && err_quad[0] / err_quad[1] >= 3,
+       "Gaussian pressure, nu = 1/2, D = 0.02 on nodes of 5 D and 2.5 D, "
+       "against hats on D / 40: deflection off by %.2f and %.2f of its "
+       "largest with hats, %.1e and %.1e (ratio %.1f: second order or better) "
+       "piecewise quadratic", err_hat[0], err_hat[1], err_quad[0],
+       err_quad[1], err_quad[0] / err_quad[1]);
+  }
+  gsl_integration_workspace_free(w);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off(); /* the quadratures report by status */
@@ -626,6 +771,7 @@ int main(void)
   hat_matrix();
   fits();
   fast_matrix();
+  quadratic_pressure();
   timing();
   return tap_done();
 }
