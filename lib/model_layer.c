@@ -3,9 +3,11 @@
  * contact (layer_dry.c), and the laws between the half-space's and the
  * Winkler coating's that place its nodes and start its solves.
  *
- * An instance is made per (D, nu, base) and shared by every solver that
- * asks for it (a family's levels, a sweep's threads): the kernel's tables
- * and the dry contact cost tenths of a second, the same for each. */
+ * An instance is made per (D, nu, base) and kind of grid (graded or not:
+ * the graded grid's pressure may be piecewise quadratic) and shared by
+ * every solver that asks for it (a family's levels, a sweep's threads):
+ * the kernel's tables and the dry contact cost tenths of a second, the
+ * same for each. */
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -22,7 +24,8 @@ typedef struct {
   ehl_layer_dry dry;
   double D, nu, s, alpha; /* s: the Winkler compliance, alpha^3 = 3 pi s/8 */
   ehl_layer_base base;
-  int quadratic; /* the graded grid's p is piecewise quadratic (below) */
+  int graded;    /* made for the graded grid (the key has it: below) */
+  int quadratic; /* its p is piecewise quadratic (below) */
   int refs;
 } layer_instance;
 
@@ -200,23 +203,27 @@ static void instance_free(layer_instance *li)
 }
 
 static int instance_make(double D, double nu, ehl_layer_base base,
-                         layer_instance **out);
+                         int graded, layer_instance **out);
 
 static int layer_create(const ehl_options *o, void **data)
 {
   double D = o->problem.thickness, nu = o->problem.poisson;
   ehl_layer_base base = o->problem.base;
   layer_instance *li = NULL;
-  int rc = EHL_SUCCESS, free_slot = -1;
+  /* the graded grid's matrix and the deflection between its nodes may
+   * take p piecewise quadratic; the uniform and clustered grids' FFT row
+   * is the hats', and so is their deflection between the nodes */
+  int rc = EHL_SUCCESS, free_slot = -1,
+      graded = o->tuning.grid == EHL_GRID_GRADED;
   pthread_mutex_lock(&cache_lock);
   for (int i = 0; i < CACHE && !li; i++) {
     if (cache[i] && cache[i]->D == D && cache[i]->nu == nu &&
-        cache[i]->base == base)
+        cache[i]->base == base && cache[i]->graded == graded)
       li = cache[i];
     else if (free_slot < 0 && (!cache[i] || cache[i]->refs == 0))
       free_slot = i;
   }
-  if (!li && (rc = instance_make(D, nu, base, &li)) == EHL_SUCCESS &&
+  if (!li && (rc = instance_make(D, nu, base, graded, &li)) == EHL_SUCCESS &&
       free_slot >= 0) { /* an unused instance makes room */
     instance_free(cache[free_slot]);
     cache[free_slot] = li;
@@ -279,7 +286,7 @@ static const ehl_model layer_table = {
 const ehl_model *ehl_model_layer(void) { return &layer_table; }
 
 static int instance_make(double D, double nu, ehl_layer_base base,
-                         layer_instance **out)
+                         int graded, layer_instance **out)
 {
   layer_instance *li = calloc(1, sizeof *li);
   int rc;
@@ -301,7 +308,8 @@ static int instance_make(double D, double nu, ehl_layer_base base,
   }
   /* the incompressible thin layer: its (4/3) D^3 p'' at the contact's
    * scale b outweighs the Winkler s p */
-  li->quadratic = D < li->dry.b &&
+  li->graded = graded;
+  li->quadratic = graded && D < li->dry.b &&
                   li->s * li->dry.b * li->dry.b <= 4.0 / 3 * D * D * D;
   li->m = layer_table;
   li->m.data = li;
