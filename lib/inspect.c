@@ -61,6 +61,7 @@ int ehl_solver_apply(ehl_solver *s, ehl_operator op, const double *u,
     rc = ehl_residual(s, w, out) == 0 ? EHL_SUCCESS : EHL_ERESIDUAL;
     break;
   case EHL_OP_JTIMES:
+    s->hj_valid = 0; /* J at this u, whatever point the film was last at */
     ehl_jtimes(s, w, in, out);
     break;
   case EHL_OP_PRECOND_SETUP:

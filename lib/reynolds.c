@@ -29,6 +29,7 @@
  * (E) and their parts of the load and of A, B, E. */
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -417,15 +418,46 @@ int ehl_residual(ehl_solver *s, const double *u, double *F)
   return 0;
 }
 
+/* The rows of (p, h) in the cavity branch, with their D and dD, into
+ * s->cav_row and s->cav_d: they depend on the point alone, and GMRES
+ * multiplies by J at one point many times (the thin coating's cavitating
+ * run spent 16% of its time finding them again in every product).  0, or
+ * -1 if the lists cannot be allocated. */
+static int cavity_list(ehl_solver *s, const double *p, const double *h)
+{
+  size_t n = s->n, m = 0;
+  if (!s->cav_row) {
+    s->cav_row = malloc(n * sizeof *s->cav_row);
+    s->cav_d = malloc(4 * n * sizeof *s->cav_d);
+    if (!s->cav_row || !s->cav_d) {
+      free(s->cav_row);
+      free(s->cav_d);
+      s->cav_row = NULL;
+      s->cav_d = NULL;
+      return -1;
+    }
+  }
+  for (size_t i = 1; i + 1 < n; i++) {
+    double *d = s->cav_d + 4 * m;
+    if (cavity_row(s, p, h, i, &d[0], d + 1))
+      s->cav_row[m++] = i;
+  }
+  s->cav_rows = m;
+  return 0;
+}
+
 void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
 {
   size_t n = s->n;
   const double *p = u, *h = s->hj;
   double *dh = s->dh, dQprev = 0.0;
+  int cav = s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS;
   if (!s->hj_valid) {
     ehl_film(s, p, u[n], s->deltaj, s->hj);
     s->hj_valid = 1;
   }
+  if (cav && s->hj_valid != 2 && cavity_list(s, p, h) == 0)
+    s->hj_valid = 2; /* the cavity rows are this film's */
   /* dh = -dc - d(delta), the deflection being linear in p */
   s->model->deflect(s, v, s->dtmp);
   for (size_t i = 0; i < n; i++)
@@ -448,7 +480,15 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
       Jv[i] = (dQ - dQprev) / (s->Lambda * s->wcell[i]);
     dQprev = dQ;
   }
-  if (s->opt.problem.cavitation == EHL_CAVITATION_REYNOLDS)
+  if (cav && s->hj_valid == 2)
+    for (size_t k = 0; k < s->cav_rows; k++) {
+      size_t i = s->cav_row[k];
+      const double *d = s->cav_d + 4 * k;
+      Jv[i] = -d[0] * v[i] - (p[i] + s->opt.problem.cavity_pressure) *
+                                 (d[1] * dh[i - 1] + d[2] * dh[i] +
+                                  d[3] * dh[i + 1]);
+    }
+  else if (cav) /* no room for the lists: found again */
     for (size_t i = 1; i + 1 < n; i++) {
       double D, dD[3];
       if (cavity_row(s, p, h, i, &D, dD))

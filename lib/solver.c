@@ -706,6 +706,8 @@ void ehl_solver_free(ehl_solver *s)
   free(s->h);
   free(s->deltaj);
   free(s->hj);
+  free(s->cav_row);
+  free(s->cav_d);
   free(s->dh);
   free(s->dtmp);
   free(s->iu);

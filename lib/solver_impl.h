@@ -88,7 +88,11 @@ struct ehl_solver {
                           deflection by p - p_ref (and the far tails)  */
   double *deltaj, *hj; /* at the point J*v and the preconditioner use */
   double *dh, *dtmp;   /* J*v work                                     */
-  int hj_valid;
+  int hj_valid;        /* 1: (deltaj, hj) are the film at the J*v point;
+                          2: and the cavity rows below are its too      */
+  size_t *cav_row;     /* J*v's cavity rows at that point (ehl_jtimes): */
+  double *cav_d;       /* their D and dD by h_{i-1..i+1}, 4 a row       */
+  size_t cav_rows;     /* how many                                      */
   double *source;      /* manufactured source of (R), NULL normally   */
 
   const ehl_model *model; /* the substrate's constants and operations */
