@@ -1009,7 +1009,9 @@ int ehl_family_compute(ehl_family *F, double Lambda, double T,
   F->kept = 0;
   memset(&F->f, 0, sizeof F->f);
   F->f.o = F->o;
+  ehl_nodes_scope_begin(); /* the levels share their nodes */
   rc = family_run(&F->f, Lambda, T, res);
+  ehl_nodes_scope_end();
   if (rc == EHL_SUCCESS || rc == EHL_EACCURACY) {
     F->kept = 1;
     F->kept_rc = rc;

@@ -48,6 +48,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
@@ -224,8 +225,12 @@ static double map_F(double x, void *data)
   if (m->alpha > 0)
     F += m->alpha * (asinh((x - m->b) / m->d) + asinh((x + m->b) / m->d));
   if (m->bend != 0) {
+    /* the bend beyond 9 widths, below exp(-81) |s| < 2^-54 |F|, is less
+     * than half of F's last bit: F + bend rounds to F, and exp is not
+     * needed (bit for bit the sum; most of a grid's nodes lie there) */
     double z = (F - m->bend_at) / m->bend_width;
-    F += m->bend * exp(-z * z);
+    if (!(z * z >= 81 && fabs(m->bend) * 1e-35 < 0x1p-54 * fabs(F)))
+      F += m->bend * exp(-z * z);
   }
   return F - m->target;
 }
@@ -310,6 +315,127 @@ static double map_inverse(gsl_root_fsolver *solver, map_params *mp,
   return gsl_root_fsolver_root(solver);
 }
 
+/* The nodes of a map, kept across its grids.  Node k of N intervals
+ * inside the domain solves F(x) = F0 + (k/N) (F1 - F0) from the one
+ * bracket [x_min, x_max], and k/N = (k m)/(N m) exactly: on every grid of
+ * the map, whatever its N or its extension, the node at a fraction t of
+ * the domain is the same double.  So is the node j steps / r beyond an
+ * end in an extension of e steps of the grid of N: (2j step)/(2r) is
+ * (j step)/r, for refinements r that differ by powers of 2.  A family
+ * solves one map on N, 2N, 4N, 8N and its truncation pair on N extended
+ * r and 2r times finer (and a cavitating one two more maps, the pin's,
+ * which are not symmetric, so that each node is solved for), and Brent's
+ * dozen evaluations of F per node took a quarter of the thin coating's
+ * cavitating run (Lambda = 1, n = 6400).  Within a scope
+ * (ehl_nodes_scope_begin .. end: one ehl_family_compute) the calling
+ * thread keeps the nodes of the finest grid of its last NODE_SLOTS maps
+ * and extensions; a grid takes those at its places and solves the
+ * others, the values bit for bit those it would have solved.  The ends
+ * (of the domain, of an extension) are not taken: a grid without
+ * extension has the domain's exactly, an extended one solves them.  Each
+ * call starts cold. */
+typedef struct {
+  map_params mp;       /* the map (its target unused)                 */
+  double x_min, x_max; /* the domain, the bracket of its nodes          */
+  int symmetric;       /* the right half the mirror of the left         */
+  int side;            /* 0 the domain, -1 / +1 the left / right extension */
+  size_t base_N, ext;  /* an extension's: the grid's N and its steps    */
+  size_t res;          /* resolution kept: N (domain) or r (extension)  */
+  double *x;           /* its nodes 0..res (domain), 0..res ext (extension)
+                          from the end out; NULL: an empty slot         */
+  unsigned long used;  /* when last used (the oldest makes room)        */
+} node_slot;
+
+enum { NODE_SLOTS = 8 };
+static _Thread_local node_slot node_cache[NODE_SLOTS];
+static _Thread_local unsigned long node_clock;
+static _Thread_local int node_scope;
+
+void ehl_nodes_scope_begin(void)
+{
+  node_scope++;
+}
+
+void ehl_nodes_scope_end(void)
+{
+  if (node_scope > 0 && --node_scope == 0)
+    for (int i = 0; i < NODE_SLOTS; i++) {
+      free(node_cache[i].x);
+      node_cache[i] = (node_slot){0};
+    }
+}
+
+static int same_nodes(const node_slot *c, const node_slot *key)
+{
+  const map_params *a = &c->mp, *b = &key->mp;
+  return c->x && a->L == b->L && a->d == b->d && a->alpha == b->alpha &&
+         a->b == b->b && a->bend == b->bend && a->bend_at == b->bend_at &&
+         a->bend_width == b->bend_width && c->x_min == key->x_min &&
+         c->x_max == key->x_max && c->symmetric == key->symmetric &&
+         c->side == key->side && c->base_N == key->base_N &&
+         c->ext == key->ext;
+}
+
+/* The resolutions a and b share their places (m = b / a or a / b): any
+ * two of the domain's, powers of 2 apart for an extension's */
+static int nested(const node_slot *key, size_t a, size_t b, size_t m)
+{
+  return (a >= b ? a % b : b % a) == 0 && (key->side == 0 || !(m & (m - 1)));
+}
+
+/* The kept nodes at key's places 0 < k < count (key->res the resolution),
+ * into x[k] (x of count + 1 values, NAN where none is kept). */
+static void nodes_lookup(const node_slot *key, size_t count, double *x)
+{
+  for (size_t k = 0; k <= count; k++)
+    x[k] = NAN;
+  for (int i = 0; i < NODE_SLOTS; i++) {
+    node_slot *c = &node_cache[i];
+    size_t kept = key->side ? c->res * c->ext : c->res;
+    if (!same_nodes(c, key))
+      continue;
+    if (c->res >= key->res && nested(key, c->res, key->res,
+                                     c->res / key->res)) {
+      size_t m = c->res / key->res; /* a finer grid: every node */
+      for (size_t k = 1; k < count; k++)
+        x[k] = c->x[k * m];
+    } else if (nested(key, c->res, key->res, key->res / c->res)) {
+      size_t m = key->res / c->res; /* a coarser one: every m-th */
+      for (size_t k = 1; k < kept; k++)
+        x[k * m] = c->x[k];
+    }
+    c->used = ++node_clock;
+    return;
+  }
+}
+
+/* Keep x[0..count], key's nodes at its resolution, if they are the finest
+ * yet of key's map and place (or none is kept); a failed allocation keeps
+ * nothing. */
+static void nodes_keep(const node_slot *key, size_t count, const double *x)
+{
+  node_slot *c = NULL;
+  double *copy;
+  for (int i = 0; i < NODE_SLOTS && !c; i++)
+    if (same_nodes(&node_cache[i], key))
+      c = &node_cache[i];
+  if (c && c->res >= key->res)
+    return;
+  if (!c) {
+    c = &node_cache[0];
+    for (int i = 1; i < NODE_SLOTS; i++)
+      if (node_cache[i].used < c->used)
+        c = &node_cache[i];
+  }
+  if ((copy = malloc((count + 1) * sizeof *copy)) != NULL) {
+    memcpy(copy, x, (count + 1) * sizeof *copy);
+    free(c->x);
+    *c = *key;
+    c->x = copy;
+    c->used = ++node_clock;
+  }
+}
+
 int ehl_graded_extend(const ehl_grid_spec *g, double factor, int refine,
                       ehl_grid_spec *out)
 {
@@ -345,7 +471,9 @@ size_t ehl_graded_intervals(const ehl_grid_spec *g)
 int ehl_grid_graded(const ehl_grid_spec *g, double *x)
 {
   map_params mp = {0};
-  double F0, F1, step, lo, hi;
+  double F0, F1, step, lo, hi, *kept = NULL, *at[3] = {NULL, NULL, NULL};
+  node_slot key[3];
+  size_t count[3];
   gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   size_t N = ehl_graded_intervals(g), half, r = (size_t)g->ext_refine;
   size_t l = r > 1 ? r * g->ext_left : g->ext_left;
@@ -375,11 +503,36 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
               mp.bend == 0; /* a pin bends one side only */
   if (symmetric)
     lo = -hi;
+  /* the places kept from other grids: the domain's, the extensions' */
+  {
+    node_slot base = {mp, g->x_min, g->x_max, symmetric, 0, 0, 0, 0, NULL, 0};
+    size_t el = r * g->ext_left, er = r * g->ext_right;
+    key[0] = key[1] = key[2] = base;
+    key[0].res = g->N;
+    key[1].side = -1;
+    key[2].side = 1;
+    key[1].base_N = key[2].base_N = g->N;
+    key[1].ext = g->ext_left;
+    key[2].ext = g->ext_right;
+    key[1].res = key[2].res = r;
+    count[0] = g->N;
+    count[1] = g->ext_left ? el : 0;
+    count[2] = g->ext_right ? er : 0;
+    if (node_scope > 0 &&
+        (kept = malloc((count[0] + count[1] + count[2] + 3) * sizeof *kept)))
+      for (int k = 0; k < 3; k++) {
+        at[k] = kept + (k == 0 ? 0 : k == 1 ? count[0] + 1
+                                            : count[0] + count[1] + 2);
+        nodes_lookup(&key[k], count[k], at[k]);
+      }
+  }
   x[0] = lo;
   x[N] = hi;
   half = symmetric ? N / 2 : N - 1;
   for (size_t i = 1; i <= half && i < N; i++) {
-    if (i < l) /* the left extension, r times finer */
+    if (kept && i < l && !isnan(at[1][l - i]))
+      x[i] = at[1][l - i]; /* solved on another grid of the map */
+    else if (i < l) /* the left extension, r times finer */
       x[i] = map_inverse(solver, &mp,
                          F0 - (double)(l - i) * step / (double)r, lo,
                          g->x_min);
@@ -387,12 +540,16 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
       x[i] = i == l ? g->x_min : g->x_max; /* a pinned map's domain ends
                                               (its target there may round
                                               past them) */
+    else if (kept && i - l <= g->N && !isnan(at[0][i - l]))
+      x[i] = at[0][i - l];
     else if (i - l <= g->N) /* the same bracket for every node and every
                                N: nested bit for bit */
       x[i] = map_inverse(
           solver, &mp,
           F0 + ((double)(i - l) / (double)g->N) * (F1 - F0), g->x_min,
           g->x_max);
+    else if (kept && !isnan(at[2][i - l - g->N]))
+      x[i] = at[2][i - l - g->N];
     else
       x[i] = map_inverse(solver, &mp,
                          F1 + (double)(i - l - g->N) * step / (double)r,
@@ -406,7 +563,21 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
   }
   gsl_root_fsolver_free(solver);
   for (size_t i = 0; i < N; i++)
-    if (!(x[i + 1] > x[i]))
+    if (!(x[i + 1] > x[i])) {
+      free(kept);
       return EHL_EINVAL; /* too many nodes for double precision */
+    }
+  if (node_scope > 0) {
+    double *left = kept ? kept + count[0] + 1 : NULL;
+    nodes_keep(&key[0], count[0], x + l);
+    if (left && count[1]) { /* from the end out */
+      for (size_t j = 0; j <= count[1]; j++)
+        left[j] = x[l - j];
+      nodes_keep(&key[1], count[1], left);
+    }
+    if (count[2])
+      nodes_keep(&key[2], count[2], x + l + g->N);
+  }
+  free(kept);
   return EHL_SUCCESS;
 }

@@ -306,6 +306,11 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x);
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
                        double *alpha, double *b);
 void ehl_hat_integrals(double xi, double *g0, double *g01);
+/* graded.c: within begin .. end (nested: the outermost pair counts) the
+ * calling thread's graded grids share the nodes they have in common, bit
+ * for bit those they would solve; end frees them. */
+void ehl_nodes_scope_begin(void);
+void ehl_nodes_scope_end(void);
 /* graded.c: the range of the map F(x_max) - F(x_min): node i of N sits at
  * the fraction i/N of it, so a boundary layer holds about 1.76 N / range
  * nodes (the edge cluster's 2 asinh(1) of F). */
