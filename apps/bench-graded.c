@@ -554,7 +554,10 @@ static void precond_table(void)
 }
 
 /* ehl_compute on a fixed graded n with and without the Reynolds outlet:
- * the minimum wall time of 3 cold calls, and the ratio (target 1.5). */
+ * the minimum wall time of CAV_REPS cold calls each, the two outlets
+ * alternating (so that a shared machine's load falls on both alike), and
+ * the ratio (target 1.5). */
+#define CAV_REPS 5
 static void cavitation_table(void)
 {
   static const char *cols[] = {"substrate", "Lambda", "n", "outlet",
@@ -570,31 +573,33 @@ static void cavitation_table(void)
   bench_table t;
   table_begin(&t, NULL, NULL, md, 10, cols);
   for (int i = 0; i < (quick ? 2 : 5); i++) {
-    double wall[2];
+    double wall[2] = {INFINITY, INFINITY};
+    ehl_options o[2];
+    ehl_result r[2];
+    int rc[2] = {0, 0};
     for (int cav = 0; cav < 2; cav++) {
-      ehl_options o;
-      ehl_result r;
-      int rc = 0;
-      wall[cav] = INFINITY;
-      ehl_options_default(&o);
-      o.problem.substrate = cases[i].sub;
-      o.tuning.grid = EHL_GRID_GRADED;
-      o.tuning.n = cases[i].n;
-      o.problem.cavitation =
+      ehl_options_default(&o[cav]);
+      o[cav].problem.substrate = cases[i].sub;
+      o[cav].tuning.grid = EHL_GRID_GRADED;
+      o[cav].tuning.n = cases[i].n;
+      o[cav].problem.cavitation =
           cav ? EHL_CAVITATION_REYNOLDS : EHL_CAVITATION_NONE;
-      for (int k = 0; k < 3; k++) {
-        rc = ehl_compute(&o, cases[i].Lambda, 0.0, &r);
-        wall[cav] = fmin(wall[cav], r.wall_s);
+    }
+    for (int k = 0; k < CAV_REPS; k++)
+      for (int cav = 0; cav < 2; cav++) {
+        rc[cav] = ehl_compute(&o[cav], cases[i].Lambda, 0.0, &r[cav]);
+        wall[cav] = fmin(wall[cav], r[cav].wall_s);
       }
+    for (int cav = 0; cav < 2; cav++) {
       table_cell(&t, "%s", cases[i].sub == EHL_THIN ? "thin" : "thick");
       table_cell(&t, "%g", cases[i].Lambda);
       table_cell(&t, "%zu", cases[i].n);
       table_cell(&t, "%s", cav ? "reynolds" : "sommerfeld");
-      table_cell(&t, "%d", rc);
+      table_cell(&t, "%d", rc[cav]);
       table_cell(&t, "%.3f", wall[cav]);
-      table_cell(&t, "%d", r.newton_iterations);
-      table_cell(&t, "%d", r.krylov_iterations);
-      table_cell(&t, "%.6g", r.x_rupture.value);
+      table_cell(&t, "%d", r[cav].newton_iterations);
+      table_cell(&t, "%d", r[cav].krylov_iterations);
+      table_cell(&t, "%.6g", r[cav].x_rupture.value);
       if (cav)
         table_cell(&t, "%.2f", wall[1] / wall[0]);
       else
@@ -824,10 +829,10 @@ int main(int argc, char **argv)
 cavitation:
   section("Cavitation: the Reynolds outlet against Sommerfeld",
           "`ehl_compute` on a fixed graded n (levels n/8 .. n and the "
-          "truncation pair), cold, minimum of 3, with `cavitation` "
+          "truncation pair), cold, minimum of 5 each, with `cavitation` "
           "EHL_CAVITATION_NONE and EHL_CAVITATION_REYNOLDS at the same "
-          "Lambda and grid; ratio: the cavitating wall time over the "
-          "Sommerfeld one (target 1.5).");
+          "Lambda and grid, the two alternating; ratio: the cavitating "
+          "wall time over the Sommerfeld one (target 1.5).");
   cavitation_table();
   if (md) {
     fputs(DESIGN_NOTES, md);
