@@ -25,6 +25,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <fftw3.h>
 #include <gsl/gsl_cblas.h>
@@ -220,7 +221,56 @@ static const char DESIGN_NOTES[] =
     "s (3201). `--boundary-layer --lambda-range 1e-12:1e-2:11`: every "
     "point meets tol, 1e-12 and 1e-11 on 3200 intervals instead of 6400, "
     "15.4 s against 10.5 s (load 6 to 8). Lambda = 5e-13 still ends on "
-    "6401 and 1e-13 on 8193.\n";
+    "6401 and 1e-13 on 8193.\n"
+    "- Cavitation's cost on the thin coating (n = 6400, Lambda = 1 and "
+    "1e4; perf, and the CPU time of the calling thread with "
+    "OPENBLAS_NUM_THREADS=1, the least of 25 calls in rounds of 5, "
+    "builds and outlets alternating): the Reynolds outlet cost 1.66x "
+    "and 1.70x the Sommerfeld solve (0.070 s against 0.042 s), and two "
+    "parts of the difference were work done again. (1) J*v found the "
+    "cavity rows (cavity_row: each row's flux, D and dD) anew in every "
+    "Krylov product, though they depend on the Newton point alone: 12% "
+    "of the run, most of it in the finest level's budget step, whose "
+    "GMRES multiplies up to 60 times at one point. ehl_jtimes now lists "
+    "them once per point with the film it keeps there (hj_valid = 2; a "
+    "new point or film clears it), the products bit for bit the same: "
+    "1.66x -> 1.46x, 1.70x -> 1.47x. (2) Brent solves each graded node "
+    "from the domain's bracket, a dozen evaluations of the map (an "
+    "asinh, and on a pinned map an exp), and the pin's maps are not "
+    "symmetric, so that a cavitating family solved 26036 nodes against "
+    "a Sommerfeld family's 11376 (27% of its run against 13%). The node "
+    "at the fraction k/N of the domain is the same double on every grid "
+    "of its map (k/N = 2k/2N exactly), and so is an extension's node j "
+    "steps / r beyond an end, for r and 2r; one ehl_family_compute now "
+    "keeps, per thread, the finest nodes of its last 8 maps and "
+    "extensions and solves only the new ones (14496 and 6053 nodes "
+    "solved; every result bit for bit), and the pin's bend skips its "
+    "exp beyond 9 widths, where it is below half a unit in the last "
+    "place of F. Together 1.19x and 1.26x (Reynolds 0.050 s, Sommerfeld "
+    "0.042 s and 0.040 s). The thick substrate's ratios are unchanged "
+    "(CPU time of the process, one BLAS thread: Lambda = 1, 100, 1e4: "
+    "1.34, 1.30, 1.02 -> 1.30, 1.29, 1.01; its time is the kernel "
+    "matrices' and the dense products'). Not changed: the pin's four "
+    "coarse solves (N and 2N unpinned, then on the first pin), 13% of "
+    "the thin cavitating run; fewer or cheaper ones move every result "
+    "of the family beyond round-off. Rejected: inverting the map in "
+    "closed form where it has no edge clusters (Lambda >= 1/2: x = L "
+    "sinh(y), y the bend's inverse by Newton), 1.22x without the node "
+    "cache but not bit for bit: the values moved at round-off, the "
+    "rupture's by 4e-10 (its pin and truncation pair amplify rounding), "
+    "and the domain part of x_rupture's bar, the difference of the two "
+    "extended solves, which is noise at that level, moved 2.6e-5 -> "
+    "3.6e-5 (Lambda = 1) and 3.3e-3 -> 1.6e-3 (1e4); `--constants "
+    "--substrate thin`'s rupture bar rose above the 1e-4 that "
+    "cli-cavitation asserts. In the table above (one run of "
+    "`bench-graded --cavitation`, 2026-12-22 11:25 UTC, load 4.2) "
+    "against main's code run just before it by the same bench: thin, "
+    "Lambda = 1, 1.67 -> 1.27 (wall) and 1.66 -> 1.27 (CPU); 1e4, 1.73 "
+    "-> 1.33 and 1.74 -> 1.33. Thick, Lambda = 1, 100, 1e4: 1.57, 1.46, "
+    "0.91 -> 1.56, 1.48, 0.49 (wall; the Sommerfeld call at 1e4 varies "
+    "0.39 .. 0.82 s from run to run) and 1.58, 1.49, 0.87 -> 1.59, "
+    "1.47, 0.60 (CPU): at Lambda = 1 above 1.5 on this loaded machine "
+    "with either code (1.43 in the quiet run the table had before).\n";
 
 static double worst_bar(const ehl_result *r)
 {
@@ -554,15 +604,26 @@ static void precond_table(void)
 }
 
 /* ehl_compute on a fixed graded n with and without the Reynolds outlet:
- * the minimum wall time of CAV_REPS cold calls each, the two outlets
- * alternating (so that a shared machine's load falls on both alike), and
- * the ratio (target 1.5). */
+ * the minimum wall time of at least CAV_REPS cold calls each (more, up to
+ * CAV_REPS_MAX, until the calls took CAV_SECONDS: the thin coating's take
+ * 0.05 s), the two outlets alternating (so that a shared machine's load
+ * falls on both alike), and the ratio (target 1.5). */
 #define CAV_REPS 5
+#define CAV_REPS_MAX 40
+#define CAV_SECONDS 2.0
+/* The CPU time of the process (every thread's), seconds */
+static double cpu_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static void cavitation_table(void)
 {
-  static const char *cols[] = {"substrate", "Lambda", "n", "outlet",
-                               "status", "wall_s", "newton", "krylov",
-                               "x_rupture", "ratio"};
+  static const char *cols[] = {"substrate", "Lambda", "n",      "outlet",
+                               "status",    "wall_s", "cpu_s",  "newton",
+                               "krylov",    "x_rupture", "ratio", "cpu_ratio"};
   const struct {
     ehl_substrate sub;
     double Lambda;
@@ -571,9 +632,10 @@ static void cavitation_table(void)
                {EHL_THICK, 1e4, 1600}, {EHL_THIN, 1, 6400},
                {EHL_THIN, 1e4, 6400}};
   bench_table t;
-  table_begin(&t, NULL, NULL, md, 10, cols);
+  table_begin(&t, NULL, NULL, md, 12, cols);
   for (int i = 0; i < (quick ? 2 : 5); i++) {
-    double wall[2] = {INFINITY, INFINITY};
+    double wall[2] = {INFINITY, INFINITY}, cpu[2] = {INFINITY, INFINITY};
+    double spent = 0.0;
     ehl_options o[2];
     ehl_result r[2];
     int rc[2] = {0, 0};
@@ -585,10 +647,14 @@ static void cavitation_table(void)
       o[cav].problem.cavitation =
           cav ? EHL_CAVITATION_REYNOLDS : EHL_CAVITATION_NONE;
     }
-    for (int k = 0; k < CAV_REPS; k++)
+    for (int k = 0; k < CAV_REPS_MAX && (k < CAV_REPS || spent < CAV_SECONDS);
+         k++)
       for (int cav = 0; cav < 2; cav++) {
+        double c0 = cpu_seconds();
         rc[cav] = ehl_compute(&o[cav], cases[i].Lambda, 0.0, &r[cav]);
+        cpu[cav] = fmin(cpu[cav], cpu_seconds() - c0);
         wall[cav] = fmin(wall[cav], r[cav].wall_s);
+        spent += r[cav].wall_s;
       }
     for (int cav = 0; cav < 2; cav++) {
       table_cell(&t, "%s", cases[i].sub == EHL_THIN ? "thin" : "thick");
@@ -597,13 +663,17 @@ static void cavitation_table(void)
       table_cell(&t, "%s", cav ? "reynolds" : "sommerfeld");
       table_cell(&t, "%d", rc[cav]);
       table_cell(&t, "%.3f", wall[cav]);
+      table_cell(&t, "%.3f", cpu[cav]);
       table_cell(&t, "%d", r[cav].newton_iterations);
       table_cell(&t, "%d", r[cav].krylov_iterations);
       table_cell(&t, "%.6g", r[cav].x_rupture.value);
-      if (cav)
+      if (cav) {
         table_cell(&t, "%.2f", wall[1] / wall[0]);
-      else
+        table_cell(&t, "%.2f", cpu[1] / cpu[0]);
+      } else {
         table_cell(&t, "%s", "-");
+        table_cell(&t, "%s", "-");
+      }
       table_end_row(&t);
     }
   }
@@ -829,10 +899,13 @@ int main(int argc, char **argv)
 cavitation:
   section("Cavitation: the Reynolds outlet against Sommerfeld",
           "`ehl_compute` on a fixed graded n (levels n/8 .. n and the "
-          "truncation pair), cold, minimum of 5 each, with `cavitation` "
-          "EHL_CAVITATION_NONE and EHL_CAVITATION_REYNOLDS at the same "
-          "Lambda and grid, the two alternating; ratio: the cavitating "
-          "wall time over the Sommerfeld one (target 1.5).");
+          "truncation pair), cold, the minimum of 5 to 40 calls each (at "
+          "least 2 s of calls), with `cavitation` EHL_CAVITATION_NONE and "
+          "EHL_CAVITATION_REYNOLDS at the same Lambda and grid, the two "
+          "alternating; ratio: the cavitating wall time over the "
+          "Sommerfeld one (target 1.5); cpu_s, cpu_ratio: the same for "
+          "the CPU time of the process, which the machine's load moves "
+          "less (but OpenBLAS's threads spin in it).");
   cavitation_table();
   if (md) {
     fputs(DESIGN_NOTES, md);
