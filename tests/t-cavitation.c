@@ -2,12 +2,14 @@
  * sec. 8: the rigid limit against the classical solution for
  * h = h0 + x^2 (its constants computed here by GSL quadrature and root
  * finding), the complementarity at a solution (from the profile, by the
- * midpoint scheme's own fluxes), continuity with the Sommerfeld solution as
+ * midpoint scheme's own fluxes), J*v with the cavity rows listed once per
+ * point against the dense Jacobian, continuity with the Sommerfeld solution as
  * the cavity pressure grows, the observed order of A, h0 and the
  * rupture point on nested graded grids (plain, and with the rupture pinned
  * on a node of every level), the default-tolerance run and its bars against
  * a finer-grid reference, and the near-dry contact (h0 set by the inlet,
  * h_min and its place moved by the outlet). */
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -18,6 +20,7 @@
 #include <gsl/gsl_roots.h>
 
 #include "ehl.h"
+#include "jacobian.h"    /* ehl_dense_jacobian */
 #include "solver_impl.h" /* ehl_solver_create_pinned */
 #include "tap.h"
 
@@ -242,6 +245,82 @@ static void complementarity(ehl_substrate sub, double Lambda, double P)
      "%.2e <= rtol", name, worst_full);
   ok(worst_sign < 0, "%s: in the cavity F < 0 (a diverging gap's Couette "
      "flux grows): max F / scale %.2e", name, worst_sign);
+}
+
+/* ---- J*v at one point: the cavity rows listed once -------------------- */
+
+static double randu(unsigned *state)
+{
+  *state = *state * 1103515245u + 12345u;
+  return ((*state >> 8) & 0xffffff) / (double)0x1000000 - 0.5;
+}
+
+/* ehl_jtimes lists the rows in the cavity branch once per point (hj_valid
+ * = 2) and reuses them in every product there.  Each product, the first
+ * (which makes the list) and two after it, against the dense Jacobian's
+ * rows times v (ehl_dense_jacobian, whose cavity rows come from
+ * ehl_row_derivatives): sums of n + 1 products, within 2 (n + 1) eps
+ * (|J| |v|)_i.  Then at a second point, the pressure moved by 1e-3 of its
+ * maximum so that rows change branch, once the point's change has cleared
+ * the list (as KINSOL's new_u does): a stale list would keep the first
+ * point's rows. */
+static void jtimes_cavity_rows(ehl_substrate sub, double Lambda)
+{
+  ehl_result r;
+  ehl_solver *s = solve_fixed(sub, Lambda, 0.0, 1, 800, &r);
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  size_t n, M, rows[2] = {0, 0};
+  unsigned seed = 1931;
+  double *J, *u, *v, *Jv, pmax = 0.0;
+  ok(s != NULL, "%s Lambda = %g, n = 800: converges (J*v's cavity rows)",
+     name, Lambda);
+  if (!s)
+    return;
+  n = ehl_solver_size(s);
+  M = n + 1;
+  J = malloc(M * M * sizeof *J);
+  u = malloc(3 * M * sizeof *u);
+  v = u + M;
+  Jv = u + 2 * M;
+  memcpy(u, ehl_solver_state(s), M * sizeof *u);
+  for (size_t i = 0; i < n; i++)
+    pmax = fmax(pmax, fabs(u[i]));
+  for (int pt = 0; pt < 2; pt++) {
+    double worst = 0.0;
+    int listed = 0;
+    if (pt == 1)
+      for (size_t i = 1; i + 1 < n; i++)
+        u[i] += 1e-3 * pmax * randu(&seed);
+    ehl_dense_jacobian(s, u, J);
+    s->hj_valid = 0; /* a new point */
+    for (int k = 0; k < 3; k++) {
+      for (size_t i = 0; i < M; i++)
+        v[i] = randu(&seed);
+      ehl_jtimes(s, u, v, Jv);
+      if (k == 0)
+        listed = s->hj_valid == 2;
+      for (size_t i = 0; i < M; i++) {
+        double dot = 0.0, mag = 0.0;
+        for (size_t j = 0; j < M; j++) {
+          dot += J[i * M + j] * v[j];
+          mag += fabs(J[i * M + j] * v[j]);
+        }
+        if (mag > 0)
+          worst = fmax(worst, fabs(dot - Jv[i]) / (mag * DBL_EPSILON));
+      }
+    }
+    rows[pt] = s->cav_rows;
+    ok(listed && rows[pt] > 0 && worst <= 2.0 * (double)M,
+       "%s Lambda = %g, %s point: 3 products with the %zu cavity rows listed "
+       "once = the dense J's rows times v to %.1f eps (|J||v|)_i <= 2 (n+1) "
+       "eps", name, Lambda, pt ? "a moved" : "the solution's", rows[pt],
+       worst);
+  }
+  ok(rows[1] != rows[0], "%s: the moved point lists its own cavity rows "
+     "(%zu, the solution's %zu)", name, rows[1], rows[0]);
+  free(J);
+  free(u);
+  ehl_solver_free(s);
 }
 
 /* ---- continuity: a large P is Sommerfeld ----------------------------- */
@@ -567,6 +646,8 @@ int main(void)
   complementarity(EHL_THICK, 1.0, 0.0);
   complementarity(EHL_THICK, 10.0, 0.05);
   complementarity(EHL_THIN, 1.0, 0.0);
+  jtimes_cavity_rows(EHL_THICK, 1.0);
+  jtimes_cavity_rows(EHL_THIN, 1.0);
   continuity(EHL_THICK, 1.0);
   continuity(EHL_THIN, 1.0);
   convergence(EHL_THICK, 1.0);

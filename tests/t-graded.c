@@ -2,7 +2,8 @@
  * against GSL quadrature, the hat kernel matrix against influence.c on
  * uniform nodes and against quadrature on graded nodes, the dry Hertz
  * deflection's order of convergence on graded nodes, the nesting and
- * symmetry of the nodes, and solves through the public API: observed order
+ * symmetry of the nodes and the nodes a family's grids share (bit for bit
+ * those placed alone), and solves through the public API: observed order
  * and error bars, agreement with the clustered grid, an error at fixed N
  * that does not grow as Lambda falls, and cold starts over ten decades of
  * Lambda on both substrates.
@@ -364,6 +365,56 @@ static void nesting(double Lambda, int thin, double x_min, double x_max)
   free(c);
 }
 
+/* The grids of one map inside ehl_nodes_scope_begin .. end take the nodes
+ * they share from each other (graded.c): each must be, bit for bit, the
+ * grid placed outside any scope, every node solved for.  In the order a
+ * family makes them and more: N, N/2 (all from the finer), 2N and 4N
+ * (half from the coarser), 3N/2 (nested in neither), the extensions of N
+ * by r = 16 and 32 and 16 again (from the finer), and N again; on the map
+ * as it is and pinned at pin on the grid of N (pin 0: not pinned). */
+static void shared_nodes(double Lambda, int thin, double pin)
+{
+  enum { GRIDS = 9 };
+  const size_t N = 200, Ns[5] = {N, N / 2, 2 * N, 4 * N, 3 * N / 2};
+  const int refine[3] = {16, 32, 16};
+  ehl_grid_spec g[GRIDS];
+  double *cold[GRIDS], *warm[GRIDS];
+  size_t bad = 0, nodes = 0;
+  int rc = EHL_SUCCESS;
+  for (int k = 0; k < GRIDS; k++) {
+    g[k] = spec(Lambda, thin, -8, 8, k < 5 ? Ns[k] : N);
+    g[k].pin = pin;
+    g[k].pin_N = pin != 0 ? N : 0;
+    if (k >= 5 && k < 8) {
+      ehl_grid_spec base = g[k];
+      rc |= ehl_graded_extend(&base, 4.0, refine[k - 5], &g[k]);
+    }
+  }
+  for (int k = 0; k < GRIDS; k++) {
+    size_t m = ehl_graded_intervals(&g[k]) + 1;
+    cold[k] = malloc(m * sizeof *cold[k]);
+    warm[k] = malloc(m * sizeof *warm[k]);
+    rc |= ehl_grid_graded(&g[k], cold[k]);
+  }
+  ehl_nodes_scope_begin();
+  for (int k = 0; k < GRIDS; k++)
+    rc |= ehl_grid_graded(&g[k], warm[k]);
+  ehl_nodes_scope_end();
+  for (int k = 0; k < GRIDS; k++) {
+    size_t m = ehl_graded_intervals(&g[k]) + 1;
+    for (size_t i = 0; i < m; i++)
+      bad += memcmp(&cold[k][i], &warm[k][i], sizeof(double)) != 0;
+    nodes += m;
+    free(cold[k]);
+    free(warm[k]);
+  }
+  ok(rc == EHL_SUCCESS && bad == 0 && g[6].ext_left > 0,
+     "%s Lambda=%g%s: 9 grids of one map (N = 200, 100, 400, 800, 300, "
+     "extended 16x, 32x, 16x, 200) sharing their nodes = each placed alone, "
+     "bit for bit (%zu of %zu nodes differ)", thin ? "thin" : "thick",
+     Lambda, pin != 0 ? ", pinned" : "", bad, nodes);
+}
+
 /* ---- 6. the graded grid's reading of the Richardson values ------------ */
 
 /* q_l = a + h_l^2 + D_l on grids h_l = 2^l h, l = 0..3, with D_l chosen
@@ -695,6 +746,10 @@ int main(void)
     nesting(1e-12, thin, -8, 8);
   }
   nesting(1e-8, 0, -6, 10);
+  shared_nodes(1e-4, 0, 0.0);
+  shared_nodes(1e-4, 0, 1.0001);
+  shared_nodes(1.0, 1, 0.0);
+  shared_nodes(1.0, 1, 0.931);
   graded_bar_rule();
   diag("closed forms, kernel matrices and nodes: %.2f s", now_s() - t0);
 
