@@ -88,7 +88,11 @@ struct ehl_solver {
                           deflection by p - p_ref (and the far tails)  */
   double *deltaj, *hj; /* at the point J*v and the preconditioner use */
   double *dh, *dtmp;   /* J*v work                                     */
-  int hj_valid;
+  int hj_valid;        /* 1: (deltaj, hj) are the film at the J*v point;
+                          2: and the cavity rows below are its too      */
+  size_t *cav_row;     /* J*v's cavity rows at that point (ehl_jtimes): */
+  double *cav_d;       /* their D and dD by h_{i-1..i+1}, 4 a row       */
+  size_t cav_rows;     /* how many                                      */
   /* the last product of ehl_deflection, its pressure and its deflection
    * (NULL until the first): the same state is asked for again */
   double *defl_in, *defl_out;
@@ -306,6 +310,11 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x);
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
                        double *alpha, double *b);
 void ehl_hat_integrals(double xi, double *g0, double *g01);
+/* graded.c: within begin .. end (nested: the outermost pair counts) the
+ * calling thread's graded grids share the nodes they have in common, bit
+ * for bit those they would solve; end frees them. */
+void ehl_nodes_scope_begin(void);
+void ehl_nodes_scope_end(void);
 /* graded.c: the range of the map F(x_max) - F(x_min): node i of N sits at
  * the fraction i/N of it, so a boundary layer holds about 1.76 N / range
  * nodes (the edge cluster's 2 asinh(1) of F). */
