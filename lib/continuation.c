@@ -177,13 +177,20 @@ static int continuation(ehl_solver *s, double Lambda, double T,
       if (rc > 0 || s->budget_hit)
         goto done;
     }
-    if (!s->have_solution) {
-      rc = ehl_solve(s, start, T, res);
+    /* a start Newton does not reach from the guess is tried again 10
+     * times lower, down to START_MIN: the rigid guess misses the film of a
+     * cavity that closes (P = 0.1: no convergence at Lambda = 1000 on any
+     * grid, where a start at 100 continues up to 1e4) */
+    for (double at = start; !s->have_solution; at /= 10) {
+      rc = ehl_solve(s, at, T, res);
       newton += res->newton_iterations;
       krylov += res->krylov_iterations;
       steps++;
-      if (rc != EHL_SUCCESS)
+      if (rc == EHL_SUCCESS)
+        break;
+      if (rc > 0 || s->budget_hit || at / 10 < START_MIN)
         goto done;
+      s->have_solution = 0;
     }
   }
   keep = N_VClone(s->u);

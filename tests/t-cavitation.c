@@ -694,10 +694,13 @@ int main(void)
   default_tol(EHL_THICK, 1e-3, 0.1);
   default_tol(EHL_THIN, 1.0, 0.1);
   default_tol(EHL_THIN, 3.0, 0.3);
+  /* the cold start at 1e3 misses that cavity's film: started lower */
+  default_tol(EHL_THICK, 1e4, 0.1);
   bar_coverage(EHL_THICK, 1.0, 6400, 0.0);
   bar_coverage(EHL_THIN, 1.0, 25600, 0.0);
   bar_coverage(EHL_THICK, 1.0, 6400, 0.1);
   bar_coverage(EHL_THIN, 1.0, 25600, 0.1);
+  bar_coverage(EHL_THICK, 1e4, 6400, 0.1);
   near_dry();
   return tap_done();
 }
