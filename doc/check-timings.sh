@@ -45,11 +45,11 @@ while IFS='|' read -r phrase quoted args nodes; do
     fi
   fi
 done <<'TABLE'
-16 Lambda from 1e-2 to 10 take about 4 s on this 2-core machine with `--threads 2`|4|--sweep 1e-2:10:16 --output s.csv --threads 2
-as with 1|4|--sweep 1e-2:10:16 --output t.csv --threads 1
+16 Lambda from 1e-2 to 10 take about 1 s on this 2-core machine with `--threads 2`|1|--sweep 1e-2:10:16 --output s.csv --threads 2
+1.5 s with 1|1.5|--sweep 1e-2:10:16 --output t.csv --threads 1
 `--lambda 1e-6 --grid clustered` takes about 2.5 s|2.5|--lambda 1e-6 --grid clustered
-meets it in about 0.3 s|0.3|--lambda 1e-6
-(11 points, about 3 s)|3|--boundary-layer --lambda-range 1e-12:1e-2:11
+meets it in about 0.2 s|0.2|--lambda 1e-6
+(11 points, about 2 s)|2|--boundary-layer --lambda-range 1e-12:1e-2:11
 solves on 1037 nodes in about 0.4 s|0.4|--lambda 1e-6 --n 131072 --grid clustered|1037
 on 1045 nodes in about 2 s|2|--lambda 1e-8 --n 524288 --grid clustered|1045
 TABLE
