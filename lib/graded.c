@@ -188,12 +188,32 @@ static void fill_rows(size_t t, void *arg)
 #define ROWS_PER_THREAD 256
 #define MAX_THREADS 8
 
+size_t ehl_centro_rows(size_t n, const double *x)
+{
+  if (n < 2)
+    return n;
+  for (size_t i = 0; i < n; i++)
+    if (x[i] != -x[n - 1 - i])
+      return n;
+  return n / 2 + 1;
+}
+
+void ehl_centro_complete(size_t n, size_t rows, double *kmat)
+{
+  for (size_t m = rows; m < n; m++) {
+    const double *src = kmat + (n - 1 - m) * n;
+    double *row = kmat + m * n;
+    for (size_t j = 0; j < n; j++)
+      row[j] = src[n - 1 - j];
+  }
+}
+
 int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
 {
   /* nodes symmetric about 0 (graded.c makes them so on a symmetric
    * domain): K(m, j) = K(n-1-m, n-1-j), so half the rows suffice */
-  int mirror = 1, threads = 1;
-  size_t rows;
+  int threads = 1;
+  size_t rows = ehl_centro_rows(n, x);
   double *H = malloc((2 + 2 * MAX_THREADS) * n * sizeof(double)),
          *lnH = H + n;
   kernel_rows part[MAX_THREADS];
@@ -201,9 +221,6 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
     return EHL_ENOMEM;
   if (!series_c0[1])
     series_init();
-  for (size_t i = 0; i < n && mirror; i++)
-    mirror = x[i] == -x[n - 1 - i];
-  rows = mirror ? n / 2 + 1 : n;
   for (size_t e = 0; e + 1 < n; e++) {
     H[e] = x[e + 1] - x[e];
     lnH[e] = log(H[e]);
@@ -223,12 +240,7 @@ int ehl_hat_kernel_matrix(size_t n, const double *x, double *kmat)
                             lnH, kmat, H + (2 + 2 * (size_t)t) * n,
                             H + (3 + 2 * (size_t)t) * n};
   ehl_parallel_map((size_t)threads, threads, fill_rows, NULL, part);
-  for (size_t m = rows; m < n; m++) {
-    const double *src = kmat + (n - 1 - m) * n;
-    double *row = kmat + m * n;
-    for (size_t j = 0; j < n; j++)
-      row[j] = src[n - 1 - j];
-  }
+  ehl_centro_complete(n, rows, kmat);
   free(H);
   return EHL_SUCCESS;
 }

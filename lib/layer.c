@@ -800,21 +800,10 @@ int ehl_layer_hat_matrix(const ehl_layer_kernel *k, size_t n, const double *x,
                          double *kmat)
 {
   /* nodes symmetric about 0: K(m, j) = K(n-1-m, n-1-j), half the rows */
-  int mirror = n > 1;
-  rows_job job = {k, n, n, x, kmat};
-  size_t blocks;
-  for (size_t i = 0; i < n && mirror; i++)
-    mirror = x[i] == -x[n - 1 - i];
-  if (mirror)
-    job.rows = n / 2 + 1;
-  blocks = (job.rows + ROW_BLOCK - 1) / ROW_BLOCK;
+  rows_job job = {k, n, ehl_centro_rows(n, x), x, kmat};
+  size_t blocks = (job.rows + ROW_BLOCK - 1) / ROW_BLOCK;
   ehl_parallel_map(blocks, blocks > 1 ? 0 : 1, fill_block, NULL, &job);
-  for (size_t m = job.rows; m < n; m++) {
-    const double *src = kmat + (n - 1 - m) * n;
-    double *row = kmat + m * n;
-    for (size_t j = 0; j < n; j++)
-      row[j] = src[n - 1 - j];
-  }
+  ehl_centro_complete(n, job.rows, kmat);
   return EHL_SUCCESS;
 }
 
@@ -1064,24 +1053,13 @@ static void fill_block_quadratic(size_t b, void *data)
 int ehl_layer_quadratic_matrix(const ehl_layer_kernel *k, size_t n,
                                const double *x, double *kmat)
 {
-  int mirror = n > 1;
-  rows_job job = {k, n, n, x, kmat};
-  size_t blocks;
+  rows_job job = {k, n, ehl_centro_rows(n, x), x, kmat};
+  size_t blocks = (job.rows + ROW_BLOCK - 1) / ROW_BLOCK;
   if (n < 3)
     return ehl_layer_hat_matrix(k, n, x, kmat);
-  for (size_t i = 0; i < n && mirror; i++)
-    mirror = x[i] == -x[n - 1 - i];
-  if (mirror)
-    job.rows = n / 2 + 1;
-  blocks = (job.rows + ROW_BLOCK - 1) / ROW_BLOCK;
   ehl_parallel_map(blocks, blocks > 1 ? 0 : 1, fill_block_quadratic, NULL,
                    &job);
-  for (size_t m = job.rows; m < n; m++) {
-    const double *src = kmat + (n - 1 - m) * n;
-    double *row = kmat + m * n;
-    for (size_t j = 0; j < n; j++)
-      row[j] = src[n - 1 - j];
-  }
+  ehl_centro_complete(n, job.rows, kmat);
   return EHL_SUCCESS;
 }
 

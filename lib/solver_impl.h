@@ -316,6 +316,13 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x);
 void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
                        double *alpha, double *b);
 void ehl_hat_integrals(double xi, double *g0, double *g01);
+
+/* A kernel matrix on nodes symmetric about 0 is centrosymmetric, K(m, j) =
+ * K(n-1-m, n-1-j): ehl_centro_rows is how many rows need computing (n / 2
+ * + 1, or n if the nodes are not symmetric), ehl_centro_complete fills the
+ * others from them. */
+size_t ehl_centro_rows(size_t n, const double *x);
+void ehl_centro_complete(size_t n, size_t rows, double *kmat);
 /* graded.c: within begin .. end (nested: the outermost pair counts) the
  * calling thread's graded grids share the nodes they have in common, bit
  * for bit those they would solve; end frees them. */
