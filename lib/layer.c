@@ -670,26 +670,35 @@ static void near_segment(const ehl_layer_kernel *k, double xm, double a,
  * near end outwards, up to half their distance from xm wide (the log's
  * singularity then lies outside the Bernstein ellipse of parameter 9.9:
  * 16 points err by 9.9^-32) */
+/* The next panel [p0, p1] of a far segment walked from *s towards end,
+ * away from xm: at most half its distance from xm wide (and at least the
+ * widest rule's), *s moved past it; returns its rule */
+static int far_panel(const ehl_layer_kernel *k, double xm, int right,
+                     double end, double *s, double *p0, double *p1)
+{
+  const double wmax = rule_width[RULES - 1] * k->D;
+  double w = fmax(wmax, 0.5 * fabs(*s - xm)), next;
+  if (w >= fabs(end - *s))
+    next = end;
+  else
+    next = right ? *s + w : *s - w;
+  *p0 = right ? *s : next;
+  *p1 = right ? next : *s;
+  *s = next;
+  return *p1 - *p0 <= wmax ? rule_for((*p1 - *p0) * k->inv_D) : RULES - 1;
+}
+
 static void far_segment(const ehl_layer_kernel *k, double xm, double a,
                         double b, double lo, double hi, double *fall,
                         double *rise)
 {
-  const double wmax = rule_width[RULES - 1] * k->D;
   int right = lo >= xm;
   double s = right ? lo : hi, end = right ? hi : lo;
   while (right ? s < end : s > end) {
-    double w = fmax(wmax, 0.5 * fabs(s - xm)), F, R, p0, p1, next;
-    int r;
-    if (w >= fabs(end - s))
-      next = end;
-    else
-      next = right ? s + w : s - w;
-    p0 = right ? s : next;
-    p1 = right ? next : s;
-    r = p1 - p0 <= wmax ? rule_for((p1 - p0) * k->inv_D) : RULES - 1;
+    double F, R, p0, p1;
+    int r = far_panel(k, xm, right, end, &s, &p0, &p1);
     gauss_pair(k->t->kappa, xm - p0, p1 - p0, k->inv_D, r, &F, &R);
     add_panel(a, b, p0, p1, F, R, fall, rise);
-    s = next;
   }
 }
 
@@ -923,22 +932,13 @@ static void near_bubble(const ehl_layer_kernel *k, double xm, double a,
 static void far_bubble(const ehl_layer_kernel *k, double xm, double a,
                         double b, double lo, double hi, double *acc)
 {
-  const double wmax = rule_width[RULES - 1] * k->D;
   int right = lo >= xm;
   double s = right ? lo : hi, end = right ? hi : lo;
   while (right ? s < end : s > end) {
-    double w = fmax(wmax, 0.5 * fabs(s - xm)), M[3], p0, p1, next;
-    int r;
-    if (w >= fabs(end - s))
-      next = end;
-    else
-      next = right ? s + w : s - w;
-    p0 = right ? s : next;
-    p1 = right ? next : s;
-    r = p1 - p0 <= wmax ? rule_for((p1 - p0) * k->inv_D) : RULES - 1;
+    double M[3], p0, p1;
+    int r = far_panel(k, xm, right, end, &s, &p0, &p1);
     gauss_moments(k->t->kappa, xm - p0, p1 - p0, k->inv_D, r, M);
     panel_bubble(a, b, p0, p1 - p0, M, acc);
-    s = next;
   }
 }
 
