@@ -246,6 +246,52 @@ static int continuation(ehl_solver *s, double Lambda, double T,
       step = fmin(2 * step, log(10.0));
     rc = EHL_SUCCESS;
   }
+  /* A branch that folds: continued down from START_MIN the solution can
+   * end at a turning point above the target, where no state of that branch
+   * is left to converge to, and the target lies on another branch that
+   * comes from the dry limit (doc/model.md sec. 7: the incompressible
+   * layer D = 1e-2, Lambda = 1e-6; the branch from 0.1 turns at 1.158e-6
+   * on every grid, the near-dry one from 1e-7 turns at 1.93e-6).  A cold
+   * start from the near-dry guess at the target, 10 and 100 times lower,
+   * continued up to it. */
+  if (rc == EHL_ENOCONV && !s->budget_hit && s->have_solution &&
+      Lambda < s->sol_Lambda && Lambda < START_MIN) {
+    double from = s->sol_Lambda;
+    ehl_result tmp;
+    for (double at = Lambda; at > Lambda / 150 && rc != EHL_SUCCESS;
+         at /= 10) {
+      int rc2;
+      if (s->opt.tuning.verbose)
+        fprintf(stderr, "ehl: the branch continued down ends at %g above "
+                        "Lambda = %g: a near-dry start at %g\n",
+                from, Lambda, at);
+      s->have_solution = 0;
+      s->have_prev = 0;
+      rc2 = ehl_solve(s, at, T, &tmp);
+      newton += tmp.newton_iterations;
+      krylov += tmp.krylov_iterations;
+      steps++;
+      if (rc2 == EHL_SUCCESS && at != Lambda) {
+        rc2 = continuation(s, Lambda, T, &tmp); /* up: no fold retry */
+        newton += tmp.newton_iterations;
+        krylov += tmp.krylov_iterations;
+        steps += tmp.continuation_steps;
+      }
+      if (rc2 == EHL_SUCCESS) {
+        *res = tmp;
+        rc = EHL_SUCCESS;
+      } else if (s->budget_hit || rc2 > 0) {
+        break;
+      }
+    }
+    if (rc != EHL_SUCCESS) { /* the branch's end, as before */
+      N_VScale(1.0, keep, s->u);
+      s->have_solution = 1;
+      s->have_prev = 0;
+      s->sol_Lambda = from;
+      s->Lambda = from;
+    }
+  }
   if (rc == EHL_SUCCESS && s->sol_Lambda == Lambda && steps == 0) {
     N_VScale(1.0, s->u, s->usave);
     rc = ehl_solve(s, Lambda, T, res); /* already there: report it */

@@ -16,7 +16,12 @@
  *      grid convergence of order 2 on the graded grid (its pressure
  *      piecewise quadratic: with hats the kernel's (4/3) D^3 p'' saw the
  *      kinks and the orders were 2.8 to 2.9 at n = 800 .. 3200, the bars
- *      missing tol on 6400 nodes). */
+ *      missing tol on 6400 nodes);
+ *  (f) a folded branch (nu = 1/2, D = 1e-2): the branch continued down
+ *      from Lambda = 0.1 turns near 1.158e-6, the near-dry branch turns
+ *      near 1.93e-6; both exist at 1.5e-6, and the default run at 1e-6
+ *      (below the first turn) meets tol, its bars covering a fixed n =
+ *      8192 run (levels 1024 .. 8192, 2.6x finer than the default's). */
 #include <math.h>
 #include <string.h>
 
@@ -292,6 +297,81 @@ static void incompressible_order(void)
   }
 }
 
+/* the inlet-edge minimum of h (x < 0 within 0.01 of -b) of a solver */
+static double inlet_min(const ehl_solver *s, double b, double *at)
+{
+  size_t m = ehl_solver_size(s);
+  double x[1024], h[1024], best = INFINITY;
+  *at = NAN;
+  if (m > 1024 || ehl_solver_profile(s, x, NULL, h, NULL) != EHL_SUCCESS)
+    return NAN;
+  for (size_t i = 1; i + 1 < m; i++)
+    if (fabs(x[i] + b) < 0.01 && h[i] < h[i - 1] && h[i] < h[i + 1] &&
+        h[i] < best) {
+      best = h[i];
+      *at = x[i];
+    }
+  return best;
+}
+
+/* (f) */
+static void folded_branch(void)
+{
+  ehl_options o;
+  ehl_result r, ref, up, dry;
+  ehl_solver *s[2] = {NULL, NULL};
+  int rc, rc_ref, rc_up = -1, rc_dry = -1;
+  double b, h_up = NAN, h_dry = NAN, x_up = NAN, x_dry = NAN;
+  const char *names[4] = {"c", "A", "B", "h_min"};
+  ehl_options_default(&o);
+  o.problem.substrate = EHL_LAYER;
+  o.problem.thickness = 1e-2;
+  o.problem.poisson = 0.5;
+  o.tuning.grid = EHL_GRID_GRADED; /* the command line's for one Lambda */
+  memset(&r, 0, sizeof r);
+  memset(&ref, 0, sizeof ref);
+  rc = ehl_compute(&o, 1e-6, 0.0, &r);
+  o.tuning.n = 8192;
+  rc_ref = ehl_compute(&o, 1e-6, 0.0, &ref);
+  ok(rc == EHL_SUCCESS, "layer D = 1e-2, nu = 1/2, Lambda = 1e-6 (below the "
+     "turn of the branch from 0.1): status %d on %zu intervals, %.2f s", rc,
+     r.n, r.wall_s);
+  for (int q = 0; q < 4; q++) {
+    const ehl_estimate *e = q == 0 ? &r.c : q == 1 ? &r.A : q == 2 ? &r.B
+                                                                   : &r.h_min;
+    const ehl_estimate *f = q == 0   ? &ref.c
+                            : q == 1 ? &ref.A
+                            : q == 2 ? &ref.B
+                                     : &ref.h_min;
+    ok(rc == EHL_SUCCESS && rc_ref == EHL_SUCCESS &&
+           fabs(e->value - f->value) <= e->error && f->error < e->error,
+       "  its %s = %.12g +- %.1e covers n = 8192's %.12g +- %.1e (%.2f of "
+       "the bar)", names[q], e->value, e->error, f->value, f->error,
+       fabs(e->value - f->value) / e->error);
+  }
+  /* the two branches at 1.5e-6 on n = 400: from 0.1 down, and from a
+   * near-dry start at 1e-7 up */
+  o.tuning.n = 400;
+  b = r.contact_halfwidth;
+  if (ehl_solver_create(&o, 1e-6, &s[0]) == EHL_SUCCESS &&
+      ehl_solver_create(&o, 1e-6, &s[1]) == EHL_SUCCESS) {
+    rc_up = ehl_solve_continuation(s[0], 1.5e-6, 0.0, &up);
+    rc_dry = ehl_solve(s[1], 1e-7, 0.0, &dry);
+    if (rc_dry == EHL_SUCCESS)
+      rc_dry = ehl_solve_continuation(s[1], 1.5e-6, 0.0, &dry);
+    h_up = inlet_min(s[0], b, &x_up);
+    h_dry = inlet_min(s[1], b, &x_dry);
+  }
+  ok(rc_up == EHL_SUCCESS && rc_dry == EHL_SUCCESS &&
+         fabs(h_up - h_dry) > 0.05 * h_up && fabs(x_up - x_dry) > 1e-3,
+     "two branches at Lambda = 1.5e-6 (n = 400): from 0.1 down c = %.10g, "
+     "the inlet's minimum %.4e at x = %.5f; from the near-dry 1e-7 up c = "
+     "%.10g, %.4e at x = %.5f", up.c.value, h_up, x_up, dry.c.value, h_dry,
+     x_dry);
+  ehl_solver_free(s[0]);
+  ehl_solver_free(s[1]);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -302,5 +382,6 @@ int main(void)
   cavitating_layer_domain();
   thick_limit();
   thin_limit();
+  folded_branch();
   return tap_done();
 }
