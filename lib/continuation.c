@@ -255,7 +255,7 @@ static int continuation(ehl_solver *s, double Lambda, double T,
    * start from the near-dry guess at the target, 10 and 100 times lower,
    * continued up to it.  The layer only: the thick substrate's stall at
    * Lambda = 1e-14 (near 2.5e-14 on every grid) is not helped, its near-dry
-   * starts at 1e-14 .. 1e-16 failing too, and they cost it 54 more solves. */
+   * starts at 1e-14 .. 1e-16 failing too (54 more cold starts). */
   if (rc == EHL_ENOCONV && !s->budget_hit && s->have_solution &&
       s->opt.problem.substrate == EHL_LAYER &&
       Lambda < s->sol_Lambda && Lambda < START_MIN) {
