@@ -55,7 +55,7 @@ lib_libehl_la_SOURCES = \
 	lib/units.c \
 	lib/coupling.c \
 	lib/constants.c
-noinst_HEADERS = lib/hodlr.h lib/layer.h lib/layer_dry.h lib/model.h lib/solver_impl.h lib/jacobian.h tests/tap.h
+noinst_HEADERS = lib/hodlr.h lib/layer.h lib/layer_dry.h lib/model.h lib/solver_impl.h lib/jacobian.h tests/tap.h tests/jv_check.h
 lib_libehl_la_LIBADD = $(EHL_DEPS_LIBS)
 # -version-info: see the table and the update rule in configure.ac.
 lib_libehl_la_LDFLAGS = -version-info $(EHL_LT_VERSION) -no-undefined $(EHL_LIB_LDFLAGS)

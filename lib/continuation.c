@@ -186,11 +186,9 @@ static int continuation(ehl_solver *s, double Lambda, double T,
       newton += res->newton_iterations;
       krylov += res->krylov_iterations;
       steps++;
-      if (rc == EHL_SUCCESS)
-        break;
-      if (rc > 0 || s->budget_hit || at / 10 < START_MIN)
+      if (rc != EHL_SUCCESS &&
+          (rc > 0 || s->budget_hit || at / 10 < START_MIN))
         goto done;
-      s->have_solution = 0;
     }
   }
   keep = N_VClone(s->u);

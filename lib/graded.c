@@ -273,27 +273,30 @@ typedef struct {
   double bend2, bend2_at;           /* the second pin's, of the same width */
 } map_params;
 
+/* A bend s exp(-z^2) of the map at F0, z = (F0 - at) / W.  Beyond 9
+ * widths it is below exp(-81) |s|, and where that is below 2^-54 |F0|, less
+ * than half of F's last bit, F + bend rounds to F: 0 is returned without
+ * exp (bit for bit the sum; most of a grid's nodes lie there). */
+#define BEND_SKIP_Z2 81.0
+
+static double bend_term(double s, double at, double W, double F0)
+{
+  double z = (F0 - at) / W;
+  if (s == 0 || (z * z >= BEND_SKIP_Z2 &&
+                 fabs(s) * exp(-BEND_SKIP_Z2) < 0x1p-54 * fabs(F0)))
+    return 0.0;
+  return s * exp(-z * z);
+}
+
 static double map_F(double x, void *data)
 {
   const map_params *m = data;
-  double F = asinh(x / m->L);
+  double F = asinh(x / m->L), F0;
   if (m->alpha > 0)
     F += m->alpha * (asinh((x - m->b) / m->d) + asinh((x + m->b) / m->d));
-  if (m->bend != 0 || m->bend2 != 0) {
-    /* a bend beyond 9 widths, below exp(-81) |s| < 2^-54 |F|, is less
-     * than half of F's last bit: F + bend rounds to F, and exp is not
-     * needed (bit for bit the sum; most of a grid's nodes lie there).
-     * Both bends take the unbent F (pin_map2) */
-    double F0 = F, z = (F0 - m->bend_at) / m->bend_width;
-    if (m->bend != 0 &&
-        !(z * z >= 81 && fabs(m->bend) * 1e-35 < 0x1p-54 * fabs(F0)))
-      F += m->bend * exp(-z * z);
-    if (m->bend2 != 0) {
-      double z2 = (F0 - m->bend2_at) / m->bend_width;
-      if (!(z2 * z2 >= 81 && fabs(m->bend2) * 1e-35 < 0x1p-54 * fabs(F0)))
-        F += m->bend2 * exp(-z2 * z2);
-    }
-  }
+  F0 = F; /* both bends take the unbent F (pin_map2) */
+  F += bend_term(m->bend, m->bend_at, m->bend_width, F0);
+  F += bend_term(m->bend2, m->bend2_at, m->bend_width, F0);
   return F - m->target;
 }
 

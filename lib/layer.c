@@ -1009,15 +1009,15 @@ static void second_difference(size_t n, const double *x, size_t i,
   *at = i - 1;
 }
 
-/* interval e's weights of its ends' second differences: p = p_h - (p''_e
+/* interval e's weight of each of its ends' second differences: p = p_h - (p''_e
  * / 2) (s - a)(b - s) on it, p''_e their mean (the slope then jumps at
  * the nodes by O(h^3) on uniform nodes, by (H_i^2 - H_i-1^2) p''' / 12 on
  * graded ones; a cubic term that cancels the latter changed c, A and B by
  * less than their differences between grids) */
-static void interval_weights(const ehl_layer_kernel *k, const double *x,
-                             size_t e, double xm, double w[2])
+static double interval_weight(const ehl_layer_kernel *k, const double *x,
+                              size_t e, double xm)
 {
-  w[0] = w[1] = -0.25 * ehl_layer_bubble(k, xm, x[e], x[e + 1]);
+  return -0.25 * ehl_layer_bubble(k, xm, x[e], x[e + 1]);
 }
 
 /* row m's correction */
@@ -1027,13 +1027,12 @@ static void quadratic_row(const ehl_layer_kernel *k, size_t n,
   double W = EHL_LAYER_XI_MAX * k->D;
   for (size_t e = first_interval(n, x, xm - W); e + 1 < n && x[e] < xm + W;
        e++) {
-    double w[2], c[3];
+    double w = interval_weight(k, x, e, xm), c[3];
     size_t at;
-    interval_weights(k, x, e, xm, w);
     for (size_t end = e; end <= e + 1; end++) {
       second_difference(n, x, end, &at, c);
       for (int j = 0; j < 3; j++)
-        row[at + (size_t)j] += w[end - e] * c[j];
+        row[at + (size_t)j] += w * c[j];
     }
   }
 }
@@ -1073,15 +1072,13 @@ double ehl_layer_quadratic_deflection_at(const ehl_layer_kernel *k, size_t n,
     return ehl_layer_deflection_at(k, n, x, p, xq);
   for (size_t e = first_interval(n, x, xq - W); e + 1 < n && x[e] < xq + W;
        e++) {
-    double fall, rise, w[2], c[3], corr = 0.0;
+    double fall, rise, w = interval_weight(k, x, e, xq), c[3], corr = 0.0;
     size_t at;
     interval_share(k, xq, x[e], x[e + 1], &fall, &rise);
     sum += (long double)fall * p[e] + (long double)rise * p[e + 1];
-    interval_weights(k, x, e, xq, w);
     for (size_t end = e; end <= e + 1; end++) {
       second_difference(n, x, end, &at, c);
-      corr += w[end - e] *
-              (c[0] * p[at] + c[1] * p[at + 1] + c[2] * p[at + 2]);
+      corr += w * (c[0] * p[at] + c[1] * p[at + 1] + c[2] * p[at + 2]);
     }
     sum += (long double)corr;
   }

@@ -591,24 +591,23 @@ fail:
 
 static int solver_create(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
-                         double pin, size_t pin_N, ehl_solver **out);
-static int solver_create2(const ehl_options *opts, double Lambda_hint,
-                          const ehl_grid_spec *nodes, size_t grid_ref_n,
-                          double pin, size_t pin_N, int pin2_set,
-                          double pin2, ehl_solver **out);
+                         double pin, size_t pin_N, int pin2_set, double pin2,
+                         ehl_solver **out);
 
 int ehl_solver_create_on(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
                          ehl_solver **out)
 {
-  return solver_create(opts, Lambda_hint, nodes, grid_ref_n, 0.0, 0, out);
+  return solver_create(opts, Lambda_hint, nodes, grid_ref_n, 0.0, 0, 0, 0.0,
+                       out);
 }
 
 int ehl_solver_create_pinned(const ehl_options *opts, double Lambda_hint,
                              size_t grid_ref_n, double pin, size_t pin_N,
                              ehl_solver **out)
 {
-  return solver_create(opts, Lambda_hint, NULL, grid_ref_n, pin, pin_N, out);
+  return solver_create(opts, Lambda_hint, NULL, grid_ref_n, pin, pin_N, 0, 0.0,
+                       out);
 }
 
 int ehl_solver_create_pinned2(const ehl_options *opts, double Lambda_hint,
@@ -617,8 +616,8 @@ int ehl_solver_create_pinned2(const ehl_options *opts, double Lambda_hint,
 {
   if (!(pin2 > pin))
     return EHL_EINVAL;
-  return solver_create2(opts, Lambda_hint, NULL, grid_ref_n, pin, pin_N, 1,
-                        pin2, out);
+  return solver_create(opts, Lambda_hint, NULL, grid_ref_n, pin, pin_N, 1,
+                       pin2, out);
 }
 
 int ehl_solver_has_node(const ehl_solver *s, double x)
@@ -631,16 +630,8 @@ int ehl_solver_has_node(const ehl_solver *s, double x)
 
 static int solver_create(const ehl_options *opts, double Lambda_hint,
                          const ehl_grid_spec *nodes, size_t grid_ref_n,
-                         double pin, size_t pin_N, ehl_solver **out)
-{
-  return solver_create2(opts, Lambda_hint, nodes, grid_ref_n, pin, pin_N, 0,
-                        0.0, out);
-}
-
-static int solver_create2(const ehl_options *opts, double Lambda_hint,
-                          const ehl_grid_spec *nodes, size_t grid_ref_n,
-                          double pin, size_t pin_N, int pin2_set,
-                          double pin2, ehl_solver **out)
+                         double pin, size_t pin_N, int pin2_set, double pin2,
+                         ehl_solver **out)
 {
   ehl_options o;
   ehl_solver *s = NULL;

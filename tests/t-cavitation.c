@@ -22,6 +22,7 @@
 #include "ehl.h"
 #include "jacobian.h"    /* ehl_dense_jacobian */
 #include "solver_impl.h" /* ehl_solver_create_pinned, _pinned2 */
+#include "jv_check.h"
 #include "tap.h"
 
 /* ---- the classical solution ------------------------------------------
@@ -299,15 +300,7 @@ static void jtimes_cavity_rows(ehl_substrate sub, double Lambda)
       ehl_jtimes(s, u, v, Jv);
       if (k == 0)
         listed = s->hj_valid == 2;
-      for (size_t i = 0; i < M; i++) {
-        double dot = 0.0, mag = 0.0;
-        for (size_t j = 0; j < M; j++) {
-          dot += J[i * M + j] * v[j];
-          mag += fabs(J[i * M + j] * v[j]);
-        }
-        if (mag > 0)
-          worst = fmax(worst, fabs(dot - Jv[i]) / (mag * DBL_EPSILON));
-      }
+      worst = fmax(worst, jv_error_eps(M, J, v, Jv));
     }
     rows[pt] = s->cav_rows;
     ok(listed && rows[pt] > 0 && worst <= 2.0 * (double)M,

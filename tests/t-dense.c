@@ -9,6 +9,7 @@
 
 #include "jacobian.h"
 #include "solver_impl.h"
+#include "jv_check.h"
 #include "tap.h"
 
 #define N 512
@@ -77,7 +78,7 @@ static void jacobian_times_v(ehl_substrate sub, double Lambda)
   size_t n = N, M = n + 1;
   unsigned seed = 2385;
   double *J = malloc(M * M * sizeof(double)), *v = malloc(M * sizeof(double));
-  double *Jv = malloc(M * sizeof(double)), *u, worst = 0.0;
+  double *Jv = malloc(M * sizeof(double)), *u, worst;
   ehl_options_default(&o);
   o.problem.substrate = sub;
   o.tuning.n = n;
@@ -89,15 +90,7 @@ static void jacobian_times_v(ehl_substrate sub, double Lambda)
   ehl_dense_jacobian(s, u, J);
   s->hj_valid = 0;
   ehl_jtimes(s, u, v, Jv);
-  for (size_t i = 0; i < M; i++) {
-    double dot = 0.0, mag = 0.0;
-    for (size_t j = 0; j < M; j++) {
-      dot += J[i * M + j] * v[j];
-      mag += fabs(J[i * M + j] * v[j]);
-    }
-    if (mag > 0)
-      worst = fmax(worst, fabs(dot - Jv[i]) / (mag * DBL_EPSILON));
-  }
+  worst = jv_error_eps(M, J, v, Jv);
   ok(worst <= 2.0 * (double)M,
      "%s Lambda=%g n=%zu: dense J v = ehl_jtimes v to %.1f eps (|J||v|)_i "
      "<= 2 (n+1) eps (two sums of n+1 terms)", name(sub), Lambda, n, worst);
