@@ -21,7 +21,11 @@
  * 2 alpha asinh(1) of F, and F's range grows only like ln(1/d)), so the
  * error at fixed N is flat in Lambda.  Above Lambda = 1/2 the contact is no
  * longer Hertzian (no edge layers): alpha = 0 and L is the horizontal length
- * max(1, sqrt|c|) / 2.
+ * max(1, sqrt|c|) / 2.  A substrate may add there a core of weight g (its
+ * model's rigid_core), F += g atan(x / Lh) with Lh = 2 L: a density g / Lh
+ * at the centre, 1 / (1 + (x / Lh)^2) of it beyond, where the tails'
+ * 1 / sqrt(L^2 + x^2) puts too few nodes for a length of its own far below
+ * Lh (the incompressible thin layer's D: model_layer.c).
  *
  * Influence coefficients.  K(m, j) = (2/pi) Int ln|x_m - s| hat_j(s) ds
  * (eq. E).  On an interval [x_e, x_e + H], with s = x_e + tau H and
@@ -269,6 +273,7 @@ double ehl_hat_deflection_at(size_t n, const double *x, const double *p,
 
 typedef struct {
   double L, d, alpha, b, target;
+  double core, core_width; /* the core g atan(x / core_width); g = 0: none */
   double bend, bend_at, bend_width; /* the pin's bend (pin_map); 0: none */
   double bend2, bend2_at;           /* the second pin's, of the same width */
 } map_params;
@@ -294,6 +299,8 @@ static double map_F(double x, void *data)
   double F = asinh(x / m->L), F0;
   if (m->alpha > 0)
     F += m->alpha * (asinh((x - m->b) / m->d) + asinh((x + m->b) / m->d));
+  if (m->core > 0)
+    F += m->core * atan(x / m->core_width);
   F0 = F; /* both bends take the unbent F (pin_map2) */
   F += bend_term(m->bend, m->bend_at, m->bend_width, F0);
   F += bend_term(m->bend2, m->bend2_at, m->bend_width, F0);
@@ -425,10 +432,19 @@ void ehl_graded_params(const ehl_grid_spec *g, double *L, double *d,
   }
 }
 
+/* The map of g without its pins: ehl_graded_params, and the model's core
+ * where the map has no edge clusters */
+static void map_of(const ehl_grid_spec *g, map_params *mp)
+{
+  ehl_graded_params(g, &mp->L, &mp->d, &mp->alpha, &mp->b);
+  mp->core = mp->alpha == 0 ? g->model->rigid_core : 0.0;
+  mp->core_width = 2 * mp->L;
+}
+
 double ehl_graded_range(const ehl_grid_spec *g)
 {
   map_params mp = {0};
-  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
+  map_of(g, &mp);
   mp.target = 0.0;
   return map_F(g->x_max, &mp) - map_F(g->x_min, &mp);
 }
@@ -505,8 +521,9 @@ static int same_nodes(const node_slot *c, const node_slot *key)
 {
   const map_params *a = &c->mp, *b = &key->mp;
   return c->x && a->L == b->L && a->d == b->d && a->alpha == b->alpha &&
-         a->b == b->b && a->bend == b->bend && a->bend_at == b->bend_at &&
-         a->bend_width == b->bend_width && a->bend2 == b->bend2 &&
+         a->b == b->b && a->core == b->core &&
+         a->core_width == b->core_width && a->bend == b->bend &&
+         a->bend_at == b->bend_at && a->bend_width == b->bend_width && a->bend2 == b->bend2 &&
          a->bend2_at == b->bend2_at && c->x_min == key->x_min &&
          c->x_max == key->x_max && c->symmetric == key->symmetric &&
          c->side == key->side && c->base_N == key->base_N &&
@@ -579,7 +596,7 @@ int ehl_graded_extend(const ehl_grid_spec *g, double factor, int refine,
   map_params mp = {0};
   double step, ends[2] = {g->x_min, g->x_max};
   size_t add[2] = {0, 0};
-  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
+  map_of(g, &mp);
   pin_map(g, &mp);
   mp.target = 0.0;
   step = (map_F(g->x_max, &mp) - map_F(g->x_min, &mp)) / (double)g->N;
@@ -619,7 +636,7 @@ int ehl_grid_graded(const ehl_grid_spec *g, double *x)
     return EHL_ENOMEM;
   if (r < 1)
     r = 1;
-  ehl_graded_params(g, &mp.L, &mp.d, &mp.alpha, &mp.b);
+  map_of(g, &mp);
   pin_map(g, &mp);
   mp.target = 0.0;
   F0 = map_F(g->x_min, &mp);

@@ -70,6 +70,12 @@ typedef struct ehl_model {
   /* the first uniform grid of the automatic refinement (before it grows
    * with the boundary layers' resolution) */
   size_t uniform_start;
+  /* the graded grid above Lambda = 1/2 (no edge clusters): the weight g
+   * of a core g atan(x / Lh) added to its map, a node density g / Lh at
+   * the centre over the horizontal length Lh (graded.c); 0: none.  The
+   * incompressible thin layer's: its kernel's own length D, far below Lh,
+   * must be resolved over the pressure zone (model_layer.c) */
+  double rigid_core;
 } ehl_model;
 
 /** The table of substrate sub, or NULL if there is none. */

@@ -18,6 +18,28 @@
 #include "model.h"
 #include "solver_impl.h"
 
+/* The incompressible thin layer above Lambda = 1/2 (the graded map's
+ * rigid regime): its kernel's length D lies far below the pressure zone's
+ * Lh (at D = 1e-3, Lambda = 1e6 the pressure spans |x| ~ 1 to 10 and the
+ * tails' map puts 1.8 D to 2.6 D between the nodes there on n = 6400), and
+ * c and B converged in their pre-asymptotic range, crossing their limits
+ * (c's differences +2.4e-5, -1.5e-6, -9.2e-7 on n = 2048 .. 16384).  A
+ * core RIGID_CORE atan(x / Lh) in the map (model.h's rigid_core), five
+ * times the tails' density at the centre, puts 43 % of the nodes in |x| <
+ * Lh (23 % without) and 56 % in |x| < 3 (31 %), the spacing on n = 6400
+ * 1.03 D at x = 0 and 1.37 D at the pressure's peak (1.76 D, 2.6 D
+ * without); c then converges monotonically from n = 1600 and at order 2
+ * from 3200 (2 D at the centre) on: differences -1.8e-6, -2.5e-6,
+ * -7.4e-7, -1.9e-7 on n = 1600 .. 25600, the default run meeting tol on
+ * 6400 nodes with bars 2.5 (c) to 22 (E) times its distance to the limit
+ * of 12800 and 25600.  The eleven other (D, Lambda) of the 49 it changes
+ * (D <= 0.1 at Lambda = 1 .. 1e6) meet tol as before, their bars 2.6 to
+ * 3700 times that distance (limits of 4096 .. 16384).  A weight 20 left
+ * the tails too few nodes: the domain's part of A's bar, measured on the
+ * coarsest level, 1.1e-6 relative whatever n (3.9e-7 with 10, 3.5e-8
+ * without); with 5 the case ended at 1.0e-6, just above tol. */
+#define RIGID_CORE 10.0
+
 typedef struct {
   ehl_model m; /* the instance's table; m.data is this */
   ehl_layer_kernel *k;
@@ -315,6 +337,8 @@ static int instance_make(double D, double nu, ehl_layer_base base,
   li->m.data = li;
   li->m.c_dry = li->dry.c;
   li->m.contact_halfwidth = li->dry.b;
+  if (li->quadratic)
+    li->m.rigid_core = RIGID_CORE;
   *out = li;
   return EHL_SUCCESS;
 }

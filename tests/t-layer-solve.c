@@ -21,7 +21,13 @@
  *      from Lambda = 0.1 turns near 1.158e-6, the near-dry branch turns
  *      near 1.93e-6; both exist at 1.5e-6, and the default run at 1e-6
  *      (below the first turn) meets tol, its bars covering a fixed n =
- *      8192 run (levels 1024 .. 8192, 2.6x finer than the default's). */
+ *      8192 run (levels 1024 .. 8192, 2.6x finer than the default's);
+ *  (g) the incompressible thin layer in the rigid regime (nu = 1/2, D =
+ *      1e-3, Lambda = 1e6: the pressure spans |x| ~ 1 to 10, the kernel's
+ *      length is D): the default run meets tol, and its bars of c, A, B
+ *      and h_min hold the limit of fixed n = 2048, 4096, 8192 (up to 1.28x
+ *      finer than the run's), extrapolated both at order 2 and at the
+ *      ratio r of their differences (r >= 2: monotone convergence). */
 #include <math.h>
 #include <string.h>
 
@@ -372,6 +378,52 @@ static void folded_branch(void)
   ehl_solver_free(s[1]);
 }
 
+/* (g) */
+static void rigid_thin_layer(void)
+{
+  ehl_options o;
+  ehl_result r, rows[3];
+  int rc, rc_ref;
+  const char *names[4] = {"c", "A", "B", "h_min"};
+  ehl_options_default(&o);
+  o.problem.substrate = EHL_LAYER;
+  o.problem.thickness = 1e-3;
+  o.problem.poisson = 0.5;
+  o.tuning.grid = EHL_GRID_GRADED; /* the command line's for one Lambda */
+  memset(&r, 0, sizeof r);
+  memset(rows, 0, sizeof rows);
+  rc = ehl_compute(&o, 1e6, 0.0, &r);
+  ok(rc == EHL_SUCCESS, "layer D = 1e-3, nu = 1/2, Lambda = 1e6: status %d "
+     "on %zu intervals (finest spacing %.3g), %.2f s", rc, r.n, r.dx_min,
+     r.wall_s);
+  rc_ref = ehl_convergence_study(&o, 1e6, 0.0, 2048, 3, rows);
+  for (int q = 0; q < 4; q++) {
+    double v[3], d1, d2, r_obs, lo, hi, far;
+    const ehl_estimate *e = q == 0 ? &r.c : q == 1 ? &r.A : q == 2 ? &r.B
+                                                                   : &r.h_min;
+    for (int j = 0; j < 3; j++)
+      v[j] = q == 0 ? rows[j].c.value : q == 1 ? rows[j].A.value
+             : q == 2 ? rows[j].B.value : rows[j].h_min.value;
+    /* differences of one sign that at least halve (r_obs >= 2): the limit
+     * v8192 + d2 / (r - 1) at order 2 (r = 4) and at the ratio seen (c's
+     * 2.2: its n = 2048 is not yet asymptotic, and this limit lies beyond
+     * the order-2 one, away from the run's) */
+    d1 = v[1] - v[0];
+    d2 = v[2] - v[1];
+    r_obs = d2 != 0 ? d1 / d2 : 0.0;
+    lo = v[2] + d2 / 3;
+    hi = v[2] + d2 / (r_obs - 1);
+    far = fmax(fabs(e->value - lo), fabs(e->value - hi));
+    ok(rc == EHL_SUCCESS && rc_ref == EHL_SUCCESS && r_obs >= 2 &&
+           far <= e->error,
+       "  its %s = %.12g +- %.1e holds the limit of n = 2048, 4096, 8192 "
+       "(%.12g, %.12g, %.12g): R(8192) = %.12g at %.2f of the bar, at the "
+       "ratio %.2f seen %.12g at %.2f", names[q], e->value, e->error, v[0],
+       v[1], v[2], lo, fabs(e->value - lo) / e->error, r_obs, hi,
+       fabs(e->value - hi) / e->error);
+  }
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -383,5 +435,6 @@ int main(void)
   thick_limit();
   thin_limit();
   folded_branch();
+  rigid_thin_layer();
   return tap_done();
 }
