@@ -274,6 +274,12 @@ void cli_print_text(FILE *out, const ehl_result *res, int status,
     fprintf(out, "  %-14s %s\n", "status", ehl_strerror(status));
   if (r->message[0])
     fprintf(out, "  %-14s %s\n", "message", r->message);
+  if (r->other_branch) /* ehl_result's other_branch: the layer's folds */
+    fprintf(out, "  %-14s a second solution exists at this Lambda, from "
+            "the dry limit (on n = %zu: c = %.10g, A = %.6g, B = %.6g, "
+            "h_min = %.6g); this one is the branch continued down from "
+            "Lambda = 0.1\n", "warning", r->other_n, r->other_c, r->other_A,
+            r->other_B, r->other_h_min);
 }
 
 /* ---------------------------------------------------------------- JSON */
@@ -483,6 +489,22 @@ void cli_print_json(FILE *out, const ehl_result *res, int status)
   fputs(r->converged ? "true" : "false", out);
   json_text(&o, "status", ehl_strerror(status));
   json_text(&o, "message", r->message);
+  if (r->substrate == EHL_LAYER) { /* a second solution (other_branch) */
+    json_key(&o, "other_branch");
+    if (!r->other_branch) {
+      fputs("null", out);
+    } else {
+      json_object b = {out, "    ", 0};
+      fputs("{", out);
+      json_key(&b, "n");
+      fprintf(out, "%zu", r->other_n);
+      json_number(&b, "c", r->other_c);
+      json_number(&b, "A", r->other_A);
+      json_number(&b, "B", r->other_B);
+      json_number(&b, "h_min", r->other_h_min);
+      fputs("\n  }", out);
+    }
+  }
   json_number(&o, "wall_s", r->wall_s);
   fputs("\n}\n", out);
 }

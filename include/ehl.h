@@ -377,6 +377,17 @@ typedef struct {
   ehl_layer_base base;
   double contact_halfwidth; /**< the dry contact's half-width: 1 (thick,
                                 thin), a layer's b(D, nu) < 1            */
+  int other_branch;        /**< ehl_compute, EHL_LAYER below Lambda = 0.1:
+                                1 if a second solution was found at this
+                                Lambda (near-dry starts continued up, the
+                                branch between the folds of doc/model.md
+                                sec. 7), on two of the call's coarsest
+                                grids, both more than 10 tol from this
+                                one; 0 if none was (no proof that this
+                                one is unique)                           */
+  size_t other_n;          /**< the finer of those grids (intervals)     */
+  double other_c, other_A, other_B, other_h_min; /**< the second solution
+                                on it (values of one grid, no estimate)  */
 } ehl_result;
 
 typedef struct ehl_solver ehl_solver;   /**< opaque */

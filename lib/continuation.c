@@ -145,6 +145,47 @@ static void predict(ehl_solver *s, N_Vector u, N_Vector u0, double t)
 }
 
 static int continuation(ehl_solver *s, double Lambda, double T,
+                        ehl_result *res);
+
+/* Cold starts from the near-dry guess at Lambda, 10 and 100 times lower,
+ * each continued up to Lambda (with no fold retry of its own): EHL_SUCCESS
+ * with *res the state reached, else EHL_ENOCONV; the work is added to
+ * newton, krylov and steps */
+static int near_dry_starts(ehl_solver *s, double Lambda, double T,
+                           ehl_result *res, long *newton, long *krylov,
+                           int *steps)
+{
+  ehl_result tmp;
+  int rc = EHL_ENOCONV;
+  for (double at = Lambda; at > Lambda / 150 && rc != EHL_SUCCESS;
+       at /= 10) {
+    int rc2;
+    if (s->opt.tuning.verbose)
+      fprintf(stderr, "ehl: a near-dry start at %g for Lambda = %g\n", at,
+              Lambda);
+    s->have_solution = 0;
+    s->have_prev = 0;
+    rc2 = ehl_solve(s, at, T, &tmp);
+    *newton += tmp.newton_iterations;
+    *krylov += tmp.krylov_iterations;
+    ++*steps;
+    if (rc2 == EHL_SUCCESS && at != Lambda) {
+      rc2 = continuation(s, Lambda, T, &tmp); /* up: no fold retry */
+      *newton += tmp.newton_iterations;
+      *krylov += tmp.krylov_iterations;
+      *steps += tmp.continuation_steps;
+    }
+    if (rc2 == EHL_SUCCESS) {
+      *res = tmp;
+      rc = EHL_SUCCESS;
+    } else if (s->budget_hit || rc2 > 0) {
+      break;
+    }
+  }
+  return rc;
+}
+
+static int continuation(ehl_solver *s, double Lambda, double T,
                         ehl_result *res)
 {
   N_Vector keep = NULL;
@@ -253,38 +294,16 @@ static int continuation(ehl_solver *s, double Lambda, double T,
    * start from the near-dry guess at the target, 10 and 100 times lower,
    * continued up to it.  The layer only: the thick substrate's stall at
    * Lambda = 1e-14 (near 2.5e-14 on every grid) is not helped, its near-dry
-   * starts at 1e-14 .. 1e-16 failing too (54 more cold starts). */
+   * starts at 1e-14 .. 1e-16 failing too (54 more cold starts): the
+   * model's dry_branches. */
   if (rc == EHL_ENOCONV && !s->budget_hit && s->have_solution &&
-      s->opt.problem.substrate == EHL_LAYER &&
-      Lambda < s->sol_Lambda && Lambda < START_MIN) {
+      s->model->dry_branches && Lambda < s->sol_Lambda &&
+      Lambda < START_MIN) {
     double from = s->sol_Lambda;
-    ehl_result tmp;
-    for (double at = Lambda; at > Lambda / 150 && rc != EHL_SUCCESS;
-         at /= 10) {
-      int rc2;
-      if (s->opt.tuning.verbose)
-        fprintf(stderr, "ehl: the branch continued down ends at %g above "
-                        "Lambda = %g: a near-dry start at %g\n",
-                from, Lambda, at);
-      s->have_solution = 0;
-      s->have_prev = 0;
-      rc2 = ehl_solve(s, at, T, &tmp);
-      newton += tmp.newton_iterations;
-      krylov += tmp.krylov_iterations;
-      steps++;
-      if (rc2 == EHL_SUCCESS && at != Lambda) {
-        rc2 = continuation(s, Lambda, T, &tmp); /* up: no fold retry */
-        newton += tmp.newton_iterations;
-        krylov += tmp.krylov_iterations;
-        steps += tmp.continuation_steps;
-      }
-      if (rc2 == EHL_SUCCESS) {
-        *res = tmp;
-        rc = EHL_SUCCESS;
-      } else if (s->budget_hit || rc2 > 0) {
-        break;
-      }
-    }
+    if (s->opt.tuning.verbose)
+      fprintf(stderr, "ehl: the branch continued down ends at %g above "
+                      "Lambda = %g\n", from, Lambda);
+    rc = near_dry_starts(s, Lambda, T, res, &newton, &krylov, &steps);
     if (rc != EHL_SUCCESS) { /* the branch's end, as before */
       N_VScale(1.0, keep, s->u);
       s->have_solution = 1;
@@ -313,4 +332,26 @@ int ehl_solve_continuation(ehl_solver *s, double Lambda, double T,
                            ehl_result *res)
 {
   return ehl_budgeted_call(s, continuation, Lambda, T, res);
+}
+
+static int near_dry_branch(ehl_solver *s, double Lambda, double T,
+                           ehl_result *res)
+{
+  long newton = 0, krylov = 0;
+  int steps = 0, rc;
+  double t0 = now_s();
+  if (!s->model->dry_branches || !(Lambda < START_MIN))
+    return EHL_EINVAL;
+  rc = near_dry_starts(s, Lambda, T, res, &newton, &krylov, &steps);
+  res->newton_iterations = (int)newton;
+  res->krylov_iterations = (int)krylov;
+  res->continuation_steps = steps;
+  res->wall_s = now_s() - t0;
+  return rc;
+}
+
+int ehl_near_dry_branch(ehl_solver *s, double Lambda, double T,
+                        ehl_result *res)
+{
+  return ehl_budgeted_call(s, near_dry_branch, Lambda, T, res);
 }

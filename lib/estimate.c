@@ -541,6 +541,7 @@ typedef struct {
   long budget;
   size_t pin_N;     /* > 0: the rupture pinned on every level (pin_rupture) */
   rupture_pin pin;
+  ehl_result other; /* a second solution (probe_branch); other.n = 0: none */
 } family;
 
 /* The public refinement family: one family's levels, kept after a call
@@ -799,6 +800,73 @@ static int family_start(family *f, ehl_result *res)
   return EHL_SUCCESS;
 }
 
+/* The relative difference of two solutions in c, A, B (c on the scale
+ * max(|c|, 1), as the tolerance takes it) */
+static double branch_distance(const ehl_result *a, const ehl_result *b)
+{
+  double d = fabs(a->c.value - b->c.value) /
+             fmax(fabs(b->c.value), EHL_C_SCALE);
+  d = fmax(d, fabs(a->A.value - b->A.value) / fabs(b->A.value));
+  d = fmax(d, fabs(a->B.value - b->B.value) / fabs(b->B.value));
+  return isfinite(d) ? d : 0.0;
+}
+
+/* A second branch (the model's dry_branches, below Lambda = 0.1): at
+ * D = 1e-2, nu = 1/2 the branch continued down from 0.1 turns at Lambda =
+ * 1.158e-6 and the one from the dry limit at 1.93e-6, and between them the
+ * run returns the first (doc/model.md sec. 7).  Near-dry starts continued
+ * up on the coarsest level's grid (ehl_near_dry_branch), within
+ * BRANCH_WORK convolutions, and if they reach a state more than
+ * BRANCH_APART tol from the level's own, that state handed to the next
+ * finer level's grid by Newton alone: found only if it is as far from that
+ * level's there, two converged states on each of two nested grids.  A
+ * probe that finds nothing says nothing (the warning is no proof either
+ * way of the branches of the continuous problem, only of two discrete
+ * solutions on both grids).  It draws on the call's budget, at most
+ * BRANCH_WORK of it (a probe that finds the branch takes 150 to 300 at D =
+ * 1e-2, one that fails at 1e-5 took 7500 uncapped, 0.4 s of 1.1). */
+#define BRANCH_APART 10.0
+#define BRANCH_WORK 1000L
+
+static void probe_branch(family *f)
+{
+  ehl_options ok = f->o;
+  ehl_solver *p[2] = {NULL, NULL};
+  ehl_result r[2];
+  long work = f->budget < BRANCH_WORK ? f->budget : BRANCH_WORK, start;
+  const ehl_model *m = ehl_model_of(f->o.problem.substrate);
+  int k = f->levels - 1, found = 0;
+  memset(&f->other, 0, sizeof f->other);
+  /* 0.1: continuation.c's lowest cold start, below which the branches
+   * fold (ehl_near_dry_branch refuses the others) */
+  if (!m || !m->dry_branches || !(f->Lambda < 0.1) || f->levels < 2 ||
+      f->pin_N || work <= 0)
+    return;
+  start = work;
+  for (int j = 0; j < 2; j++, k--) {
+    memset(&r[j], 0, sizeof r[j]);
+    ok.tuning.n = f->n >> k;
+    if (level_create(f, &ok, &p[j]) != EHL_SUCCESS)
+      break;
+    p[j]->budget = &work;
+    if ((j == 0 ? ehl_near_dry_branch(p[0], f->Lambda, f->T, &r[0])
+                : ehl_solver_guess_from(p[1], p[0]) == EHL_SUCCESS
+                      ? ehl_solve(p[1], f->Lambda, f->T, &r[1])
+                      : EHL_ENOCONV) != EHL_SUCCESS ||
+        !(branch_distance(&r[j], &f->lv[k]) >
+          BRANCH_APART * f->o.driver.tol))
+      break;
+    found = j == 1;
+  }
+  if (found) {
+    f->other = r[1];
+    f->other.n = f->n >> (f->levels - 2);
+  }
+  f->budget -= start - work;
+  ehl_solver_free(p[0]);
+  ehl_solver_free(p[1]);
+}
+
 /* n/8 from the n/4 solution, Newton only (uniform and clustered grids):
  * too coarse for the boundary layers it fails fast, and the estimate keeps
  * three levels.  Fails only if it spent the budget. */
@@ -1009,6 +1077,7 @@ static int family_run(family *f, double Lambda, double T, ehl_result *res)
 
   if ((rc = family_start(f, res)) != EHL_SUCCESS)
     goto fail;
+  probe_branch(f);
   if (f->levels == 3 && f->n / 8 >= 16 && f->o.tuning.grid != EHL_GRID_GRADED &&
       (rc = family_add_eighth(f, res)) != EHL_SUCCESS)
     goto fail;
@@ -1045,6 +1114,13 @@ static int family_run(family *f, double Lambda, double T, ehl_result *res)
   res->converged = 1;
   res->continuation_steps = f->steps;
   res->n = f->n;
+  if ((res->other_branch = f->other.n > 0)) {
+    res->other_n = f->other.n;
+    res->other_c = f->other.c.value;
+    res->other_A = f->other.A.value;
+    res->other_B = f->other.B.value;
+    res->other_h_min = f->other.h_min.value;
+  }
   res->wall_s = now_s() - t0;
   res->total_convolutions = limit - f->budget;
   return rc;

@@ -76,6 +76,11 @@ typedef struct ehl_model {
    * incompressible thin layer's: its kernel's own length D, far below Lh,
    * must be resolved over the pressure zone (model_layer.c) */
   double rigid_core;
+  /* 1: the branch continued down from a cold start may fold near dry, and
+   * another come up from the dry limit (the layer's, doc/model.md sec. 7):
+   * a continuation that ends above its target starts near dry, and
+   * ehl_compute looks for that second branch (continuation.c) */
+  int dry_branches;
 } ehl_model;
 
 /** The table of substrate sub, or NULL if there is none. */

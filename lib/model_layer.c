@@ -303,6 +303,7 @@ static const ehl_model layer_table = {
     .hat_matrix = layer_hat_matrix,
     .deflection_at = layer_deflection_at,
     .uniform_start = 512,
+    .dry_branches = 1,
 };
 
 const ehl_model *ehl_model_layer(void) { return &layer_table; }

@@ -430,6 +430,13 @@ void ehl_budget_total(ehl_result *res);
 /* continuation.c: initial guesses and the state of another grid. */
 void ehl_initial_guess(ehl_solver *s, double Lambda, double *u);
 int ehl_solver_guess_from(ehl_solver *s, const ehl_solver *src);
+/* continuation.c: the model's other branch near dry (dry_branches):
+ * cold starts from the near-dry guess at Lambda, 10 and 100 times lower,
+ * each continued up to Lambda, below Lambda = 0.1; EHL_SUCCESS with *res
+ * the state reached (which may be the one continued down, or another),
+ * EHL_ENOCONV if none converged, EHL_EINVAL where none is looked for */
+int ehl_near_dry_branch(ehl_solver *s, double Lambda, double T,
+                        ehl_result *res);
 /* continuation.c: solve s at Lambda from the solution of the coarser grid
  * `coarse` there; if Newton fails from it (near dry), hand over at 10, 100,
  * 1000 Lambda instead and continue down on s.  No cold start. */

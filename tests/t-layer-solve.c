@@ -21,7 +21,10 @@
  *      from Lambda = 0.1 turns near 1.158e-6, the near-dry branch turns
  *      near 1.93e-6; both exist at 1.5e-6, and the default run at 1e-6
  *      (below the first turn) meets tol, its bars covering a fixed n =
- *      8192 run (levels 1024 .. 8192, 2.6x finer than the default's);
+ *      8192 run (levels 1024 .. 8192, 2.6x finer than the default's); the
+ *      default run at 1.5e-6 reports the second solution (other_branch),
+ *      the near-dry branch found here, and those at 1e-6 (below the turn)
+ *      and 1e-4 report none;
  *  (g) the incompressible thin layer in the rigid regime (nu = 1/2, D =
  *      1e-3, Lambda = 1e6: the pressure spans |x| ~ 1 to 10, the kernel's
  *      length is D): the default run meets tol, and its bars of c, A, B
@@ -324,9 +327,9 @@ static double inlet_min(const ehl_solver *s, double b, double *at)
 static void folded_branch(void)
 {
   ehl_options o;
-  ehl_result r, ref, up, dry;
+  ehl_result r, ref, up, dry, mid, high;
   ehl_solver *s[2] = {NULL, NULL};
-  int rc, rc_ref, rc_up = -1, rc_dry = -1;
+  int rc, rc_ref, rc_up = -1, rc_dry = -1, rc_mid, rc_high;
   double b, h_up = NAN, h_dry = NAN, x_up = NAN, x_dry = NAN;
   const char *names[4] = {"c", "A", "B", "h_min"};
   ehl_options_default(&o);
@@ -376,6 +379,31 @@ static void folded_branch(void)
      x_dry);
   ehl_solver_free(s[0]);
   ehl_solver_free(s[1]);
+  /* the default run between the turns: the branch from 0.1, and the
+   * other one reported, on its n = 400 level (the map of Lambda = 1.5e-6,
+   * not quite the 1e-6 one above): nearer the near-dry branch here than a
+   * hundredth of the two branches' distance, while the run's own c (n =
+   * 1600 and its bars) is nearer the branch from 0.1 (n = 400 here: 9e-7
+   * off, a third of that distance) */
+  o.tuning.n = 0;
+  memset(&mid, 0, sizeof mid);
+  memset(&high, 0, sizeof high);
+  rc_mid = ehl_compute(&o, 1.5e-6, 0.0, &mid);
+  rc_high = ehl_compute(&o, 1e-4, 0.0, &high);
+  ok(rc_mid == EHL_SUCCESS && mid.other_branch && mid.other_n == 400 &&
+         rc_dry == EHL_SUCCESS && rc_up == EHL_SUCCESS &&
+         fabs(mid.other_c - dry.c.value) <
+             0.01 * fabs(dry.c.value - up.c.value) &&
+         fabs(mid.c.value - up.c.value) <
+             0.5 * fabs(dry.c.value - up.c.value) &&
+         !r.other_branch && rc_high == EHL_SUCCESS && !high.other_branch,
+     "the default run at 1.5e-6 (status %d): c = %.10g, and the second "
+     "solution reported (other_branch %d, on n = %zu): c = %.10g, the near-"
+     "dry branch's %.10g (off by %.1e, the branch from 0.1 %.10g); none at "
+     "1e-6 (%d) or 1e-4 (%d, status %d)", rc_mid, mid.c.value,
+     mid.other_branch, mid.other_n, mid.other_c, dry.c.value,
+     fabs(mid.other_c - dry.c.value), up.c.value, r.other_branch,
+     high.other_branch, rc_high);
 }
 
 /* (g) */
