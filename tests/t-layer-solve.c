@@ -21,7 +21,16 @@
  *      from Lambda = 0.1 turns near 1.158e-6, the near-dry branch turns
  *      near 1.93e-6; both exist at 1.5e-6, and the default run at 1e-6
  *      (below the first turn) meets tol, its bars covering a fixed n =
- *      8192 run (levels 1024 .. 8192, 2.6x finer than the default's). */
+ *      8192 run (levels 1024 .. 8192, 2.6x finer than the default's); the
+ *      default run at 1.5e-6 reports the second solution (other_branch),
+ *      the near-dry branch found here, and those at 1e-6 (below the turn)
+ *      and 1e-4 report none;
+ *  (g) the incompressible thin layer in the rigid regime (nu = 1/2, D =
+ *      1e-3, Lambda = 1e6: the pressure spans |x| ~ 1 to 10, the kernel's
+ *      length is D): the default run meets tol, and its bars of c, A, B
+ *      and h_min hold the limit of fixed n = 2048, 4096, 8192 (up to 1.28x
+ *      finer than the run's), extrapolated both at order 2 and at the
+ *      ratio r of their differences (r >= 2: monotone convergence). */
 #include <math.h>
 #include <string.h>
 
@@ -318,9 +327,9 @@ static double inlet_min(const ehl_solver *s, double b, double *at)
 static void folded_branch(void)
 {
   ehl_options o;
-  ehl_result r, ref, up, dry;
+  ehl_result r, ref, up, dry, mid, high;
   ehl_solver *s[2] = {NULL, NULL};
-  int rc, rc_ref, rc_up = -1, rc_dry = -1;
+  int rc, rc_ref, rc_up = -1, rc_dry = -1, rc_mid, rc_high;
   double b, h_up = NAN, h_dry = NAN, x_up = NAN, x_dry = NAN;
   const char *names[4] = {"c", "A", "B", "h_min"};
   ehl_options_default(&o);
@@ -370,6 +379,77 @@ static void folded_branch(void)
      x_dry);
   ehl_solver_free(s[0]);
   ehl_solver_free(s[1]);
+  /* the default run between the turns: the branch from 0.1, and the
+   * other one reported, on its n = 400 level (the map of Lambda = 1.5e-6,
+   * not quite the 1e-6 one above): nearer the near-dry branch here than a
+   * hundredth of the two branches' distance, while the run's own c (n =
+   * 1600 and its bars) is nearer the branch from 0.1 (n = 400 here: 9e-7
+   * off, a third of that distance) */
+  o.tuning.n = 0;
+  memset(&mid, 0, sizeof mid);
+  memset(&high, 0, sizeof high);
+  rc_mid = ehl_compute(&o, 1.5e-6, 0.0, &mid);
+  rc_high = ehl_compute(&o, 1e-4, 0.0, &high);
+  ok(rc_mid == EHL_SUCCESS && mid.other_branch && mid.other_n == 400 &&
+         rc_dry == EHL_SUCCESS && rc_up == EHL_SUCCESS &&
+         fabs(mid.other_c - dry.c.value) <
+             0.01 * fabs(dry.c.value - up.c.value) &&
+         fabs(mid.c.value - up.c.value) <
+             0.5 * fabs(dry.c.value - up.c.value) &&
+         !r.other_branch && rc_high == EHL_SUCCESS && !high.other_branch,
+     "the default run at 1.5e-6 (status %d): c = %.10g, and the second "
+     "solution reported (other_branch %d, on n = %zu): c = %.10g, the near-"
+     "dry branch's %.10g (off by %.1e, the branch from 0.1 %.10g); none at "
+     "1e-6 (%d) or 1e-4 (%d, status %d)", rc_mid, mid.c.value,
+     mid.other_branch, mid.other_n, mid.other_c, dry.c.value,
+     fabs(mid.other_c - dry.c.value), up.c.value, r.other_branch,
+     high.other_branch, rc_high);
+}
+
+/* (g) */
+static void rigid_thin_layer(void)
+{
+  ehl_options o;
+  ehl_result r, rows[3];
+  int rc, rc_ref;
+  const char *names[4] = {"c", "A", "B", "h_min"};
+  ehl_options_default(&o);
+  o.problem.substrate = EHL_LAYER;
+  o.problem.thickness = 1e-3;
+  o.problem.poisson = 0.5;
+  o.tuning.grid = EHL_GRID_GRADED; /* the command line's for one Lambda */
+  memset(&r, 0, sizeof r);
+  memset(rows, 0, sizeof rows);
+  rc = ehl_compute(&o, 1e6, 0.0, &r);
+  ok(rc == EHL_SUCCESS, "layer D = 1e-3, nu = 1/2, Lambda = 1e6: status %d "
+     "on %zu intervals (finest spacing %.3g), %.2f s", rc, r.n, r.dx_min,
+     r.wall_s);
+  rc_ref = ehl_convergence_study(&o, 1e6, 0.0, 2048, 3, rows);
+  for (int q = 0; q < 4; q++) {
+    double v[3], d1, d2, r_obs, lo, hi, far;
+    const ehl_estimate *e = q == 0 ? &r.c : q == 1 ? &r.A : q == 2 ? &r.B
+                                                                   : &r.h_min;
+    for (int j = 0; j < 3; j++)
+      v[j] = q == 0 ? rows[j].c.value : q == 1 ? rows[j].A.value
+             : q == 2 ? rows[j].B.value : rows[j].h_min.value;
+    /* differences of one sign that at least halve (r_obs >= 2): the limit
+     * v8192 + d2 / (r - 1) at order 2 (r = 4) and at the ratio seen (c's
+     * 2.2: its n = 2048 is not yet asymptotic, and this limit lies beyond
+     * the order-2 one, away from the run's) */
+    d1 = v[1] - v[0];
+    d2 = v[2] - v[1];
+    r_obs = d2 != 0 ? d1 / d2 : 0.0;
+    lo = v[2] + d2 / 3;
+    hi = v[2] + d2 / (r_obs - 1);
+    far = fmax(fabs(e->value - lo), fabs(e->value - hi));
+    ok(rc == EHL_SUCCESS && rc_ref == EHL_SUCCESS && r_obs >= 2 &&
+           far <= e->error,
+       "  its %s = %.12g +- %.1e holds the limit of n = 2048, 4096, 8192 "
+       "(%.12g, %.12g, %.12g): R(8192) = %.12g at %.2f of the bar, at the "
+       "ratio %.2f seen %.12g at %.2f", names[q], e->value, e->error, v[0],
+       v[1], v[2], lo, fabs(e->value - lo) / e->error, r_obs, hi,
+       fabs(e->value - hi) / e->error);
+  }
 }
 
 int main(void)
@@ -383,5 +463,6 @@ int main(void)
   thick_limit();
   thin_limit();
   folded_branch();
+  rigid_thin_layer();
   return tap_done();
 }
