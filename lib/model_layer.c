@@ -329,16 +329,22 @@ static int instance_make(double D, double nu, ehl_layer_base base,
     instance_free(li);
     return rc;
   }
-  /* the incompressible thin layer: its (4/3) D^3 p'' at the contact's
-   * scale b outweighs the Winkler s p */
+  /* a layer thinner than its contact: the kernel's D^3 p'' term (the
+   * whole of it at nu = 1/2) turns a piecewise-linear p's kinks into
+   * spikes of width D, which converge at order 1 to 3 until h < D, at any
+   * nu (nu = 0.49, D = 1e-3: 10 of 49 (D, Lambda) short of tol on 6400
+   * nodes; nu = 0.3, D = 1e-3, Lambda = 100: c's bar 0.77 of its error)
+   * -- the quadratic's slope jumps are O(h^3) (doc/model.md sec. 7) */
   li->graded = graded;
-  li->quadratic = graded && D < li->dry.b &&
-                  li->s * li->dry.b * li->dry.b <= 4.0 / 3 * D * D * D;
+  li->quadratic = graded && D < li->dry.b;
   li->m = layer_table;
   li->m.data = li;
   li->m.c_dry = li->dry.c;
   li->m.contact_halfwidth = li->dry.b;
-  if (li->quadratic)
+  /* the incompressible thin layer: its (4/3) D^3 p'' at the contact's
+   * scale b outweighs the Winkler s p, and its length D is the kernel's
+   * over the whole pressure zone (RIGID_CORE above) */
+  if (li->quadratic && li->s * li->dry.b * li->dry.b <= 4.0 / 3 * D * D * D)
     li->m.rigid_core = RIGID_CORE;
   *out = li;
   return EHL_SUCCESS;

@@ -12,11 +12,12 @@
  *      within 1e-3 at D = 1e-3 and closer there than at 1e-2;
  *  (c) the options the layer refuses: no thickness, nu outside [0, 1/2];
  *  (d) the uniform and clustered grids (the FFT) against the graded one;
- *  (e) the incompressible thin layer (nu = 1/2, D = 1e-3, Lambda = 1):
- *      grid convergence of order 2 on the graded grid (its pressure
- *      piecewise quadratic: with hats the kernel's (4/3) D^3 p'' saw the
- *      kinks and the orders were 2.8 to 2.9 at n = 800 .. 3200, the bars
- *      missing tol on 6400 nodes);
+ *  (e) the incompressible and the nearly incompressible thin layer (nu =
+ *      1/2 and 0.49, D = 1e-3, Lambda = 1): grid convergence of order 2 on
+ *      the graded grid (its pressure piecewise quadratic: with hats the
+ *      kernel's D^3 p'' saw the kinks; at nu = 1/2 the orders were 2.8 to
+ *      2.9 at n = 800 .. 3200, at 0.49 c's 0.05, 2.2 and 4.1 from 400 to
+ *      3200 and B's 2.9, 1.7, 1.0, the bars missing tol on 6400 nodes);
  *  (f) a folded branch (nu = 1/2, D = 1e-2): the branch continued down
  *      from Lambda = 0.1 turns near 1.158e-6, the near-dry branch turns
  *      near 1.93e-6; both exist at 1.5e-6, and the default run at 1e-6
@@ -279,7 +280,7 @@ static void cavitating_layer_domain(void)
 }
 
 /* (e) */
-static void incompressible_order(void)
+static void incompressible_order(double nu)
 {
   ehl_options o;
   ehl_result rows[5];
@@ -288,7 +289,7 @@ static void incompressible_order(void)
   ehl_options_default(&o);
   o.problem.substrate = EHL_LAYER;
   o.problem.thickness = 1e-3;
-  o.problem.poisson = 0.5;
+  o.problem.poisson = nu;
   o.tuning.grid = EHL_GRID_GRADED;
   memset(rows, 0, sizeof rows);
   rc = ehl_convergence_study(&o, 1.0, 0.0, 200, 5, rows);
@@ -300,9 +301,9 @@ static void incompressible_order(void)
     }
     order = log2((v[1] - v[0]) / (v[2] - v[1]));
     ok(rc == EHL_SUCCESS && isfinite(order) && order >= 1.8 && order <= 2.3,
-       "incompressible thin layer (nu = 1/2, D = 1e-3, Lambda = 1): %s on "
-       "n = 800, 1600, 3200: %.12g, %.12g, %.12g, observed order %.3f in "
-       "[1.8, 2.3]", names[q], v[0], v[1], v[2], order);
+       "thin layer (nu = %g, D = 1e-3, Lambda = 1): %s on n = 800, 1600, "
+       "3200: %.12g, %.12g, %.12g, observed order %.3f in [1.8, 2.3]", nu,
+       names[q], v[0], v[1], v[2], order);
   }
 }
 
@@ -457,7 +458,8 @@ int main(void)
   gsl_set_error_handler_off();
   refusals();
   grids_agree();
-  incompressible_order();
+  incompressible_order(0.5);
+  incompressible_order(0.49);
   cavitating_deep_layer();
   cavitating_layer_domain();
   thick_limit();
