@@ -292,10 +292,10 @@ static int continuation(ehl_solver *s, double Lambda, double T,
    * layer D = 1e-2, Lambda = 1e-6; the branch from 0.1 turns at 1.158e-6
    * on every grid, the near-dry one from 1e-7 turns at 1.93e-6).  A cold
    * start from the near-dry guess at the target, 10 and 100 times lower,
-   * continued up to it.  The layer only: the thick substrate's stall at
-   * Lambda = 1e-14 (near 2.5e-14 on every grid) is not helped, its near-dry
-   * starts at 1e-14 .. 1e-16 failing too (54 more cold starts): the
-   * model's dry_branches. */
+   * continued up to it.  The layer only (the model's dry_branches): the
+   * thick substrate's stall near 2.5e-14 was not helped, its near-dry
+   * starts at 1e-14 .. 1e-16 failing too (54 more cold starts); it was
+   * Newton at the state's own precision (solver.c, state_converged). */
   if (rc == EHL_ENOCONV && !s->budget_hit && s->have_solution &&
       s->model->dry_branches && Lambda < s->sol_Lambda &&
       Lambda < START_MIN) {

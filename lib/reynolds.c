@@ -503,7 +503,7 @@ void ehl_jtimes(ehl_solver *s, const double *u, const double *v, double *Jv)
 /* The largest relative residual of the rows at the film in s->h, each
  * flux row less min(floor[i], cap) where floor is given. */
 static double residual_rows(const ehl_solver *s, const double *u,
-                            const double *floor, double cap)
+                            const double *floor, double cap, double *rows)
 {
   size_t n = s->n;
   const double *p = u, *h = s->h;
@@ -527,6 +527,8 @@ static double residual_rows(const ehl_solver *s, const double *u,
       if (cavity_row(s, p, h, i, &D, dD)) /* the row is Phi_i */
         imbalance = -D * (p[i] + s->opt.problem.cavity_pressure) *
                     (s->Lambda * s->wcell[i]);
+      if (rows)
+        rows[i] = imbalance / (mag + prev_mag);
       worst = fmax(worst, fabs(imbalance) / (mag + prev_mag) -
                               (floor ? fmin(floor[i], cap) : 0.0));
     }
@@ -542,7 +544,7 @@ static double residual_rows(const ehl_solver *s, const double *u,
 double ehl_relative_residual(ehl_solver *s, const double *u)
 {
   ehl_film(s, u, u[s->n], s->delta, s->h);
-  return residual_rows(s, u, NULL, 0.0);
+  return residual_rows(s, u, NULL, 0.0, NULL);
 }
 
 /* The round-off level of ehl_relative_residual at the film of its last
@@ -619,7 +621,55 @@ double ehl_residual_excess(ehl_solver *s, const double *u, double cap)
 {
   ehl_film(s, u, u[s->n], s->delta, s->h);
   floor_rows(s, u, s->dtmp, 1);
-  return residual_rows(s, u, s->dtmp, cap);
+  return residual_rows(s, u, s->dtmp, cap, NULL);
+}
+
+/* What no state of doubles can do better: each flux row's change when
+ * every component of u moves by one unit in its last place, of signs from
+ * a fixed sequence, the most of NOISE_TRIALS such moves.  Near dry the
+ * contact's rows see each p_j ~ 1 through the kernel while the film is
+ * 1e-9 of the deflection: at Lambda = 3e-14, n = 1025, the rows' noise was
+ * 1e-9 to 3e-9 against floor_rows' 1.8e-10, and Newton stalled at 2e-10
+ * to 3e-10 on every grid (line searches of 30 halvings, 150 s in all). */
+#define NOISE_TRIALS 4
+
+static void noise_rows(ehl_solver *s, const double *u, double *noise,
+                       double *rows, double *row0, double *up)
+{
+  size_t n = s->n;
+  unsigned long long seq = 0x9E3779B97F4A7C15ULL;
+  ehl_film(s, u, u[n], s->delta, s->h);
+  residual_rows(s, u, NULL, 0.0, row0);
+  for (size_t i = 0; i < n; i++)
+    noise[i] = 0.0;
+  for (int t = 0; t < NOISE_TRIALS; t++) {
+    for (size_t i = 0; i <= n; i++) {
+      seq = seq * 6364136223846793005ULL + 1442695040888963407ULL;
+      up[i] = u[i] + ((seq >> 63) ? 1 : -1) * DBL_EPSILON * fabs(u[i]);
+    }
+    ehl_film(s, up, up[n], s->delta, s->h);
+    residual_rows(s, up, NULL, 0.0, rows);
+    for (size_t i = 1; i + 1 < n; i++)
+      noise[i] = fmax(noise[i], fabs(rows[i] - row0[i]));
+  }
+  ehl_film(s, u, u[n], s->delta, s->h);
+}
+
+double ehl_residual_excess_noise(ehl_solver *s, const double *u, double cap)
+{
+  size_t n = s->n;
+  double *w = malloc(4 * (n + 1) * sizeof *w), excess;
+  if (!w)
+    return ehl_residual_excess(s, u, cap);
+  for (size_t i = 0; i <= n; i++)
+    w[i] = w[n + 1 + i] = 0.0;
+  noise_rows(s, u, w, w + (n + 1), w + 2 * (n + 1), w + 3 * (n + 1));
+  floor_rows(s, u, s->dtmp, 1);
+  for (size_t i = 0; i < n; i++)
+    s->dtmp[i] = fmax(s->dtmp[i], w[i]);
+  excess = residual_rows(s, u, s->dtmp, cap, NULL);
+  free(w);
+  return excess;
 }
 
 /* The parabola through (x_{i-1..i+1}, f) as f[i] + b t + a t^2, t = x - x_i. */

@@ -260,6 +260,11 @@ double ehl_residual_floor(const ehl_solver *s, const double *u);
  * any row, let rows near the graded grid's finest cells hide residuals of
  * rows elsewhere); converged when <= rtol.  Uses s->dtmp. */
 double ehl_residual_excess(ehl_solver *s, const double *u, double cap);
+/* The same with each row's level at least its noise: what one unit in the
+ * last place of every component of u moves it by (the state's own
+ * precision; reynolds.c).  Four more films: the stopping test's second
+ * reading, where Newton stalled above the first. */
+double ehl_residual_excess_noise(ehl_solver *s, const double *u, double cap);
 /* Fill the quantities of res from the state u (no error bars). */
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res);
 /* estimate.c: a quantity's value and error bar from its values on grids n,

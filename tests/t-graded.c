@@ -5,8 +5,9 @@
  * symmetry of the nodes and the nodes a family's grids share (bit for bit
  * those placed alone), and solves through the public API: observed order
  * and error bars, agreement with the clustered grid, an error at fixed N
- * that does not grow as Lambda falls, and cold starts over ten decades of
- * Lambda on both substrates.
+ * that does not grow as Lambda falls, cold starts over ten decades of
+ * Lambda on both substrates, and convergence at 3e-14, where the residual
+ * meets the state's own precision.
  *
  * Sizes as specified for the feature, none reduced: the whole program takes
  * about 16 s on two cores (measured: 0.1 s for the closed forms, kernel
@@ -599,6 +600,41 @@ static void flat_error(void)
      "%.2f <= 3 (flat in Lambda)", err[0], err[1], err[2], hi / lo);
 }
 
+/* (f) beyond 1e-13, at the state's own precision: fixed graded n = 1024,
+ * 2048, 4096 at Lambda = 3e-14, each from the coarser one's solution.
+ * There the contact rows' residual cannot go below what one unit in the
+ * last place of the pressure moves it by (1e-9 .. 3e-9 on n = 1024, some
+ * 10x the film's round-off model), and Newton stalled on every grid (the
+ * study failed on n = 2048 after 80 s); the stopping test now allows each
+ * row that noise (ehl_residual_excess_noise).  Independent check: the
+ * three grids converge at order 2 (3 for c, whose h^2 term cancels near
+ * dry; 1e-12: 3.0 too) */
+static void at_state_precision(void)
+{
+  ehl_options o;
+  ehl_result rows[3];
+  const char *names[3] = {"c", "A", "B"};
+  double t0 = now_s();
+  int rc;
+  ehl_options_default(&o);
+  o.tuning.grid = EHL_GRID_GRADED;
+  memset(rows, 0, sizeof rows);
+  rc = ehl_convergence_study(&o, 3e-14, 0.0, 1024, 3, rows);
+  diag("Lambda = 3e-14, n = 1024 .. 4096: status %d, %.2f s%s%s", rc,
+       now_s() - t0, rc ? ": " : "", rc ? rows[0].message : "");
+  for (int q = 0; q < 3; q++) {
+    double v[3], order;
+    for (int j = 0; j < 3; j++)
+      v[j] = q == 0 ? rows[j].c.value : q == 1 ? rows[j].A.value
+                                               : rows[j].B.value;
+    order = log2((v[1] - v[0]) / (v[2] - v[1]));
+    ok(rc == EHL_SUCCESS && isfinite(order) && order >= 1.6 && order <= 3.5,
+       "graded thick Lambda = 3e-14, n = 1024, 2048, 4096: %s = %.12g, "
+       "%.12g, %.12g, observed order %.3f in [1.6, 3.5]", names[q], v[0],
+       v[1], v[2], order);
+  }
+}
+
 /* (d) cold starts at fixed n = 400 on 30 log-spaced Lambda, 1e-12 to 1e-2 */
 static void cold_starts(ehl_substrate sub)
 {
@@ -774,6 +810,9 @@ int main(void)
   t = now_s();
   far_field_handover();
   diag("(e) %.2f s", now_s() - t);
+  t = now_s();
+  at_state_precision();
+  diag("(f) %.2f s", now_s() - t);
   diag("total %.2f s", now_s() - t0);
   return tap_done();
 }
