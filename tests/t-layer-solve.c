@@ -41,6 +41,17 @@
 #include "layer.h"
 #include "tap.h"
 
+/* the default options of a bonded layer D, nu on the graded grid (the
+ * command line's for one Lambda) */
+static void graded_layer(ehl_options *o, double D, double nu)
+{
+  ehl_options_default(o);
+  o->problem.substrate = EHL_LAYER;
+  o->problem.thickness = D;
+  o->problem.poisson = nu;
+  o->tuning.grid = EHL_GRID_GRADED;
+}
+
 static int solve(ehl_substrate sub, double D, double nu, double Lambda,
                  ehl_result *r)
 {
@@ -286,11 +297,7 @@ static void incompressible_order(double nu)
   ehl_result rows[5];
   const char *names[3] = {"c", "A", "B"};
   int rc;
-  ehl_options_default(&o);
-  o.problem.substrate = EHL_LAYER;
-  o.problem.thickness = 1e-3;
-  o.problem.poisson = nu;
-  o.tuning.grid = EHL_GRID_GRADED;
+  graded_layer(&o, 1e-3, nu);
   memset(rows, 0, sizeof rows);
   rc = ehl_convergence_study(&o, 1.0, 0.0, 200, 5, rows);
   for (int q = 0; q < 3; q++) {
@@ -333,11 +340,7 @@ static void folded_branch(void)
   int rc, rc_ref, rc_up = -1, rc_dry = -1, rc_mid, rc_high;
   double b, h_up = NAN, h_dry = NAN, x_up = NAN, x_dry = NAN;
   const char *names[4] = {"c", "A", "B", "h_min"};
-  ehl_options_default(&o);
-  o.problem.substrate = EHL_LAYER;
-  o.problem.thickness = 1e-2;
-  o.problem.poisson = 0.5;
-  o.tuning.grid = EHL_GRID_GRADED; /* the command line's for one Lambda */
+  graded_layer(&o, 1e-2, 0.5);
   memset(&r, 0, sizeof r);
   memset(&ref, 0, sizeof ref);
   rc = ehl_compute(&o, 1e-6, 0.0, &r);
@@ -414,11 +417,7 @@ static void rigid_thin_layer(void)
   ehl_result r, rows[3];
   int rc, rc_ref;
   const char *names[4] = {"c", "A", "B", "h_min"};
-  ehl_options_default(&o);
-  o.problem.substrate = EHL_LAYER;
-  o.problem.thickness = 1e-3;
-  o.problem.poisson = 0.5;
-  o.tuning.grid = EHL_GRID_GRADED; /* the command line's for one Lambda */
+  graded_layer(&o, 1e-3, 0.5);
   memset(&r, 0, sizeof r);
   memset(rows, 0, sizeof rows);
   rc = ehl_compute(&o, 1e6, 0.0, &r);
