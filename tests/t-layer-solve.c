@@ -18,6 +18,8 @@
  *      kernel's D^3 p'' saw the kinks; at nu = 1/2 the orders were 2.8 to
  *      2.9 at n = 800 .. 3200, at 0.49 c's 0.05, 2.2 and 4.1 from 400 to
  *      3200 and B's 2.9, 1.7, 1.0, the bars missing tol on 6400 nodes);
+ *      and of a layer as thick as its contact (D = 1, nu = 0.3, Lambda =
+ *      1e-3, the hats);
  *  (f) a folded branch (nu = 1/2, D = 1e-2): the branch continued down
  *      from Lambda = 0.1 turns near 1.158e-6, the near-dry branch turns
  *      near 1.93e-6; both exist at 1.5e-6, and the default run at 1e-6
@@ -290,16 +292,16 @@ static void cavitating_layer_domain(void)
      r[1].x_max, rc[1], r[1].c.value, r[1].c.error);
 }
 
-/* (e) */
-static void incompressible_order(double nu)
+/* (e), and the order at D = 1, Lambda = 1e-3 (the issue's) */
+static void layer_order(double D, double nu, double Lambda)
 {
   ehl_options o;
   ehl_result rows[5];
   const char *names[3] = {"c", "A", "B"};
   int rc;
-  graded_layer(&o, 1e-3, nu);
+  graded_layer(&o, D, nu);
   memset(rows, 0, sizeof rows);
-  rc = ehl_convergence_study(&o, 1.0, 0.0, 200, 5, rows);
+  rc = ehl_convergence_study(&o, Lambda, 0.0, 200, 5, rows);
   for (int q = 0; q < 3; q++) {
     double v[3], order;
     for (int j = 0; j < 3; j++) {
@@ -308,9 +310,9 @@ static void incompressible_order(double nu)
     }
     order = log2((v[1] - v[0]) / (v[2] - v[1]));
     ok(rc == EHL_SUCCESS && isfinite(order) && order >= 1.8 && order <= 2.3,
-       "thin layer (nu = %g, D = 1e-3, Lambda = 1): %s on n = 800, 1600, "
-       "3200: %.12g, %.12g, %.12g, observed order %.3f in [1.8, 2.3]", nu,
-       names[q], v[0], v[1], v[2], order);
+       "layer (nu = %g, D = %g, Lambda = %g): %s on n = 800, 1600, 3200: "
+       "%.12g, %.12g, %.12g, observed order %.3f in [1.8, 2.3]", nu, D,
+       Lambda, names[q], v[0], v[1], v[2], order);
   }
 }
 
@@ -457,8 +459,9 @@ int main(void)
   gsl_set_error_handler_off();
   refusals();
   grids_agree();
-  incompressible_order(0.5);
-  incompressible_order(0.49);
+  layer_order(1e-3, 0.5, 1.0);
+  layer_order(1e-3, 0.49, 1.0);
+  layer_order(1.0, 0.3, 1e-3);
   cavitating_deep_layer();
   cavitating_layer_domain();
   thick_limit();
