@@ -593,7 +593,10 @@ void ehl_apply_torque(ehl_result *res, double T);
 /** @brief Grid-refinement study: solve at Lambda on `levels` grids of
  * n0, 2 n0, 4 n0, ... points over one domain, each finer grid starting from
  * the coarser solution; rows[k] gets grid k's quantities (values only: the
- * differences between rows are the study).
+ * differences between rows are the study).  With the Reynolds outlet on
+ * the graded grid the levels are solved again with the finest one's
+ * rupture (and reformation) pinned on a node of each (study.c), unless a
+ * pinned level fails.
  * @return EHL_SUCCESS, or the status of the first grid that failed (its row
  * has converged = 0 and a message; later rows are left zero). */
 int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,

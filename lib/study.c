@@ -11,25 +11,28 @@
 
 #include "solver_impl.h"
 
-int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,
-                          size_t n0, int levels, ehl_result *rows)
+/* The levels of a study: on the plain grids, or (pin finite) on graded
+ * maps bent to put pin, and pin2 if finite, on a node of every level. */
+static int study_levels(const ehl_options *opts, double Lambda, double T,
+                        size_t n0, int levels, double pin, double pin2,
+                        ehl_result *rows)
 {
-  ehl_options o;
+  ehl_options o = *opts;
   ehl_solver *prev = NULL;
   int rc = EHL_SUCCESS;
-  if (!rows || levels < 1 || levels > 24 || n0 < 16 ||
-      !ehl_inputs_valid(Lambda, T) || n0 > ((size_t)1 << 26) >> (levels - 1))
-    return EHL_EINVAL;
-  if (opts)
-    o = *opts;
-  else
-    ehl_options_default(&o);
   memset(rows, 0, (size_t)levels * sizeof *rows);
   for (int k = 0; k < levels; k++) {
     ehl_solver *s = NULL;
     o.tuning.n = n0 << k;
     /* the clustered grids: one node pattern, n0's */
-    rc = ehl_solver_create_on(&o, Lambda, NULL, n0, &s);
+    rc = isnan(pin) ? ehl_solver_create_on(&o, Lambda, NULL, n0, &s)
+         : isnan(pin2)
+             ? ehl_solver_create_pinned(&o, Lambda, n0, pin, n0, &s)
+             : ehl_solver_create_pinned2(&o, Lambda, n0, pin, pin2, n0, &s);
+    if (rc == EHL_SUCCESS && !isnan(pin) &&
+        (!ehl_solver_has_node(s, pin) ||
+         (!isnan(pin2) && !ehl_solver_has_node(s, pin2))))
+      rc = EHL_EINVAL; /* the map could not be bent (graded.c) */
     if (rc != EHL_SUCCESS) {
       snprintf(rows[k].message, sizeof rows[k].message,
                "cannot create the n = %zu grid: %s", o.tuning.n,
@@ -48,6 +51,50 @@ int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,
       break;
   }
   ehl_solver_free(prev);
+  return rc;
+}
+
+/* With a cavity (doc/model.md sec. 8) the discrete rupture sits at a node
+ * of each grid and moves by up to a cell as n doubles, so that the
+ * differences between plain levels are no order's (thick Lambda = 1, n =
+ * 800 .. 3200: A's orders 0.92, 2.96, 3.84, c's 1.65, 2.35, 1.91; pinned
+ * 2.05, 2.02, 2.01 and 1.99, 2.00, 2.00).  On the graded grid the levels are solved
+ * again on maps bent to put the finest plain level's rupture (and its
+ * reformation, inside the domain) on a node of each: one free boundary
+ * for all, whose place is off by up to a cell of the finest level, the
+ * same on every level.  The plain levels stay if that fails. */
+int ehl_convergence_study(const ehl_options *opts, double Lambda, double T,
+                          size_t n0, int levels, ehl_result *rows)
+{
+  ehl_options o;
+  ehl_result *pinned;
+  double pin, pin2;
+  int rc;
+  if (!rows || levels < 1 || levels > 24 || n0 < 16 ||
+      !ehl_inputs_valid(Lambda, T) || n0 > ((size_t)1 << 26) >> (levels - 1))
+    return EHL_EINVAL;
+  if (opts)
+    o = *opts;
+  else
+    ehl_options_default(&o);
+  rc = study_levels(&o, Lambda, T, n0, levels, NAN, NAN, rows);
+  if (rc != EHL_SUCCESS || levels < 3 ||
+      o.problem.cavitation != EHL_CAVITATION_REYNOLDS ||
+      o.tuning.grid != EHL_GRID_GRADED)
+    return rc;
+  pin = rows[levels - 1].x_rupture.value;
+  pin2 = pin + rows[levels - 1].cavitated_length.value;
+  if (!isfinite(pin) || !(pin2 < rows[levels - 1].x_max))
+    pin2 = NAN; /* a cavity open to the end: one pin */
+  pinned = malloc((size_t)levels * sizeof *pinned);
+  if (!isfinite(pin) || !pinned) {
+    free(pinned);
+    return rc;
+  }
+  if (study_levels(&o, Lambda, T, n0, levels, pin, pin2, pinned) ==
+      EHL_SUCCESS)
+    memcpy(rows, pinned, (size_t)levels * sizeof *rows);
+  free(pinned);
   return rc;
 }
 

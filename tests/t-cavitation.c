@@ -6,7 +6,8 @@
  * point against the dense Jacobian, continuity with the Sommerfeld solution as
  * the cavity pressure grows, the observed order of A, h0 and the
  * rupture point on nested graded grids (plain, and with the rupture pinned
- * on a node of every level), the default-tolerance run and its bars against
+ * on a node of every level, and ehl_convergence_study's pinned levels), the
+ * default-tolerance run and its bars against
  * a finer-grid reference, and the near-dry contact (h0 set by the inlet,
  * h_min and its place moved by the outlet). */
 #include <float.h>
@@ -384,6 +385,34 @@ static void convergence(ehl_substrate sub, double Lambda)
      "(1.6, 2.6)", name, Lambda, oh);
 }
 
+/* ehl_convergence_study with a cavity: its levels pinned at the finest
+ * plain level's rupture (and reformation), the orders of c, A and B from
+ * n = 800, 1600, 3200 those of a second-order scheme (on plain levels,
+ * thick Lambda = 1, the orders of A from 800 were 0.92, 2.96, 3.84, of c
+ * 1.65, 2.35, 1.91; P = 0.1: A -1.36, 2.26, 2.97, c 1.54, 2.79, 1.47) */
+static void study_orders(ehl_substrate sub, double Lambda, double P)
+{
+  const char *name = sub == EHL_THICK ? "thick" : "thin";
+  const char *names[3] = {"c", "A", "B"};
+  ehl_options o;
+  ehl_result rows[5];
+  int rc;
+  cavitation_options(&o, sub, P);
+  rc = ehl_convergence_study(&o, Lambda, 0.0, 200, 5, rows);
+  for (int q = 0; q < 3; q++) {
+    double v[3], order;
+    for (int j = 0; j < 3; j++) {
+      const ehl_result *r = &rows[2 + j];
+      v[j] = q == 0 ? r->c.value : q == 1 ? r->A.value : r->B.value;
+    }
+    order = log2((v[1] - v[0]) / (v[2] - v[1]));
+    ok(rc == EHL_SUCCESS && isfinite(order) && order > 1.8 && order < 2.3,
+       "%s Lambda = %g, P = %g: convergence study, %s on n = 800, 1600, "
+       "3200: %.12g, %.12g, %.12g, observed order %.3f in (1.8, 2.3)", name,
+       Lambda, P, names[q], v[0], v[1], v[2], order);
+  }
+}
+
 /* ---- refusals ------------------------------------------------------- */
 
 static void refusals(void)
@@ -676,6 +705,9 @@ int main(void)
   continuity(EHL_THIN, 1.0);
   convergence(EHL_THICK, 1.0);
   convergence(EHL_THIN, 1.0);
+  study_orders(EHL_THICK, 1.0, 0.0);
+  study_orders(EHL_THICK, 1.0, 0.1);
+  study_orders(EHL_THIN, 10.0, 0.0);
   pinned_order(EHL_THICK, 1e-3, 0.0);
   pinned_order(EHL_THIN, 1.0, 0.0);
   pinned_order(EHL_THICK, 1.0, 0.1);
