@@ -22,6 +22,7 @@
  *      coarser than D: the hats' off by O(1), the quadratic's error
  *      falling like dx^2. */
 #include <complex.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <time.h>
@@ -728,17 +729,23 @@ static void quadratic_pressure(void)
       all &= ehl_layer_hat_matrix(k, n, x, Kh) == EHL_SUCCESS &&
              ehl_layer_quadratic_matrix(k, n, x, Kq) == EHL_SUCCESS;
       for (size_t m = 0; m < n; m++) {
-        double dh = 0.0, dq = 0.0, ref = df[m * stride];
+        double dh = 0.0, dq = 0.0, ref = df[m * stride], terms = 0.0;
         for (size_t i = 0; i < n; i++) {
           dh += Kh[m * n + i] * p[i];
           dq += Kq[m * n + i] * p[i];
+          terms += fabs(Kq[m * n + i] * p[i]);
         }
         wh = fmax(wh, fabs(dh - ref));
         wq = fmax(wq, fabs(dq - ref));
-        /* the deflection at a point, as the matrix row at a node */
+        /* the deflection at a point, as the matrix row at a node: the same
+         * terms summed in another order (a node's entry gathers several
+         * intervals' shares), so to the round-off of the sum, whose terms
+         * cancel ~100x here (8 eps of Sum |K p|; it was 1e-14 of the
+         * largest deflection, below that round-off: 1.3e-18 against
+         * 1e-18 once the bubble came with the hats) */
         if (m == n / 2 + 3)
           all &= fabs(ehl_layer_quadratic_deflection_at(k, n, x, p, x[m]) -
-                      dq) <= 1e-14 * scale;
+                      dq) <= 8 * DBL_EPSILON * terms;
       }
       err_hat[j] = wh / scale;
       err_quad[j] = wq / scale;
