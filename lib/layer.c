@@ -937,8 +937,10 @@ static double hat_g2(double xi)
  * log's in closed form (G2) and rho's and kappa's by the panel's
  * Gauss-Legendre rule, of the same points (exact for the polynomial times
  * the series' accuracy).  With its hats a bubble costs one more sum per
- * point: the quadratic matrix (below) takes both from one pass, 1.6x to
- * 1.8x faster than the hats and the bubbles each on their own. */
+ * point: the quadratic matrix (below) takes both from one pass (ehl_compute
+ * at D = 0.01, nu = 0.3, Lambda = 0.01 on n = 1600 and 3200: 0.160 and
+ * 0.366 s with the bubbles on their own, 0.120 and 0.280 s so; the
+ * half-space's 0.087 and 0.218 s). */
 double ehl_layer_bubble(const ehl_layer_kernel *k, double xm, double a,
                         double b)
 {
