@@ -148,8 +148,8 @@ int ehl_dense_newton(ehl_solver *s, long *steps, double *resid)
     goto done;
   }
   /* the same test as the Newton-Krylov path: every row within rtol plus
-   * its own round-off level (ehl_residual_excess) */
-  while (!(ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX) <= s->opt.tuning.rtol)) {
+   * its own round-off level, or its noise (ehl_stopping_excess) */
+  while (!(ehl_stopping_excess(s, u) <= s->opt.tuning.rtol)) {
     double m0;
     if (*steps >= s->opt.tuning.max_newton) {
       rc = ehl_fail(s, EHL_ENOCONV, "dense Newton: %ld steps", *steps);

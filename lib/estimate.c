@@ -833,7 +833,9 @@ static void probe_branch(family *f)
   ehl_options ok = f->o;
   ehl_solver *p[2] = {NULL, NULL};
   ehl_result r[2];
-  long work = f->budget < BRANCH_WORK ? f->budget : BRANCH_WORK, start;
+  /* at most a quarter of what the call has left: the diagnosis must not
+   * take the work the domain pair and the bars still need */
+  long work = f->budget / 4 < BRANCH_WORK ? f->budget / 4 : BRANCH_WORK, start;
   const ehl_model *m = ehl_model_of(f->o.problem.substrate);
   int k = f->levels - 1, found = 0;
   memset(&f->other, 0, sizeof f->other);

@@ -633,26 +633,45 @@ double ehl_residual_excess(ehl_solver *s, const double *u, double cap)
  * to 3e-10 on every grid (line searches of 30 halvings, 150 s in all). */
 #define NOISE_TRIALS 4
 
-static void noise_rows(ehl_solver *s, const double *u, double *noise,
-                       double *rows, double *row0, double *up)
+/* 0 if a film was not positive (no row then gets any noise) */
+static int noise_rows(ehl_solver *s, const double *u, double *noise,
+                      double *rows, double *row0, double *up)
 {
   size_t n = s->n;
   unsigned long long seq = 0x9E3779B97F4A7C15ULL;
+  int ok;
   ehl_film(s, u, u[n], s->delta, s->h);
-  residual_rows(s, u, NULL, 0.0, row0);
+  ok = isfinite(residual_rows(s, u, NULL, 0.0, row0));
   for (size_t i = 0; i < n; i++)
     noise[i] = 0.0;
-  for (int t = 0; t < NOISE_TRIALS; t++) {
+  for (int t = 0; t < NOISE_TRIALS && ok; t++) {
     for (size_t i = 0; i <= n; i++) {
       seq = seq * 6364136223846793005ULL + 1442695040888963407ULL;
       up[i] = u[i] + ((seq >> 63) ? 1 : -1) * DBL_EPSILON * fabs(u[i]);
     }
     ehl_film(s, up, up[n], s->delta, s->h);
-    residual_rows(s, up, NULL, 0.0, rows);
-    for (size_t i = 1; i + 1 < n; i++)
+    ok = isfinite(residual_rows(s, up, NULL, 0.0, rows));
+    for (size_t i = 1; ok && i + 1 < n; i++)
       noise[i] = fmax(noise[i], fabs(rows[i] - row0[i]));
   }
+  if (!ok)
+    for (size_t i = 0; i < n; i++)
+      noise[i] = 0.0;
   ehl_film(s, u, u[n], s->delta, s->h);
+  return ok;
+}
+
+double ehl_stopping_excess(ehl_solver *s, const double *u)
+{
+  double excess = ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX);
+  /* a state short of the model's floor may be at its own precision:
+   * Lambda = 3e-14, whose contact rows no double state brings below 1e-9
+   * (below); the next Newton step's effect, noise there, is the solver's
+   * part of the bars (budget.c) */
+  if (excess > s->opt.tuning.rtol &&
+      ehl_relative_residual(s, u) < EHL_ROUNDOFF_MAX)
+    excess = ehl_residual_excess_noise(s, u, EHL_ROUNDOFF_MAX);
+  return excess;
 }
 
 double ehl_residual_excess_noise(ehl_solver *s, const double *u, double cap)
@@ -663,7 +682,10 @@ double ehl_residual_excess_noise(ehl_solver *s, const double *u, double cap)
     return ehl_residual_excess(s, u, cap);
   for (size_t i = 0; i <= n; i++)
     w[i] = w[n + 1 + i] = 0.0;
-  noise_rows(s, u, w, w + (n + 1), w + 2 * (n + 1), w + 3 * (n + 1));
+  if (!noise_rows(s, u, w, w + (n + 1), w + 2 * (n + 1), w + 3 * (n + 1))) {
+    free(w);
+    return ehl_residual_excess(s, u, cap);
+  }
   floor_rows(s, u, s->dtmp, 1);
   for (size_t i = 0; i < n; i++)
     s->dtmp[i] = fmax(s->dtmp[i], w[i]);

@@ -805,13 +805,7 @@ static int state_converged(ehl_solver *s, double *resid, double *target)
     *target = s->opt.tuning.rtol;
     return 0;
   }
-  excess = ehl_residual_excess(s, u, EHL_ROUNDOFF_MAX);
-  /* a state short of the model's floor may be at its own precision:
-   * Lambda = 3e-14, whose contact rows no double state brings below 1e-9
-   * (ehl_residual_excess_noise); the next Newton step's effect, noise
-   * there, is the solver's part of the bars (budget.c) */
-  if (excess > s->opt.tuning.rtol && *resid < EHL_ROUNDOFF_MAX)
-    excess = ehl_residual_excess_noise(s, u, EHL_ROUNDOFF_MAX);
+  excess = ehl_stopping_excess(s, u);
   *target = s->opt.tuning.rtol + (*resid - excess);
   return excess <= s->opt.tuning.rtol;
 }

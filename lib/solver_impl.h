@@ -265,6 +265,10 @@ double ehl_residual_excess(ehl_solver *s, const double *u, double cap);
  * precision; reynolds.c).  Four more films: the stopping test's second
  * reading, where Newton stalled above the first. */
 double ehl_residual_excess_noise(ehl_solver *s, const double *u, double cap);
+/* The stopping test's measure: ehl_residual_excess, and where that is
+ * above rtol with a relative residual below EHL_ROUNDOFF_MAX, the reading
+ * with noise (the Newton-Krylov and the dense Newton alike). */
+double ehl_stopping_excess(ehl_solver *s, const double *u);
 /* Fill the quantities of res from the state u (no error bars). */
 void ehl_quantities(ehl_solver *s, const double *u, ehl_result *res);
 /* estimate.c: a quantity's value and error bar from its values on grids n,

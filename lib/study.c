@@ -31,8 +31,11 @@ static int study_levels(const ehl_options *opts, double Lambda, double T,
              : ehl_solver_create_pinned2(&o, Lambda, n0, pin, pin2, n0, &s);
     if (rc == EHL_SUCCESS && !isnan(pin) &&
         (!ehl_solver_has_node(s, pin) ||
-         (!isnan(pin2) && !ehl_solver_has_node(s, pin2))))
-      rc = EHL_EINVAL; /* the map could not be bent (graded.c) */
+         (!isnan(pin2) && !ehl_solver_has_node(s, pin2)))) {
+      ehl_solver_free(s); /* the map could not be bent (graded.c) */
+      s = NULL;
+      rc = EHL_EINVAL;
+    }
     if (rc != EHL_SUCCESS) {
       snprintf(rows[k].message, sizeof rows[k].message,
                "cannot create the n = %zu grid: %s", o.tuning.n,
