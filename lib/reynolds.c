@@ -678,11 +678,9 @@ double ehl_residual_excess_noise(ehl_solver *s, const double *u, double cap)
 {
   size_t n = s->n;
   double *w = malloc(4 * (n + 1) * sizeof *w), excess;
-  if (!w)
-    return ehl_residual_excess(s, u, cap);
-  for (size_t i = 0; i <= n; i++)
-    w[i] = w[n + 1 + i] = 0.0;
-  if (!noise_rows(s, u, w, w + (n + 1), w + 2 * (n + 1), w + 3 * (n + 1))) {
+  /* no work space, or a perturbed film not positive: the first reading */
+  if (!w ||
+      !noise_rows(s, u, w, w + (n + 1), w + 2 * (n + 1), w + 3 * (n + 1))) {
     free(w);
     return ehl_residual_excess(s, u, cap);
   }
